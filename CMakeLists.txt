@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.22)
+project(facet VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FACET_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(OpenCL REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4, which only exists with
+# libopencv-dev installed; its pkg-config file has no such dependency.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(glm CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Boost REQUIRED)
+
+# --- Kernels embedded into the binary, includes resolved -------------------------------------
+file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+set(FACET_KERNEL_PROGRAMS eval.cl)
+add_executable(facet_embed host/cl/embed_tool.cpp)
+set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
+add_custom_command(
+  OUTPUT ${FACET_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+  COMMAND facet_embed ${FACET_EMBEDDED} ${CMAKE_SOURCE_DIR}/kernels ${FACET_KERNEL_PROGRAMS}
+  DEPENDS facet_embed ${FACET_KERNEL_FILES}
+  COMMENT "Embedding OpenCL kernels")
+
+# --- Host library ------------------------------------------------------------------------------
+add_library(facet_core STATIC
+  host/cl/runtime.cpp
+  host/cl/program_cache.cpp
+  host/model/material.cpp
+  host/model/gaussian_c.cpp
+  host/reference/reference.cpp
+  host/eval/evaluator.cpp
+  host/eval/slice.cpp
+  host/io/atomic_file.cpp
+  host/io/csv_pairs.cpp
+  host/io/exr_image.cpp
+  ${FACET_EMBEDDED})
+target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
+target_link_libraries(facet_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm::glm fmt::fmt
+  nlohmann_json::nlohmann_json Boost::headers)
+target_compile_definitions(facet_core PUBLIC FACET_VERSION="${PROJECT_VERSION}")
+target_compile_options(facet_core PRIVATE -Wall -Wextra)
+
+# --- CLI: build/facet ------------------------------------------------------------------------------
+add_executable(facet
+  host/cli/main.cpp
+  host/cli/options.cpp
+  host/cli/cmd_devices.cpp
+  host/cli/cmd_eval.cpp)
+target_link_libraries(facet PRIVATE facet_core CLI11::CLI11)
+set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(FACET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FACET_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

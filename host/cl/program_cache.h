@@ -1,0 +1,47 @@
+#pragma once
+// Program variants, built with explicit options and cached for the life of the process.
+// On PoCL, cross-process caching is left to PoCL's own disk cache: asking it for binaries
+// costs an extra compile (notes/pocl.md).
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cl/runtime.h"
+
+namespace facet {
+
+enum class Precision { Float, Double };
+const char* precision_name(Precision p);
+
+// What identifies a program variant: the embedded source, its feature defines (in order),
+// the precision and the device. Specialization is data: a different key, a different program.
+struct ProgramKey {
+  std::string source;                                      // embedded name, e.g. "eval.cl"
+  std::vector<std::pair<std::string, std::string>> defines;  // -DNAME=VALUE
+  Precision precision = Precision::Float;
+  bool fast_math = false;  // -cl-fast-relaxed-math
+  auto tie() const { return std::tie(source, defines, precision, fast_math); }
+  bool operator<(const ProgramKey& o) const { return tie() < o.tie(); }
+};
+
+// The full build options of a key: -cl-std=CL1.2, the precision and the defines.
+std::string build_options(const ProgramKey& key);
+
+class ProgramCache {
+ public:
+  explicit ProgramCache(Runtime& rt) : rt_(rt) {}
+  // Builds on first use. A failed build throws an error carrying the device, the options and
+  // the build log. Asking for double on a device without cl_khr_fp64 throws too.
+  const cl::Program& get(const ProgramKey& key);
+  size_t builds() const { return builds_; }
+
+ private:
+  Runtime& rt_;
+  std::mutex mutex_;
+  std::map<ProgramKey, cl::Program> programs_;
+  size_t builds_ = 0;
+};
+
+}  // namespace facet

@@ -1,0 +1,42 @@
+#pragma once
+// OpenCL platforms, devices and the context facet runs on.
+#include <string>
+#include <vector>
+
+#include "cl/opencl.h"
+
+namespace facet {
+
+struct DeviceInfo {
+  int index = 0;  // position in list_devices(): the number --device accepts
+  cl::Platform platform;
+  cl::Device device;
+  std::string platform_name, name, version, c_version;
+  bool is_cpu = false, has_fp64 = false;
+  cl_uint compute_units = 0;
+  size_t max_work_group = 0;
+};
+
+// Every device of every platform. Throws a clear error when no OpenCL platform is installed.
+std::vector<DeviceInfo> list_devices();
+
+// Picks a device: "" = the first CPU device, else the first device; a number = the index in
+// list_devices(); anything else = the first device whose name contains it (case-insensitive).
+DeviceInfo select_device(const std::string& spec);
+
+// A device with its context and an in-order, profiling-enabled queue.
+struct Runtime {
+  DeviceInfo info;
+  cl::Context context;
+  cl::CommandQueue queue;
+  explicit Runtime(const std::string& device_spec = "");
+};
+
+// Seconds between an event's START and END (pure execution: PoCL compiles work-group
+// functions before it stamps START; notes/pocl.md).
+double event_seconds(const cl::Event& e);
+
+// "CL_INVALID_VALUE (-30)" for a code.
+std::string cl_error_name(cl_int code);
+
+}  // namespace facet

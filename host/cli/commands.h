@@ -1,0 +1,10 @@
+#pragma once
+// Each subcommand registers itself on the app; its callback runs the command.
+#include <CLI/CLI.hpp>
+
+#include "cli/options.h"
+
+namespace facet::cli {
+void register_devices(CLI::App& app, GlobalOptions& global);
+void register_eval(CLI::App& app, GlobalOptions& global);
+}  // namespace facet::cli

@@ -1,0 +1,152 @@
+#include "cli/options.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "io/csv_pairs.h"
+#include "model/gaussian_c.h"
+
+namespace facet::cli {
+
+void MaterialFlags::add_to(CLI::App& app) {
+  app.add_option("--ndf", ndf_, fmt::format("Model: {} (default ggx)", fmt::join(ndf_names(), " | ")))
+      ->group("Model");
+  app.add_option("--masking", masking_,
+                 fmt::format("Masking-shadowing: {} (default smith-correlated; none for ward, "
+                             "ward-gmd, ashikhmin-shirley)",
+                             fmt::join(masking_names(), " | ")))
+      ->group("Model");
+  app.add_option("--fresnel", fresnel_,
+                 fmt::format("Fresnel: {} (default schlick)", fmt::join(fresnel_names(), " | ")))
+      ->group("Model");
+  o_alpha_ = app.add_option("--alpha", alpha_,
+                            "Lobe width α (Beckmann, GGX, Ward; the Gaussian's m), > 0 (default 0.25). "
+                            "Widths below 1e-4 evaluate as 1e-4")
+                 ->group("Parameters");
+  o_alpha_y_ = app.add_option("--alpha-y", alpha_y_, "Width along the bitangent (default: --alpha)")->group("Parameters");
+  o_roughness_ = app.add_option("--roughness", roughness_, "Perceptual roughness r, α = r² (instead of --alpha)")
+                     ->group("Parameters");
+  o_exponent_ = app.add_option("--exponent", exponent_,
+                               "Blinn-Phong exponent e >= 0 (default 100, or 2/α² − 2 from --alpha); "
+                               "Ashikhmin-Shirley nu = nv")
+                    ->group("Parameters");
+  o_nu_ = app.add_option("--nu", nu_, "Ashikhmin-Shirley exponent along the tangent")->group("Parameters");
+  o_nv_ = app.add_option("--nv", nv_, "Ashikhmin-Shirley exponent along the bitangent")->group("Parameters");
+  app.add_option("--f0", f0_, "Schlick reflectance at normal incidence: r,g,b or one value (default 0.04)")
+      ->group("Parameters");
+  app.add_option("--ior", ior_, "Dielectric relative IOR η (default 1.5)")->group("Parameters");
+  app.add_option("--eta", eta_, "Conductor η per channel r,g,b (default gold 0.2,0.92,1.1)")->group("Parameters");
+  app.add_option("--k", k_, "Conductor k per channel r,g,b (default gold 3.9,2.45,2.14)")->group("Parameters");
+  app.add_option("--diffuse", diffuse_, "Adds a Lambert base of albedo r,g,b (or one value)")->group("Parameters");
+}
+
+Material MaterialFlags::build() const {
+  Material m;
+  m.ndf = parse_ndf(ndf_);
+  const bool lobe = FACET_NDF_IS_LOBE(m.ndf);
+  m.masking = masking_.empty() ? (lobe ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED) : parse_masking(masking_);
+  if (!fresnel_.empty()) m.fresnel = parse_fresnel(fresnel_);
+
+  if (o_alpha_->count() && o_roughness_->count())
+    throw std::invalid_argument("--alpha and --roughness both given: use one (α = r²)");
+  if (o_roughness_->count()) {
+    if (!(roughness_ > 0))
+      throw std::invalid_argument(fmt::format("--roughness {} is invalid: expected a value > 0", roughness_));
+    m.alpha_x = roughness_ * roughness_;
+  } else if (o_alpha_->count()) {
+    m.alpha_x = alpha_;
+  }
+  m.alpha_y = o_alpha_y_->count() ? alpha_y_ : m.alpha_x;
+
+  if (m.ndf == FACET_NDF_BLINN_PHONG && !o_exponent_->count() && (o_alpha_->count() || o_roughness_->count())) {
+    if (!(m.alpha_x > 0)) throw std::invalid_argument(fmt::format("--alpha {} is invalid: expected a value > 0", m.alpha_x));
+    m.exponent_x = std::max(0.0, 2 / (m.alpha_x * m.alpha_x) - 2);  // Walter 2007, sec. 5.2
+  } else if (o_exponent_->count()) {
+    m.exponent_x = m.exponent_y = exponent_;
+  }
+  if (o_nu_->count()) m.exponent_x = nu_;
+  if (o_nv_->count()) m.exponent_y = nv_;
+
+  if (!f0_.empty()) {
+    const auto v = parse_triple(f0_, "--f0", true);
+    m.f0 = {v.x, v.y, v.z};
+  }
+  m.ior = ior_;
+  if (!eta_.empty()) {
+    const auto v = parse_triple(eta_, "--eta", true);
+    m.eta = {v.x, v.y, v.z};
+  }
+  if (!k_.empty()) {
+    const auto v = parse_triple(k_, "--k", true);
+    m.k = {v.x, v.y, v.z};
+  }
+  if (!diffuse_.empty()) {
+    const auto v = parse_triple(diffuse_, "--diffuse", true);
+    m.diffuse = FACET_DIFFUSE_LAMBERT;
+    m.diffuse_albedo = {v.x, v.y, v.z};
+  }
+  validate(m);
+  return m;
+}
+
+Precision parse_precision(const std::string& s) {
+  if (s == "float") return Precision::Float;
+  if (s == "double") return Precision::Double;
+  throw std::invalid_argument(fmt::format("--precision '{}' is unknown; expected float or double", s));
+}
+
+}  // namespace facet::cli
+
+namespace facet::cli {
+
+nlohmann::json material_json(const Material& m) {
+  nlohmann::json j{{"ndf", ndf_name(m.ndf)},
+                   {"masking", masking_name(m.masking)},
+                   {"fresnel", fresnel_name(m.fresnel)},
+                   {"diffuse", diffuse_name(m.diffuse)}};
+  switch (m.ndf) {
+  case FACET_NDF_BLINN_PHONG: j["exponent"] = m.exponent_x; break;
+  case FACET_NDF_ASHIKHMIN_SHIRLEY: j["nu"] = m.exponent_x; j["nv"] = m.exponent_y; break;
+  case FACET_NDF_GAUSSIAN:
+    j["alpha"] = m.alpha_x;
+    j["gaussian_c"] = pack_params(m)[FACET_P_GAUSS_C];
+    break;
+  default: j["alpha"] = m.alpha_x; j["alpha_y"] = m.alpha_y;
+  }
+  switch (m.fresnel) {
+  case FACET_FRESNEL_SCHLICK: j["f0"] = m.f0; break;
+  case FACET_FRESNEL_DIELECTRIC: j["ior"] = m.ior; break;
+  case FACET_FRESNEL_CONDUCTOR: j["eta"] = m.eta; j["k"] = m.k; break;
+  default: break;
+  }
+  if (m.diffuse == FACET_DIFFUSE_LAMBERT) j["diffuse_albedo"] = m.diffuse_albedo;
+  return j;
+}
+
+std::string material_summary(const Material& m) {
+  std::string s = model_label(m);
+  switch (m.ndf) {
+  case FACET_NDF_BLINN_PHONG: s += fmt::format("  exponent {}", m.exponent_x); break;
+  case FACET_NDF_ASHIKHMIN_SHIRLEY: s += fmt::format("  nu {} nv {}", m.exponent_x, m.exponent_y); break;
+  case FACET_NDF_GAUSSIAN: {
+    double err = 0;
+    const double c = gaussian_normalization(std::max(m.alpha_x, double(FACET_ALPHA_MIN)), &err);
+    s += fmt::format("  m {}  c {:.10g} (so that ∫D(n·h)dω = 1; Gauss-Kronrod in double, integral error ≤ {:.1e})",
+                     m.alpha_x, c, err);
+    break;
+  }
+  default: s += fmt::format("  alpha {} x {}", m.alpha_x, m.alpha_y);
+  }
+  switch (m.fresnel) {
+  case FACET_FRESNEL_SCHLICK: s += fmt::format("  f0 {}", fmt::join(m.f0, ",")); break;
+  case FACET_FRESNEL_DIELECTRIC: s += fmt::format("  ior {}", m.ior); break;
+  case FACET_FRESNEL_CONDUCTOR: s += fmt::format("  eta {}  k {}", fmt::join(m.eta, ","), fmt::join(m.k, ",")); break;
+  default: break;
+  }
+  if (m.diffuse == FACET_DIFFUSE_LAMBERT) s += fmt::format("  diffuse {}", fmt::join(m.diffuse_albedo, ","));
+  return s;
+}
+
+void print_error(const std::string& message) { fmt::print(stderr, "facet: error: {}\n", message); }
+
+}  // namespace facet::cli

@@ -1,0 +1,42 @@
+#pragma once
+// Flags shared by the subcommands: the global options and the BRDF model flags.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cl/program_cache.h"
+#include "model/material.h"
+
+namespace facet::cli {
+
+struct GlobalOptions {
+  std::string device;  // --device
+  bool verbose = false;
+};
+
+// The model flags of `facet eval` (and every later command that takes a BRDF).
+class MaterialFlags {
+ public:
+  void add_to(CLI::App& app);
+  // Validated material; throws std::invalid_argument naming the flag.
+  Material build() const;
+
+ private:
+  std::string ndf_ = "ggx", masking_, fresnel_, f0_, eta_, k_, diffuse_;
+  double alpha_ = 0, alpha_y_ = 0, roughness_ = 0, exponent_ = 0, nu_ = 0, nv_ = 0, ior_ = 1.5;
+  CLI::Option *o_alpha_ = nullptr, *o_alpha_y_ = nullptr, *o_roughness_ = nullptr,
+              *o_exponent_ = nullptr, *o_nu_ = nullptr, *o_nv_ = nullptr;
+};
+
+Precision parse_precision(const std::string& s);
+
+}  // namespace facet::cli
+
+#include <nlohmann/json.hpp>
+namespace facet::cli {
+// The model and its parameters, for --json output and summaries.
+nlohmann::json material_json(const Material& m);
+std::string material_summary(const Material& m);
+// Prints an error to stderr as "facet: error: ..." (the CLI's one error format).
+void print_error(const std::string& message);
+}  // namespace facet::cli

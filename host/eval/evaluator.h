@@ -1,0 +1,49 @@
+#pragma once
+// Runs the eval kernels (kernels/eval.cl) on the OpenCL device.
+#include <string>
+#include <vector>
+
+#include "cl/program_cache.h"
+#include "eval/directions.h"
+#include "model/material.h"
+
+namespace facet {
+
+struct EvalOptions {
+  Precision precision = Precision::Float;
+  bool specialized = true;  // false: the generic program that switches on model IDs at run time
+  bool fast_math = false;   // -cl-fast-relaxed-math
+  bool terms = false;       // also return D, G1(v), G1(l), G and F
+};
+
+// Planes of n values each: f_r, f_g, f_b; with terms, D, G1v, G1l, G, F_r, F_g, F_b first.
+struct EvalResult {
+  enum Plane { D = 0, G1V, G1L, G, FR, FG, FB, TERM_PLANES };
+  size_t n = 0;
+  bool terms = false;
+  std::vector<double> planes;
+  double seconds = 0;   // device execution time of the kernel
+  std::string variant;  // what was built: source, defines, precision
+  double f(size_t i, int channel) const {
+    return planes[((terms ? TERM_PLANES : 0) + channel) * n + i];
+  }
+  double term(Plane p, size_t i) const { return planes[p * n + i]; }
+};
+
+// The program key for a material: specialized keys fix the model IDs through defines.
+ProgramKey eval_program_key(const Material& m, const EvalOptions& o);
+
+class Evaluator {
+ public:
+  Evaluator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
+  // Validates the material (std::invalid_argument), then evaluates every pair.
+  EvalResult run(const Material& m, const Directions& d, const EvalOptions& o = {});
+
+ private:
+  template <typename T>
+  EvalResult run_typed(const Material& m, const Directions& d, const EvalOptions& o);
+  Runtime& rt_;
+  ProgramCache& cache_;
+};
+
+}  // namespace facet

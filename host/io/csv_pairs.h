@@ -1,0 +1,27 @@
+#pragma once
+// CSV of direction pairs: one pair a line, wi_x,wi_y,wi_z,wo_x,wo_y,wo_z. A first line that
+// starts with a letter is a header; blank lines and lines starting with '#' are skipped.
+#include <filesystem>
+#include <string>
+
+#include "eval/directions.h"
+#include "eval/evaluator.h"
+
+namespace facet {
+
+// Directions are normalized; throws std::runtime_error naming the file and line of a malformed
+// line, a zero or non-finite direction.
+Directions read_pairs_csv(const std::filesystem::path& path);
+Directions parse_pairs_csv(const std::string& text, const std::string& name);
+
+// Writes the pairs and their f_r,f_g,f_b (atomically).
+void write_pairs_csv(const std::filesystem::path& path, const Directions& d, const EvalResult& r);
+
+// Parses "x,y,z" (or a single "x" for all three when allow_scalar); throws
+// std::invalid_argument naming `what`.
+glm::dvec3 parse_triple(const std::string& s, const std::string& what, bool allow_scalar);
+
+// Normalizes a direction; throws std::invalid_argument naming `what` if it is zero or not finite.
+glm::dvec3 checked_direction(const glm::dvec3& d, const std::string& what);
+
+}  // namespace facet

@@ -1,0 +1,115 @@
+/* The full BRDF  f(l, v) = diffuse + D G F / (4 n·l n·v)  (Cook & Torrance 1982; Walter 2007,
+ * eq. 20), and the complete lobes of Ward, Ward-GMD and Ashikhmin-Shirley times F.
+ * Returns f, not f·cosθ. Conventions and policies: shared/model.h.
+ *
+ * Model IDs arrive as ints. A specialized program passes compile-time constants (FACET_NDF, ...),
+ * so that after inlining the compiler folds every switch and drops the unused models; the
+ * generic program passes the run-time kernel arguments. Both run this same code. */
+#ifndef FACET_BRDF_H
+#define FACET_BRDF_H
+#include "common/real.h"
+#include "shared/model.h"
+#include "ndf/beckmann.h"
+#include "ndf/ggx.h"
+#include "ndf/blinn_phong.h"
+#include "ndf/gaussian.h"
+#include "lobes/ward.h"
+#include "lobes/ashikhmin_shirley.h"
+#include "masking/masking.h"
+#include "fresnel/fresnel.h"
+
+typedef struct {
+  real D;        /* D(h); for Ward, Ward-GMD and Ashikhmin-Shirley, their whole lobe without F */
+  real g1v, g1l; /* single-direction masking terms (1 where the masking has none) */
+  real G;        /* G(l, v) */
+  rgb F;         /* F(v·h) */
+  rgb f;         /* the BRDF */
+} facet_terms;
+
+/* Lobe widths after the α → 0 policy; for Blinn-Phong the equivalent Beckmann width. */
+FACET_FN real facet_alpha_x(int ndf, __constant const real* p) {
+  return ndf == FACET_NDF_BLINN_PHONG ? blinn_phong_alpha(p[FACET_P_EXPONENT_X])
+                                      : fmax(p[FACET_P_ALPHA_X], (real)FACET_ALPHA_MIN);
+}
+FACET_FN real facet_alpha_y(int ndf, __constant const real* p) {
+  return ndf == FACET_NDF_BLINN_PHONG ? blinn_phong_alpha(p[FACET_P_EXPONENT_X])
+         : ndf == FACET_NDF_GAUSSIAN  ? fmax(p[FACET_P_ALPHA_X], (real)FACET_ALPHA_MIN)
+                                      : fmax(p[FACET_P_ALPHA_Y], (real)FACET_ALPHA_MIN);
+}
+
+FACET_FN real facet_ndf_D(int ndf, v3 h, real ax, real ay, __constant const real* p) {
+  switch (ndf) {
+  case FACET_NDF_GAUSSIAN: return gaussian_D(h, ax, p[FACET_P_GAUSS_C]);
+  case FACET_NDF_BECKMANN: return beckmann_D(h, ax, ay);
+  case FACET_NDF_GGX: return ggx_D(h, ax, ay);
+  case FACET_NDF_BLINN_PHONG: return blinn_phong_D(h, p[FACET_P_EXPONENT_X]);
+  default: return R(0.0);
+  }
+}
+
+/* The whole lobe of the non-microfacet models; len2 = |l + v|². */
+FACET_FN real facet_lobe(int ndf, v3 h, real len2, real nl, real nv, real vh, real ax, real ay,
+                         __constant const real* p) {
+  switch (ndf) {
+  case FACET_NDF_WARD: return ward_lobe(h, nl, nv, ax, ay);
+  case FACET_NDF_WARD_GMD: return ward_gmd_lobe(h, len2, ax, ay);
+  case FACET_NDF_ASHIKHMIN_SHIRLEY:
+    return ashikhmin_shirley_lobe(h, vh, nl, nv, p[FACET_P_EXPONENT_X], p[FACET_P_EXPONENT_Y]);
+  default: return R(0.0);
+  }
+}
+
+FACET_FN rgb facet_fresnel(int fresnel, real c, __constant const real* p) {
+  switch (fresnel) {
+  case FACET_FRESNEL_SCHLICK:
+    return rgb_make(fresnel_schlick(c, p[FACET_P_F0_R]), fresnel_schlick(c, p[FACET_P_F0_G]),
+                    fresnel_schlick(c, p[FACET_P_F0_B]));
+  case FACET_FRESNEL_DIELECTRIC: return rgb_splat(fresnel_dielectric(c, p[FACET_P_IOR]));
+  case FACET_FRESNEL_CONDUCTOR:
+    return rgb_make(fresnel_conductor(c, p[FACET_P_ETA_R], p[FACET_P_K_R]),
+                    fresnel_conductor(c, p[FACET_P_ETA_G], p[FACET_P_K_G]),
+                    fresnel_conductor(c, p[FACET_P_ETA_B], p[FACET_P_K_B]));
+  default: return rgb_splat(R(1.0));
+  }
+}
+
+FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
+                                __constant const real* p, v3 l, v3 v) {
+  facet_terms t;
+  const int valid = l.z > (real)FACET_COS_MIN && v.z > (real)FACET_COS_MIN;
+  /* Clamped cosines keep every lane finite; invalid lanes are zeroed at the end. */
+  const real nl = fmax(l.z, (real)FACET_COS_MIN);
+  const real nv = fmax(v.z, (real)FACET_COS_MIN);
+  /* l + v, with its z from the clamped cosines so that |l + v| > 0 even for v = −l. */
+  const v3 hs = v3_make(l.x + v.x, l.y + v.y, nl + nv);
+  const real len2 = v3_dot(hs, hs);
+  const real inv_len = rsqrt(len2);
+  const v3 h = v3_make(hs.x * inv_len, hs.y * inv_len, hs.z * inv_len);
+  const real nh = h.z;
+  const real vh = fmax(v3_dot(v, h), (real)FACET_COS_MIN);
+  const real ax = facet_alpha_x(ndf, p);
+  const real ay = facet_alpha_y(ndf, p);
+
+  t.F = facet_fresnel(fresnel, vh, p);
+  rgb spec;
+  if (FACET_NDF_IS_LOBE(ndf)) {
+    t.D = facet_lobe(ndf, h, len2, nl, nv, vh, ax, ay, p);
+    t.g1v = t.g1l = t.G = R(1.0);
+    spec = rgb_scale(t.F, t.D);
+  } else {
+    t.D = facet_ndf_D(ndf, h, ax, ay, p);
+    const facet_masking_terms m = facet_masking(masking, ndf, l, v, nh, nl, nv, vh, ax, ay);
+    t.g1v = m.g1v;
+    t.g1l = m.g1l;
+    t.G = m.g;
+    spec = rgb_scale(t.F, t.D * t.G / (R(4.0) * nl * nv));
+  }
+  rgb f = spec;
+  if (diffuse == FACET_DIFFUSE_LAMBERT)
+    f = rgb_add(f, rgb_make(p[FACET_P_DIFFUSE_R] * FACET_INV_PI, p[FACET_P_DIFFUSE_G] * FACET_INV_PI,
+                            p[FACET_P_DIFFUSE_B] * FACET_INV_PI));
+  t.f = rgb_make(valid ? f.r : R(0.0), valid ? f.g : R(0.0), valid ? f.b : R(0.0));
+  return t;
+}
+
+#endif

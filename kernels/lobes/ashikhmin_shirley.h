@@ -1,0 +1,18 @@
+/* Ashikhmin & Shirley 2000, "An Anisotropic Phong BRDF Model", eq. 4 (specular lobe, ρs without
+ * its Fresnel factor, which the caller multiplies in):
+ *   f = sqrt((nu + 1)(nv + 1)) / (8π) · (n·h)^E / ((v·h) max(n·l, n·v)),
+ *   E = (nu cos²φh + nv sin²φh) / (1 − (n·h)²) = (nu hx² + nv hy²) / (hx² + hy²).
+ * At h = n the exponent is 0/0 but (n·h)^E = 1 for any E; E = nu there. */
+#ifndef FACET_LOBES_ASHIKHMIN_SHIRLEY_H
+#define FACET_LOBES_ASHIKHMIN_SHIRLEY_H
+#include "../common/real.h"
+
+/* vh, nl, nv are already clamped to >= FACET_COS_MIN by the caller. */
+FACET_FN real ashikhmin_shirley_lobe(v3 h, real vh, real nl, real nv, real nu, real nv_exp) {
+  const real s2 = h.x * h.x + h.y * h.y;
+  const real e = s2 > R(0.0) ? (nu * h.x * h.x + nv_exp * h.y * h.y) / s2 : nu;
+  return sqrt((nu + R(1.0)) * (nv_exp + R(1.0))) * (R(0.125) * FACET_INV_PI) * pow(h.z, e) /
+         (vh * fmax(nl, nv));
+}
+
+#endif

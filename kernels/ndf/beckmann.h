@@ -1,0 +1,37 @@
+/* Beckmann NDF, anisotropic. Walter et al. 2007, eq. 25; Heitz 2014, eq. 83:
+ *   D(h) = exp(−(hx²/αx² + hy²/αy²) / hz²) / (π αx αy hz⁴)
+ * The denominator only underflows where the exponential is already 0 (FACET_TINY guard). */
+#ifndef FACET_NDF_BECKMANN_H
+#define FACET_NDF_BECKMANN_H
+#include "../common/real.h"
+#include "../shared/model.h"
+
+FACET_FN real beckmann_D(v3 h, real ax, real ay) {
+  const real z2 = h.z * h.z;
+  const real t = (sqr(h.x / ax) + sqr(h.y / ay)) / z2;
+  return exp(-t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY);
+}
+
+/* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²).
+ * Capped at 1e15 (w on the normal): there Λ is exactly 0 in any precision. */
+FACET_FN real beckmann_a(v3 w, real ax, real ay) {
+  const real q = sqr(ax * w.x) + sqr(ay * w.y);
+  return w.z / sqrt(fmax(q, (real)FACET_TINY));
+}
+
+/* Exact Smith Λ for Beckmann (Walter 2007, eq. 27 / Heitz 2014, eq. 83):
+ *   Λ = (erf(a) − 1)/2 + exp(−a²)/(2a√π) = (exp(−a²)/(a√π) − erfc(a)) / 2
+ * erfc avoids forming erf(a) − 1. */
+FACET_FN real beckmann_lambda(v3 w, real ax, real ay) {
+  const real a = fmin(beckmann_a(w, ax, ay), R(1e15));
+  return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - erfc(a));
+}
+
+/* Walter 2007, eq. 27: the rational approximation of Beckmann's Λ, zero for a >= 1.6. */
+FACET_FN real beckmann_lambda_walter(v3 w, real ax, real ay) {
+  const real a = fmin(beckmann_a(w, ax, ay), R(1e15));
+  const real l = (R(1.0) - R(1.259) * a + R(0.396) * a * a) / (R(3.535) * a + R(2.181) * a * a);
+  return a < R(1.6) ? l : R(0.0);
+}
+
+#endif

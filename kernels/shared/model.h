@@ -1,0 +1,88 @@
+/* The model description shared by the OpenCL kernels and the C++ host: model IDs, their
+ * command-line names, the parameter layout and the numerical policy constants.
+ * This file must stay valid C, C++ and OpenCL C 1.2: only macros and enums.
+ *
+ * Conventions (all of facet):
+ *  - Local shading frame: normal n = +z, tangent = +x, bitangent = +y.
+ *  - wi = l points towards the light, wo = v towards the viewer; both point away from the surface.
+ *  - eval returns the BRDF f(l, v) itself, NOT f·cosθ.
+ *  - The surface is one-sided: f = 0 unless n·l > FACET_COS_MIN and n·v > FACET_COS_MIN.
+ *  - α is the lobe width of Beckmann/GGX (Beckmann's m); perceptual roughness r maps to α = r². */
+#ifndef FACET_SHARED_MODEL_H
+#define FACET_SHARED_MODEL_H
+
+/* X(ENUM_SUFFIX, "cli-name") lists; the enum value is the position in the list. */
+#define FACET_NDF_LIST(X)                                                                       \
+  X(GAUSSIAN, "gaussian")                                                                       \
+  X(BECKMANN, "beckmann")                                                                       \
+  X(GGX, "ggx")                                                                                 \
+  X(BLINN_PHONG, "blinn-phong")                                                                 \
+  X(WARD, "ward")                                                                               \
+  X(WARD_GMD, "ward-gmd")                                                                       \
+  X(ASHIKHMIN_SHIRLEY, "ashikhmin-shirley")
+
+#define FACET_MASKING_LIST(X)                                                                   \
+  X(NONE, "none")                                                                               \
+  X(COOK_TORRANCE, "cook-torrance")                                                             \
+  X(COOK_TORRANCE_PRODUCT, "cook-torrance-product")                                             \
+  X(SMITH, "smith")                                                                             \
+  X(SMITH_WALTER, "smith-walter")                                                               \
+  X(SMITH_CORRELATED, "smith-correlated")                                                       \
+  X(SCHLICK_SMITH, "schlick-smith")                                                             \
+  X(KELEMEN, "kelemen")
+
+#define FACET_FRESNEL_LIST(X)                                                                   \
+  X(NONE, "none")                                                                               \
+  X(SCHLICK, "schlick")                                                                         \
+  X(DIELECTRIC, "dielectric")                                                                   \
+  X(CONDUCTOR, "conductor")
+
+#define FACET_DIFFUSE_LIST(X)                                                                   \
+  X(NONE, "none")                                                                               \
+  X(LAMBERT, "lambert")
+
+#define FACET_ENUM_NDF_(e, s) FACET_NDF_##e,
+#define FACET_ENUM_MASKING_(e, s) FACET_MASKING_##e,
+#define FACET_ENUM_FRESNEL_(e, s) FACET_FRESNEL_##e,
+#define FACET_ENUM_DIFFUSE_(e, s) FACET_DIFFUSE_##e,
+enum facet_ndf { FACET_NDF_LIST(FACET_ENUM_NDF_) FACET_NDF_COUNT };
+enum facet_masking { FACET_MASKING_LIST(FACET_ENUM_MASKING_) FACET_MASKING_COUNT };
+enum facet_fresnel { FACET_FRESNEL_LIST(FACET_ENUM_FRESNEL_) FACET_FRESNEL_COUNT };
+enum facet_diffuse { FACET_DIFFUSE_LIST(FACET_ENUM_DIFFUSE_) FACET_DIFFUSE_COUNT };
+
+/* Ward, Ward-GMD and Ashikhmin-Shirley are complete specular lobes with their own geometric
+ * factor: they take no masking term (masking must be NONE). The others are microfacet NDFs. */
+#define FACET_NDF_IS_LOBE(ndf)                                                                  \
+  ((ndf) == FACET_NDF_WARD || (ndf) == FACET_NDF_WARD_GMD || (ndf) == FACET_NDF_ASHIKHMIN_SHIRLEY)
+
+/* Parameter layout: the kernels read params[FACET_P_...] from one array of reals.
+ *  ALPHA_X/Y   lobe widths (Beckmann, GGX, Ward; Gaussian m is ALPHA_X)
+ *  EXPONENT_X/Y  Blinn-Phong exponent (X), Ashikhmin-Shirley nu (X) and nv (Y)
+ *  GAUSS_C     the Gaussian NDF's normalization constant c, computed on the host
+ *  F0_*        Schlick reflectance at normal incidence, per channel
+ *  IOR         dielectric relative index of refraction η (inside / outside)
+ *  ETA_*, K_*  conductor complex IOR η + ik, per channel
+ *  DIFFUSE_*   Lambert albedo ρd, per channel */
+#define FACET_PARAM_LIST(X)                                                                     \
+  X(ALPHA_X) X(ALPHA_Y) X(EXPONENT_X) X(EXPONENT_Y) X(GAUSS_C)                                  \
+  X(F0_R) X(F0_G) X(F0_B) X(IOR)                                                                \
+  X(ETA_R) X(ETA_G) X(ETA_B) X(K_R) X(K_G) X(K_B)                                               \
+  X(DIFFUSE_R) X(DIFFUSE_G) X(DIFFUSE_B)
+#define FACET_ENUM_PARAM_(e) FACET_P_##e,
+enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT };
+
+/* Numerical policy, shared so that the kernels and the double reference agree on it.
+ *
+ * α → 0 (a delta lobe): lobe widths below FACET_ALPHA_MIN are evaluated at FACET_ALPHA_MIN,
+ * as Mitsuba 3 does. At α = 1e-4, D at the normal is already 3.2e7 and the lobe is 1e-4 rad
+ * wide, below what the half vector of two float directions resolves away from the peak.
+ *
+ * Horizon: a direction with n·ω <= FACET_COS_MIN (within 1e-9 rad of the horizon) counts as
+ * below it and gives f = 0. This bounds 1/(4 n·l n·v) by 2.5e17, so no model overflows float.
+ *
+ * FACET_TINY guards denominators that only underflow where their numerator is already 0. */
+#define FACET_ALPHA_MIN 1e-4f
+#define FACET_COS_MIN 1e-9f
+#define FACET_TINY 1e-30f
+
+#endif
