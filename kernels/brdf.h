@@ -86,7 +86,8 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
   const real inv_len = rsqrt(len2);
   const v3 h = v3_make(hs.x * inv_len, hs.y * inv_len, hs.z * inv_len);
   const real nh = h.z;
-  const real vh = fmax(v3_dot(v, h), (real)FACET_COS_MIN);
+  /* v·h rounds above 1 for v = l; (1 − v·h)⁵ would then turn Schlick's F negative. */
+  const real vh = clamp(v3_dot(v, h), (real)FACET_COS_MIN, R(1.0));
   const real ax = facet_alpha_x(ndf, p);
   const real ay = facet_alpha_y(ndf, p);
 
@@ -98,11 +99,13 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
     spec = rgb_scale(t.F, t.D);
   } else {
     t.D = facet_ndf_D(ndf, h, ax, ay, p);
-    const facet_masking_terms m = facet_masking(masking, ndf, l, v, nh, nl, nv, vh, ax, ay);
+    const facet_masking_terms m = facet_masking(masking, ndf, l, v, nh, nl, nv, vh, len2, ax, ay);
     t.g1v = m.g1v;
     t.g1l = m.g1l;
     t.G = m.g;
-    spec = rgb_scale(t.F, t.D * t.G / (R(4.0) * nl * nv));
+    /* Visibility V = G / (4 n·l n·v) first: D·G alone underflows to subnormals at grazing,
+     * where G ~ n·l n·v. V <= 2.5e17 and D <= 3.2e7, so D·V stays finite. */
+    spec = rgb_scale(t.F, t.D * (t.G / (R(4.0) * nl * nv)));
   }
   rgb f = spec;
   if (diffuse == FACET_DIFFUSE_LAMBERT)

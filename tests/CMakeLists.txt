@@ -1,1 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(facet_test_support STATIC support/device.cpp support/grids.cpp support/compare.cpp)
+target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facet_test_support PUBLIC facet_core GTest::gtest GTest::gtest_main)
+
+function(facet_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE facet_test_support)
+  target_compile_definitions(${name} PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
+                                             FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+
+facet_test(test_kernel_vs_reference)
+facet_test(test_closed_forms)
+facet_test(test_properties)
+facet_test(test_specialization)
+facet_test(test_gaussian_c)
+facet_test(test_slice)
+facet_test(test_cli)
+add_dependencies(test_cli facet)

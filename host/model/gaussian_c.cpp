@@ -17,7 +17,7 @@ double gaussian_normalization(double m, double* abs_error) {
   auto f = [m](double u) { return std::exp(-u * u) * 0.5 * std::sin(2 * m * u); };
   double err = 0;
   const double integral =
-      m * boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, 0.0, upper, 20, 1e-15, &err);
+      m * boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, 0.0, upper, 10, 1e-13, &err);
   if (abs_error) *abs_error = m * err;
   return 1.0 / (2 * M_PI * integral);
 }

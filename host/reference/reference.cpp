@@ -191,8 +191,10 @@ Terms eval(const Material& m, const glm::dvec3& l, const glm::dvec3& v) {
       t.G = t.G1v * t.G1l;
       break;
     }
-    case FACET_MASKING_KELEMEN:  // Kelemen & Szirmay-Kalos 2001: G = 2 n·l n·v / (1 + l·v)
-      t.G = 2 * nl * nv / (1 + glm::dot(l, v));
+    case FACET_MASKING_KELEMEN:
+      // Kelemen & Szirmay-Kalos 2001: G = 2 n·l n·v / (1 + l·v), with 1 + l·v = |l + v|²/2 for
+      // unit vectors: the latter does not cancel as v → −l.
+      t.G = 4 * nl * nv / glm::dot(H, H);
       break;
     default: break;
     }

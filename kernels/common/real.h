@@ -32,4 +32,18 @@ FACET_FN rgb rgb_add(rgb a, rgb b) { return rgb_make(a.r + b.r, a.g + b.g, a.b +
 
 FACET_FN real sqr(real x) { return x * x; }
 
+/* cos^e θ for a unit vector with sin²θ = s2 and cos θ = z. Near the normal, z rounds to within
+ * an ulp of 1 and pow(z, e) inherits that error times e (6e-4 at e = 1e4); exp(e/2 · log1p(−s2))
+ * keeps the accuracy of s2. Away from the normal (s2 > 1/2) pow(z, e) is accurate. */
+FACET_FN real cos_pow(real s2, real z, real e) {
+  const real near_normal = exp(R(0.5) * e * log1p(-fmin(s2, R(0.5))));
+  return s2 <= R(0.5) ? near_normal : pow(z, e);
+}
+
+/* exp(−t) / den without a detour through subnormals: when den < 1, exp(−t) leaves the normal
+ * range (t > 87 in float) before the quotient does. Both are scaled by 2^64 = exp(44.36...). */
+FACET_FN real exp_neg_over(real t, real den) {
+  return exp(R(44.3614195558364998) - t) / (den * R(18446744073709551616.0));
+}
+
 #endif

@@ -11,7 +11,7 @@
 FACET_FN real ashikhmin_shirley_lobe(v3 h, real vh, real nl, real nv, real nu, real nv_exp) {
   const real s2 = h.x * h.x + h.y * h.y;
   const real e = s2 > R(0.0) ? (nu * h.x * h.x + nv_exp * h.y * h.y) / s2 : nu;
-  return sqrt((nu + R(1.0)) * (nv_exp + R(1.0))) * (R(0.125) * FACET_INV_PI) * pow(h.z, e) /
+  return sqrt((nu + R(1.0)) * (nv_exp + R(1.0))) * (R(0.125) * FACET_INV_PI) * cos_pow(s2, h.z, e) /
          (vh * fmax(nl, nv));
 }
 

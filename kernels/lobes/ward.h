@@ -18,13 +18,13 @@ FACET_FN real ward_exponent(v3 h, real ax, real ay) {
 
 /* nl, nv are already clamped to >= FACET_COS_MIN by the caller. */
 FACET_FN real ward_lobe(v3 h, real nl, real nv, real ax, real ay) {
-  return exp(-ward_exponent(h, ax, ay)) / (R(4.0) * FACET_PI * ax * ay * sqrt(nl * nv));
+  return exp_neg_over(ward_exponent(h, ax, ay), R(4.0) * FACET_PI * ax * ay * sqrt(nl * nv));
 }
 
 /* len2 = |l + v|². */
 FACET_FN real ward_gmd_lobe(v3 h, real len2, real ax, real ay) {
   const real z2 = h.z * h.z;
-  return exp(-ward_exponent(h, ax, ay)) / fmax(FACET_PI * ax * ay * len2 * z2 * z2, (real)FACET_TINY);
+  return exp_neg_over(ward_exponent(h, ax, ay), fmax(FACET_PI * ax * ay * len2 * z2 * z2, (real)FACET_TINY));
 }
 
 #endif

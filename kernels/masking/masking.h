@@ -32,8 +32,9 @@ FACET_FN real smith_G1(int ndf, v3 w, real ax, real ay) {
   return ndf == FACET_NDF_GGX ? ggx_G1(w, ax, ay) : R(1.0) / (R(1.0) + beckmann_lambda(w, ax, ay));
 }
 
+/* len2 = |l + v|². */
 FACET_FN facet_masking_terms facet_masking(int masking, int ndf, v3 l, v3 v, real nh, real nl,
-                                           real nv, real vh, real ax, real ay) {
+                                           real nv, real vh, real len2, real ax, real ay) {
   switch (masking) {
   case FACET_MASKING_COOK_TORRANCE: {
     const real g1v = vcavity_G1(nh, nv, vh), g1l = vcavity_G1(nh, nl, vh);
@@ -64,8 +65,9 @@ FACET_FN facet_masking_terms facet_masking(int masking, int ndf, v3 l, v3 v, rea
     return masking_make(g1v, g1l, g1v * g1l);
   }
   case FACET_MASKING_KELEMEN:
-    /* Kelemen & Szirmay-Kalos 2001: G / (n·l n·v) ≈ 1/(v·h)². It is <= (n·h)² <= 1. No G1. */
-    return masking_make(R(1.0), R(1.0), fmin(nl * nv / (vh * vh), R(1.0)));
+    /* Kelemen & Szirmay-Kalos 2001: G = 2 n·l n·v / (1 + l·v) = 4 n·l n·v / |l + v|² for unit
+     * vectors; the second form does not cancel as v → −l. It is <= (n·h)² <= 1. No G1. */
+    return masking_make(R(1.0), R(1.0), fmin(R(4.0) * nl * nv / len2, R(1.0)));
   default:
     return masking_make(R(1.0), R(1.0), R(1.0));
   }

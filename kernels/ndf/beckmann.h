@@ -9,7 +9,7 @@
 FACET_FN real beckmann_D(v3 h, real ax, real ay) {
   const real z2 = h.z * h.z;
   const real t = (sqr(h.x / ax) + sqr(h.y / ay)) / z2;
-  return exp(-t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY);
+  return exp_neg_over(t, fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY));
 }
 
 /* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²).

@@ -6,7 +6,7 @@
 #include "../common/real.h"
 
 FACET_FN real blinn_phong_D(v3 h, real e) {
-  return (e + R(2.0)) * (R(0.5) * FACET_INV_PI) * pow(h.z, e);
+  return (e + R(2.0)) * (R(0.5) * FACET_INV_PI) * cos_pow(h.x * h.x + h.y * h.y, h.z, e);
 }
 
 FACET_FN real blinn_phong_alpha(real e) { return sqrt(R(2.0) / (e + R(2.0))); }
