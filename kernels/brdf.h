@@ -86,8 +86,11 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
   const real inv_len = rsqrt(len2);
   const v3 h = v3_make(hs.x * inv_len, hs.y * inv_len, hs.z * inv_len);
   const real nh = h.z;
-  /* v·h rounds above 1 for v = l; (1 − v·h)⁵ would then turn Schlick's F negative. */
-  const real vh = clamp(v3_dot(v, h), (real)FACET_COS_MIN, R(1.0));
+  /* v·h = l·h = |l + v|/2 for unit vectors. This form is symmetric in l and v (reciprocity holds
+   * to the last bit) and well conditioned for inputs that are unit only to float precision: the
+   * dot product v·h errs by 2(|v| − 1)/(1 + l·v) relative, which grows without bound as v → −l.
+   * Clamped to 1: above it (v = l, rounding) Schlick's (1 − v·h)⁵ would turn negative. */
+  const real vh = clamp(R(0.5) * len2 * inv_len, (real)FACET_COS_MIN, R(1.0));
   const real ax = facet_alpha_x(ndf, p);
   const real ay = facet_alpha_y(ndf, p);
 
@@ -99,7 +102,9 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
     spec = rgb_scale(t.F, t.D);
   } else {
     t.D = facet_ndf_D(ndf, h, ax, ay, p);
-    const facet_masking_terms m = facet_masking(masking, ndf, l, v, nh, nl, nv, vh, len2, ax, ay);
+    /* The clamped cosines keep Λ finite for lanes below the horizon (zeroed below). */
+    const facet_masking_terms m = facet_masking(masking, ndf, v3_make(l.x, l.y, nl), v3_make(v.x, v.y, nv),
+                                                nh, nl, nv, vh, len2, ax, ay);
     t.g1v = m.g1v;
     t.g1l = m.g1l;
     t.G = m.g;

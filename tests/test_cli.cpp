@@ -1,2 +1,125 @@
+// The facet binary end to end: outputs, --json, and bad input (a clear message naming the
+// argument or the CSV line, a non-zero exit, and no output file).
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) { SUCCEED(); }
+#include <nlohmann/json.hpp>
+
+#include "io/exr_image.h"
+
+namespace fs = std::filesystem;
+
+namespace facet::test {
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun facet(const std::string& args) {
+  const std::string cmd = std::string(FACET_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("facet-cli-test-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+void expect_error(const std::string& args, const std::string& must_mention) {
+  const CliRun r = facet(args);
+  EXPECT_NE(r.status, 0) << args << "\n" << r.out;
+  EXPECT_NE(r.out.find(must_mention), std::string::npos) << args << " should mention '" << must_mention << "':\n" << r.out;
+}
+
+TEST(Cli, PairJson) {
+  const CliRun r = facet("eval --ndf beckmann --alpha 0.3 --fresnel dielectric --ior 1.5 --wi 0,0,1 --wo 0,0,1 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["D"].get<double>(), 1 / (M_PI * 0.09), 1e-5);
+  EXPECT_NEAR(j["F"][0].get<double>(), 0.04, 1e-6);
+  EXPECT_EQ(j["model"]["ndf"], "beckmann");
+}
+
+TEST(Cli, SliceWritesAnExr) {
+  const fs::path out = temp_dir() / "slice.exr";
+  const CliRun r = facet("eval --slice " + out.string() + " --size 32 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["stats"]["non_finite"], 0);
+  const Image img = read_exr(out);
+  EXPECT_EQ(img.width, 32);
+  EXPECT_EQ(img.channels.size(), 3u);
+  EXPECT_GT(img.pixels[0], 0.0f);  // θh ≈ 0, θd ≈ 0: the peak of the lobe
+}
+
+TEST(Cli, CsvRoundTrip) {
+  const fs::path dir = temp_dir(), in = dir / "pairs.csv", out = dir / "out.csv";
+  std::ofstream(in) << "wi_x,wi_y,wi_z,wo_x,wo_y,wo_z\n0,0,1,0,0,1\n# comment\n0.5,0,1,-0.5,0,1\n";
+  const CliRun r = facet("eval --csv " + in.string() + " --output " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream f(out);
+  std::string header, line;
+  std::getline(f, header);
+  EXPECT_EQ(header, "wi_x,wi_y,wi_z,wo_x,wo_y,wo_z,f_r,f_g,f_b");
+  int lines = 0;
+  while (std::getline(f, line)) ++lines;
+  EXPECT_EQ(lines, 2);
+}
+
+TEST(Cli, BadInput) {
+  expect_error("eval --ndf ggxx --wi 0,0,1 --wo 0,0,1", "--ndf 'ggxx' is unknown");
+  expect_error("eval --masking smit --wi 0,0,1 --wo 0,0,1", "--masking 'smit'");
+  expect_error("eval --fresnel schlik --wi 0,0,1 --wo 0,0,1", "--fresnel 'schlik'");
+  expect_error("eval --alpha 0 --wi 0,0,1 --wo 0,0,1", "--alpha 0 is invalid");
+  expect_error("eval --alpha -0.1 --wi 0,0,1 --wo 0,0,1", "--alpha -0.1 is invalid");
+  expect_error("eval --alpha nan --wi 0,0,1 --wo 0,0,1", "--alpha");
+  expect_error("eval --wi 0,0,0 --wo 0,0,1", "--wi (0, 0, 0) is invalid");
+  expect_error("eval --wi 0,nan,1 --wo 0,0,1", "--wi");
+  expect_error("eval --wi 0,0,1 --wo 1,2", "--wo '1,2'");
+  expect_error("eval --ndf ward --masking smith --wi 0,0,1 --wo 0,0,1", "--masking smith does not apply");
+  expect_error("eval --wi 0,0,1", "--wi and --wo");
+  expect_error("eval --ior -1 --fresnel dielectric --wi 0,0,1 --wo 0,0,1", "--ior");
+  expect_error("eval --precision half --wi 0,0,1 --wo 0,0,1", "--precision 'half'");
+}
+
+TEST(Cli, BadCsvLineLeavesNoOutput) {
+  const fs::path dir = temp_dir(), in = dir / "bad.csv", out = dir / "bad-out.csv";
+  std::ofstream(in) << "0,0,1,0,0,1\n0,0,1,0,0\n";
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:2: expected 6 numbers");
+  EXPECT_FALSE(fs::exists(out));
+  std::ofstream(in) << "0,0,1,0,0,1\n0,0,1,x,0,1\n";
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:2: field 4 'x' is not a number");
+  std::ofstream(in) << "0,0,0,0,0,1\n";
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:1: wi");
+  EXPECT_FALSE(fs::exists(out));
+  expect_error("eval --csv " + (dir / "missing.csv").string() + " --output " + out.string(), "missing.csv");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, DevicesAndHelp) {
+  const CliRun d = facet("devices --json");
+  ASSERT_EQ(d.status, 0) << d.out;
+  EXPECT_FALSE(nlohmann::json::parse(d.out).empty());
+  for (auto [cmd, mention] : {std::pair{"--help", "--device"}, {"eval --help", "--ndf"}, {"devices --help", "--json"}}) {
+    const CliRun h = facet(cmd);
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_NE(h.out.find(mention), std::string::npos) << cmd << ":\n" << h.out;
+  }
+  expect_error("eval --device 99 --wi 0,0,1 --wo 0,0,1", "--device 99");
+}
+
+}  // namespace
+}  // namespace facet::test

@@ -18,7 +18,8 @@ struct Terms {
   bool valid = false;       // both directions above the horizon (n·ω > FACET_COS_MIN)
 };
 
-// l = wi (towards the light), v = wo (towards the viewer), unit vectors in the local frame.
+// l = wi (towards the light), v = wo (towards the viewer), unit vectors in the local frame, taken
+// as given (like the kernels, which cannot see the ~ε norm error of a float direction).
 Terms eval(const Material& m, const glm::dvec3& l, const glm::dvec3& v);
 
 // Single terms, for tests of closed forms. h, w are unit vectors.

@@ -30,11 +30,13 @@ void reference_sensitivity(const Material& m, const glm::dvec3& l, const glm::dv
   const TermValues base = reference_terms(m, l, v);
   std::fill(s, s + kTermCount, 0.0);
   const double e = 2 * FLT_EPSILON;
-  // Eight sign patterns of the relative perturbation, applied to l and v together.
+  // Eight sign patterns of a move of 2ε along each axis, applied to l and v together: a float
+  // direction is unit only to ~ε, and a float kernel forming l + v turns that into a tilt of h
+  // of ~ε/|l + v| whichever way it normalizes.
   for (int pattern = 0; pattern < 8; ++pattern) {
     auto sg = [&](int bit) { return (pattern >> bit) & 1 ? 1.0 : -1.0; };
-    const glm::dvec3 lp = l * glm::dvec3(1 + sg(0) * e, 1 - sg(1) * e, 1 + sg(2) * e);
-    const glm::dvec3 vp = v * glm::dvec3(1 - sg(2) * e, 1 + sg(0) * e, 1 + sg(1) * e);
+    const glm::dvec3 lp = l + e * glm::dvec3(sg(0), -sg(1), sg(2));
+    const glm::dvec3 vp = v + e * glm::dvec3(-sg(2), sg(0), sg(1));
     if ((lp.z > FACET_COS_MIN) != (l.z > FACET_COS_MIN) || (vp.z > FACET_COS_MIN) != (v.z > FACET_COS_MIN)) continue;
     const TermValues p = reference_terms(m, lp, vp);
     for (int k = 0; k < kTermCount; ++k) {

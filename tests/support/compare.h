@@ -5,9 +5,10 @@
 //  - 64 ε covers a few dozen float operations, each within the few ulp that OpenCL 1.2 allows
 //    (exp <= 3 ulp, erfc <= 16 ulp, division <= 2.5 ulp, rsqrt <= 2 ulp).
 //  - s is the term's sensitivity to its inputs: the largest relative change of the reference
-//    value when each component of l and v moves by 2 ε. A float kernel must round l + v and
-//    normalize it, so it cannot do better than this; exp(−t) lobes at α = 1e-4 have s ≫ ε, a
-//    GGX D near its peak has s ≈ ε.
+//    value when l and v move by 2 ε along each axis, radially too: float directions are unit
+//    only to ~ε, which a float kernel cannot see (|l|² rounds to 1), and where l ≈ −v that
+//    norm error tilts the half vector by ~ε/|l + v|. It cannot do better than this;
+//    exp(−t) lobes at α = 1e-4 have s ≫ ε, a GGX D near its peak has s ≈ ε.
 //  - A true value below FLT_MIN (subnormal) is compared to FLT_MIN absolute: OpenCL 1.2 lets a
 //    device flush subnormals to zero. f inherits that allowance from its factors (f_floor).
 #include <vector>
