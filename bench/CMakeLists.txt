@@ -1,1 +1,8 @@
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
 
+add_executable(bench_eval bench_eval.cpp cpu_scalar.cpp cpu_fastmath.cpp)
+target_link_libraries(bench_eval PRIVATE facet_core benchmark::benchmark Threads::Threads)
+set_source_files_properties(cpu_scalar.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-tree-vectorize")
+set_source_files_properties(cpu_fastmath.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math;-march=native")
+set_target_properties(bench_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

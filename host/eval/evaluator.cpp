@@ -1,5 +1,7 @@
 #include "eval/evaluator.h"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 namespace facet {
@@ -17,51 +19,73 @@ ProgramKey eval_program_key(const Material& m, const EvalOptions& o) {
   return key;
 }
 
-EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOptions& o) {
-  validate(m);
-  return o.precision == Precision::Double ? run_typed<double>(m, d, o) : run_typed<float>(m, d, o);
+namespace {
+size_t real_size(Precision p) { return p == Precision::Double ? sizeof(double) : sizeof(float); }
+
+// A read-only device buffer holding src converted to the precision.
+cl::Buffer upload(Runtime& rt, const std::vector<double>& src, Precision p) {
+  if (p == Precision::Double)
+    return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, src.size() * sizeof(double),
+                      const_cast<double*>(src.data()));
+  std::vector<float> tmp(src.begin(), src.end());
+  return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, tmp.size() * sizeof(float), tmp.data());
+}
+}  // namespace
+
+DevicePairs::DevicePairs(Runtime& rt, const Directions& d, Precision p) : n(d.size()), precision(p) {
+  if (n == 0) return;
+  l[0] = upload(rt, d.lx, p), l[1] = upload(rt, d.ly, p), l[2] = upload(rt, d.lz, p);
+  v[0] = upload(rt, d.vx, p), v[1] = upload(rt, d.vy, p), v[2] = upload(rt, d.vz, p);
 }
 
-template <typename T>
-EvalResult Evaluator::run_typed(const Material& m, const Directions& d, const EvalOptions& o) {
-  EvalResult r;
-  r.n = d.size();
-  r.terms = o.terms;
-  const ProgramKey key = eval_program_key(m, o);
-  r.variant = fmt::format("{} [{}] {}{}", key.source,
-                          o.specialized ? "specialized " + model_label(m) : "generic",
-                          precision_name(o.precision), o.fast_math ? " fast-math" : "");
-  const int planes = o.terms ? EvalResult::TERM_PLANES + 3 : 3;
-  r.planes.assign(size_t(planes) * r.n, 0.0);
-  if (r.n == 0) return r;
+std::string Evaluator::variant(const Material& m, const EvalOptions& o) {
+  return fmt::format("eval.cl [{}] {}{}", o.specialized ? "specialized " + model_label(m) : "generic",
+                     precision_name(o.precision), o.fast_math ? " fast-math" : "");
+}
 
-  const cl::Program& program = cache_.get(key);
+cl::Event Evaluator::launch(const Material& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o) {
+  if (o.precision != pairs.precision) throw std::logic_error("Evaluator::launch: precision of the pairs differs");
+  const cl::Program& program = cache_.get(eval_program_key(m, o));
   cl::Kernel kernel(program, o.terms ? "facet_eval_terms" : "facet_eval");
-  auto upload = [&](const std::vector<double>& src) {
-    std::vector<T> tmp(src.begin(), src.end());
-    return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, tmp.size() * sizeof(T), tmp.data());
-  };
   const auto packed = pack_params(m);
-  std::vector<T> params(packed.begin(), packed.end());
-  cl::Buffer bufs[6] = {upload(d.lx), upload(d.ly), upload(d.lz), upload(d.vx), upload(d.vy), upload(d.vz)};
-  cl::Buffer pbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, params.size() * sizeof(T), params.data());
-  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, r.planes.size() * sizeof(T));
-  for (int i = 0; i < 6; ++i) kernel.setArg(i, bufs[i]);
+  cl::Buffer params = upload(rt_, std::vector<double>(packed.begin(), packed.end()), o.precision);
+  for (int i = 0; i < 3; ++i) kernel.setArg(i, pairs.l[i]), kernel.setArg(3 + i, pairs.v[i]);
   kernel.setArg(6, out);
-  kernel.setArg(7, pbuf);
+  kernel.setArg(7, params);
   kernel.setArg(8, int(m.ndf));
   kernel.setArg(9, int(m.masking));
   kernel.setArg(10, int(m.fresnel));
   kernel.setArg(11, int(m.diffuse));
-  kernel.setArg(12, cl_uint(r.n));
+  kernel.setArg(12, cl_uint(pairs.n));
+  // 128 work-items along x: PoCL vectorizes across a work-group (notes/pocl.md).
   const size_t local = std::min<size_t>(128, rt_.info.max_work_group);
-  const size_t global = (r.n + local - 1) / local * local;
+  const size_t global = (pairs.n + local - 1) / local * local;
   cl::Event ev;
   rt_.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &ev);
-  std::vector<T> host(r.planes.size());
-  rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, host.size() * sizeof(T), host.data());
+  return ev;
+}
+
+EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOptions& o) {
+  validate(m);
+  EvalResult r;
+  r.n = d.size();
+  r.terms = o.terms;
+  r.variant = variant(m, o);
+  const int planes = o.terms ? EvalResult::TERM_PLANES + 3 : 3;
+  r.planes.assign(size_t(planes) * r.n, 0.0);
+  if (r.n == 0) return r;
+  const DevicePairs pairs(rt_, d, o.precision);
+  const size_t bytes = r.planes.size() * real_size(o.precision);
+  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, bytes);
+  const cl::Event ev = launch(m, pairs, out, o);
+  if (o.precision == Precision::Double) {
+    rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, bytes, r.planes.data());
+  } else {
+    std::vector<float> host(r.planes.size());
+    rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, bytes, host.data());
+    std::copy(host.begin(), host.end(), r.planes.begin());
+  }
   r.seconds = event_seconds(ev);
-  std::copy(host.begin(), host.end(), r.planes.begin());
   return r;
 }
 

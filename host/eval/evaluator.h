@@ -33,15 +33,27 @@ struct EvalResult {
 // The program key for a material: specialized keys fix the model IDs through defines.
 ProgramKey eval_program_key(const Material& m, const EvalOptions& o);
 
+// Direction pairs uploaded once in a given precision, for repeated launches (benchmarks).
+struct DevicePairs {
+  DevicePairs(Runtime& rt, const Directions& d, Precision p);
+  size_t n = 0;
+  Precision precision;
+  cl::Buffer l[3], v[3];
+};
+
 class Evaluator {
  public:
   Evaluator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
   // Validates the material (std::invalid_argument), then evaluates every pair.
   EvalResult run(const Material& m, const Directions& d, const EvalOptions& o = {});
 
+  // Enqueues one evaluation of resident pairs into `out` (3 planes, or 10 with terms, of the
+  // pairs' precision) and returns its event. o.precision must match the pairs'.
+  cl::Event launch(const Material& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o);
+  // The variant's description: source, specialization, precision.
+  static std::string variant(const Material& m, const EvalOptions& o);
+
  private:
-  template <typename T>
-  EvalResult run_typed(const Material& m, const Directions& d, const EvalOptions& o);
   Runtime& rt_;
   ProgramCache& cache_;
 };

@@ -1,0 +1,144 @@
+// Evaluation throughput: each NDF × masking family on the OpenCL device (Schlick Fresnel), in
+// evaluations per second, with CPU baselines run in the same process for GGX +
+// height-correlated Smith + Schlick: a plain scalar C++ loop (-O3 -fno-tree-vectorize, one
+// thread) and a -ffast-math auto-vectorized loop on all cores. Prints ratios at the end.
+//   build/bench_eval [--benchmark_filter=REGEX] [--pairs N]
+// OpenCL times are device execution times (event START..END); the program build and PoCL's
+// first-launch work-group compile happen in an untimed warm-up.
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+#include <thread>
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include "cpu_brdf.h"
+#include "eval/evaluator.h"
+
+namespace fb = facet::bench;
+using namespace facet;
+
+namespace {
+
+Directions random_pairs(size_t n) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0, 1);
+  auto dir = [&] {  // uniform on the upper hemisphere
+    const double z = u(rng), phi = 2 * M_PI * u(rng), r = std::sqrt(std::max(0.0, 1 - z * z));
+    return glm::dvec3(r * std::cos(phi), r * std::sin(phi), z);
+  };
+  Directions d;
+  for (size_t i = 0; i < n; ++i) d.push(dir(), dir());
+  return d;
+}
+
+// The name without Google Benchmark's /manual_time or /real_time suffix.
+std::string base_name(std::string s) {
+  for (const char* suffix : {"/manual_time", "/real_time"})
+    if (s.size() > std::strlen(suffix) && s.compare(s.size() - std::strlen(suffix), std::string::npos, suffix) == 0)
+      s.resize(s.size() - std::strlen(suffix));
+  return s;
+}
+
+// Records each benchmark's rate (evaluations per second) for the ratio table.
+class RateReporter : public benchmark::ConsoleReporter {
+ public:
+  explicit RateReporter(size_t n) : n_(n) {}
+  std::map<std::string, double> rates;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (!r.error_occurred && r.run_type == Run::RT_Iteration && r.real_accumulated_time > 0)
+        rates[base_name(r.benchmark_name())] = double(n_) * double(r.iterations) / r.real_accumulated_time;
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+ private:
+  size_t n_;
+};
+
+const std::string kBaseline = "cpu/scalar/ggx/smith-correlated/schlick";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  size_t n = size_t(1) << 22;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--pairs") == 0) {
+      n = std::strtoull(argv[i + 1], nullptr, 10);
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      break;
+    }
+  benchmark::Initialize(&argc, argv);
+
+  Runtime rt;
+  ProgramCache cache(rt);
+  Evaluator evaluator(rt, cache);
+  const Directions d = random_pairs(n);
+  const DevicePairs pairs(rt, d, Precision::Float);
+  cl::Buffer out(rt.context, CL_MEM_WRITE_ONLY, 3 * n * sizeof(float));
+
+  std::vector<float> host[6];
+  const std::vector<double>* src[6] = {&d.lx, &d.ly, &d.lz, &d.vx, &d.vy, &d.vz};
+  for (int i = 0; i < 6; ++i) host[i].assign(src[i]->begin(), src[i]->end());
+  std::vector<float> cpu_out(3 * n);
+  const fb::Soa soa{host[0].data(), host[1].data(), host[2].data(), host[3].data(),
+                    host[4].data(), host[5].data(), cpu_out.data(), n};
+  Material ggx;  // defaults: ggx / smith-correlated / schlick, α = 0.25, F0 = 0.04
+  const fb::GgxParams gp{float(ggx.alpha_x), float(ggx.alpha_y),
+                         {float(ggx.f0[0]), float(ggx.f0[1]), float(ggx.f0[2])}};
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+
+  benchmark::RegisterBenchmark(kBaseline.c_str(), [&](benchmark::State& s) {
+    for (auto _ : s) fb::run_scalar(gp, soa);
+    s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
+  })->Unit(benchmark::kMillisecond);
+  const std::string fast_name = fmt::format("cpu/fast-math-{}-threads/ggx/smith-correlated/schlick", threads);
+  benchmark::RegisterBenchmark(fast_name.c_str(), [&](benchmark::State& s) {
+    for (auto _ : s) fb::run_fast_math(gp, soa, threads);
+    s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
+  })->Unit(benchmark::kMillisecond)->UseRealTime();
+
+  auto add_opencl = [&](const std::string& name, Material m, bool specialized) {
+    benchmark::RegisterBenchmark(name.c_str(), [&, m, specialized](benchmark::State& s) {
+      EvalOptions o;
+      o.specialized = specialized;
+      evaluator.launch(m, pairs, out, o).wait();  // warm-up: build and first-launch compile
+      for (auto _ : s) {
+        cl::Event ev = evaluator.launch(m, pairs, out, o);
+        ev.wait();
+        s.SetIterationTime(event_seconds(ev));
+      }
+      s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
+    })->UseManualTime()->Unit(benchmark::kMillisecond);
+  };
+  for (int ndf = 0; ndf < FACET_NDF_COUNT; ++ndf)
+    for (int g = 0; g < FACET_MASKING_COUNT; ++g) {
+      if (FACET_NDF_IS_LOBE(ndf) != (g == FACET_MASKING_NONE) && FACET_NDF_IS_LOBE(ndf)) continue;
+      Material m;
+      m.ndf = facet_ndf(ndf);
+      m.masking = facet_masking(g);
+      add_opencl("opencl/" + model_label(m), m, true);
+    }
+  add_opencl("opencl-generic/" + model_label(ggx), ggx, false);
+
+  fmt::print("device: {}\npairs: {}\n", rt.info.name, n);
+  RateReporter reporter(n);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  const auto& r = reporter.rates;
+  if (!r.count(kBaseline)) return 0;
+  const double base = r.at(kBaseline);
+  fmt::print("\nRatios against {} ({:.1f} Meval/s), same process:\n", kBaseline, base * 1e-6);
+  for (const auto& [name, rate] : r) fmt::print("  {:<58} {:8.1f} Meval/s  {:6.2f}x\n", name, rate * 1e-6, rate / base);
+  const std::string spec = "opencl/" + model_label(ggx), gen = "opencl-generic/" + model_label(ggx);
+  if (r.count(spec) && r.count(gen))
+    fmt::print("specialized / generic ({}): {:.2f}x\n", model_label(ggx), r.at(spec) / r.at(gen));
+  if (r.count(spec) && r.count(fast_name))
+    fmt::print("opencl / fast-math all cores ({}): {:.2f}x\n", model_label(ggx), r.at(spec) / r.at(fast_name));
+  return 0;
+}
