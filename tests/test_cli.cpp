@@ -22,8 +22,9 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-CliRun facet(const std::string& args) {
-  const std::string cmd = std::string(FACET_BINARY) + " " + args + " 2>&1";
+// env: assignments put before the command, e.g. "OCL_ICD_VENDORS=/x ".
+CliRun facet(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + std::string(FACET_BINARY) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -107,6 +108,16 @@ TEST(Cli, BadCsvLineLeavesNoOutput) {
   EXPECT_FALSE(fs::exists(out));
   expect_error("eval --csv " + (dir / "missing.csv").string() + " --output " + out.string(), "missing.csv");
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, NoPlatformNamesThePackage) {
+  // The ICD loader (ocl-icd) reads vendor files from OCL_ICD_VENDORS: an empty folder hides PoCL.
+  const fs::path empty = temp_dir() / "no-icd";
+  fs::create_directories(empty);
+  const CliRun r = facet("devices", "OCL_ICD_VENDORS=" + empty.string() + " ");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("no OpenCL platform found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pocl-opencl-icd"), std::string::npos) << r.out;
 }
 
 TEST(Cli, DevicesAndHelp) {

@@ -29,6 +29,7 @@ struct ProgramKey {
 // The full build options of a key: -cl-std=CL1.2, the precision and the defines.
 std::string build_options(const ProgramKey& key);
 
+// One cache per Runtime, so per device: the device is the fourth part of every key.
 class ProgramCache {
  public:
   explicit ProgramCache(Runtime& rt) : rt_(rt) {}
