@@ -24,7 +24,7 @@ find_package(Boost REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
-set(FACET_KERNEL_PROGRAMS eval.cl)
+set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl)
 add_executable(facet_embed host/cl/embed_tool.cpp)
 set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
@@ -43,6 +43,14 @@ add_library(facet_core STATIC
   host/reference/reference.cpp
   host/eval/evaluator.cpp
   host/eval/slice.cpp
+  host/integrate/gauss_legendre.cpp
+  host/integrate/integrator.cpp
+  host/integrate/quantities.cpp
+  host/integrate/compensation.cpp
+  host/integrate/select.cpp
+  host/reference/integrate_ref.cpp
+  host/report/svg_plot.cpp
+  host/report/integration_report.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp
@@ -58,7 +66,8 @@ add_executable(facet
   host/cli/main.cpp
   host/cli/options.cpp
   host/cli/cmd_devices.cpp
-  host/cli/cmd_eval.cpp)
+  host/cli/cmd_eval.cpp
+  host/cli/cmd_integrate.cpp)
 target_link_libraries(facet PRIVATE facet_core CLI11::CLI11)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -73,7 +73,33 @@ FACET_FN rgb facet_fresnel(int fresnel, real c, __constant const real* p) {
   }
 }
 
-FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
+/* E(μ) from the compensation table, linear between the cell centers μ_k = (k + ½)/K and
+ * constant beyond the first and last. */
+FACET_FN real facet_ms_E(__constant const real* p, real mu) {
+  const real x = clamp(mu * (real)FACET_MS_TABLE_SIZE - R(0.5), R(0.0), (real)(FACET_MS_TABLE_SIZE - 1));
+  const int i = min((int)x, FACET_MS_TABLE_SIZE - 2);
+  const real t = x - (real)i;
+  return p[FACET_P_MS_TABLE + i] * (R(1.0) - t) + p[FACET_P_MS_TABLE + i + 1] * t;
+}
+
+/* The broad lobes: Lambert ρd/π, and Kulla & Conty 2017's multiple-scattering lobe
+ *   f_ms = F_ms (1 − E(μo))(1 − E(μi)) / (π (1 − E_avg)),
+ * which makes the albedo of the F = 1 BRDF exactly 1 (slides "Revisiting Physically Based
+ * Shading at Imageworks", eq. for f_ms; F_ms = F_avg² E_avg / (1 − F_avg (1 − E_avg))). */
+FACET_FN rgb facet_broad(int diffuse, int compensate, __constant const real* p, real nl, real nv) {
+  rgb f = rgb_splat(R(0.0));
+  if (diffuse == FACET_DIFFUSE_LAMBERT)
+    f = rgb_make(p[FACET_P_DIFFUSE_R] * FACET_INV_PI, p[FACET_P_DIFFUSE_G] * FACET_INV_PI,
+                 p[FACET_P_DIFFUSE_B] * FACET_INV_PI);
+  if (compensate) {
+    const real ms = (R(1.0) - facet_ms_E(p, nl)) * (R(1.0) - facet_ms_E(p, nv)) * FACET_INV_PI /
+                    fmax(R(1.0) - p[FACET_P_MS_EAVG], R(1e-6));
+    f = rgb_add(f, rgb_make(p[FACET_P_MS_F_R] * ms, p[FACET_P_MS_F_G] * ms, p[FACET_P_MS_F_B] * ms));
+  }
+  return f;
+}
+
+FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse, int compensate,
                                 __constant const real* p, v3 l, v3 v) {
   facet_terms t;
   const int valid = l.z > (real)FACET_COS_MIN && v.z > (real)FACET_COS_MIN;
@@ -112,10 +138,7 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse,
      * where G ~ n·l n·v. V <= 2.5e17 and D <= 3.2e7, so D·V stays finite. */
     spec = rgb_scale(t.F, t.D * (t.G / (R(4.0) * nl * nv)));
   }
-  rgb f = spec;
-  if (diffuse == FACET_DIFFUSE_LAMBERT)
-    f = rgb_add(f, rgb_make(p[FACET_P_DIFFUSE_R] * FACET_INV_PI, p[FACET_P_DIFFUSE_G] * FACET_INV_PI,
-                            p[FACET_P_DIFFUSE_B] * FACET_INV_PI));
+  const rgb f = rgb_add(spec, facet_broad(diffuse, compensate, p, nl, nv));
   t.f = rgb_make(valid ? f.r : R(0.0), valid ? f.g : R(0.0), valid ? f.b : R(0.0));
   return t;
 }

@@ -1,22 +1,12 @@
 /* Entry points for evaluating a BRDF over arrays of direction pairs (structure of arrays).
- * A specialized build defines FACET_NDF, FACET_MASKING, FACET_FRESNEL and FACET_DIFFUSE; the
- * generic build leaves them undefined and uses the kernel arguments of the same names. */
+ * Specialization: specialize.h. */
 #include "brdf.h"
 
-#ifdef FACET_NDF
-#define FACET_NDF_ID FACET_NDF
-#define FACET_MASKING_ID FACET_MASKING
-#define FACET_FRESNEL_ID FACET_FRESNEL
-#define FACET_DIFFUSE_ID FACET_DIFFUSE
-#else
-#define FACET_NDF_ID ndf
-#define FACET_MASKING_ID masking
-#define FACET_FRESNEL_ID fresnel
-#define FACET_DIFFUSE_ID diffuse
-#endif
+#include "specialize.h"
 
 #define FACET_EVAL_AT(i)                                                                        \
-  facet_brdf(FACET_NDF_ID, FACET_MASKING_ID, FACET_FRESNEL_ID, FACET_DIFFUSE_ID, params,         \
+  facet_brdf(FACET_NDF_ID, FACET_MASKING_ID, FACET_FRESNEL_ID, FACET_DIFFUSE_ID,                 \
+             FACET_COMPENSATE_ID, params,                                                       \
              v3_make(lx[i], ly[i], lz[i]), v3_make(vx[i], vy[i], vz[i]))
 
 /* out holds 3 planes of n: f_r, f_g, f_b. */

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   app.add_flag_callback("--version", [] { std::puts("facet " FACET_VERSION); std::exit(0); }, "Print the version");
   facet::cli::register_devices(app, global);
   facet::cli::register_eval(app, global);
+  facet::cli::register_integrate(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

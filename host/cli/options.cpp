@@ -1,5 +1,8 @@
 #include "cli/options.h"
 
+#include <cmath>
+#include <sstream>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -148,5 +151,40 @@ std::string material_summary(const Material& m) {
 }
 
 void print_error(const std::string& message) { fmt::print(stderr, "facet: error: {}\n", message); }
+
+}  // namespace facet::cli
+
+namespace facet::cli {
+
+std::vector<double> parse_theta_list(const std::string& s) {
+  auto number = [&](const std::string& t) {
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
+      throw std::invalid_argument(fmt::format("--theta '{}': '{}' is not a number", s, t));
+    if (v < 0 || v >= 90)
+      throw std::invalid_argument(fmt::format("--theta {} is invalid: expected degrees in [0, 90)", v));
+    return v;
+  };
+  std::vector<double> out;
+  if (s.find(':') != std::string::npos) {
+    const auto a = s.find(':'), b = s.find(':', a + 1);
+    if (b == std::string::npos)
+      throw std::invalid_argument(fmt::format("--theta '{}': a range is a:b:n", s));
+    const double lo = number(s.substr(0, a)), hi = number(s.substr(a + 1, b - a - 1));
+    const std::string ns = s.substr(b + 1);
+    char* end = nullptr;
+    const long n = std::strtol(ns.c_str(), &end, 10);
+    if (ns.empty() || *end || n < 1 || n > 100000)
+      throw std::invalid_argument(fmt::format("--theta '{}': n '{}' must be a count from 1 to 100000", s, ns));
+    for (long i = 0; i < n; ++i) out.push_back(n == 1 ? lo : lo + (hi - lo) * double(i) / double(n - 1));
+    return out;
+  }
+  std::string field;
+  std::istringstream in(s);
+  while (std::getline(in, field, ',')) out.push_back(number(field));
+  if (out.empty()) throw std::invalid_argument("--theta is empty");
+  return out;
+}
 
 }  // namespace facet::cli

@@ -40,3 +40,8 @@ std::string material_summary(const Material& m);
 // Prints an error to stderr as "facet: error: ..." (the CLI's one error format).
 void print_error(const std::string& message);
 }  // namespace facet::cli
+
+namespace facet::cli {
+// --theta: "30", "0,30,60" or "a:b:n" (n values from a to b); each in [0, 90).
+std::vector<double> parse_theta_list(const std::string& s);
+}  // namespace facet::cli

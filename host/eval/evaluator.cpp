@@ -15,7 +15,8 @@ ProgramKey eval_program_key(const Material& m, const EvalOptions& o) {
     key.defines = {{"FACET_NDF", std::to_string(m.ndf)},
                    {"FACET_MASKING", std::to_string(m.masking)},
                    {"FACET_FRESNEL", std::to_string(m.fresnel)},
-                   {"FACET_DIFFUSE", std::to_string(m.diffuse)}};
+                   {"FACET_DIFFUSE", std::to_string(m.diffuse)},
+                   {"FACET_COMPENSATE", m.compensate ? "1" : "0"}};
   return key;
 }
 

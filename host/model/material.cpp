@@ -94,6 +94,7 @@ void validate(const Material& m) {
 std::string model_label(const Material& m) {
   std::string s = fmt::format("{}/{}/{}", ndf_name(m.ndf), masking_name(m.masking), fresnel_name(m.fresnel));
   if (m.diffuse != FACET_DIFFUSE_NONE) s += fmt::format("+{}", diffuse_name(m.diffuse));
+  if (m.compensate) s += "+kulla-conty";
   return s;
 }
 
@@ -112,6 +113,10 @@ std::array<double, FACET_P_COUNT> pack_params(const Material& m) {
     p[FACET_P_DIFFUSE_R + c] = m.diffuse_albedo[c];
   }
   p[FACET_P_IOR] = m.ior;
+  p[FACET_P_COMPENSATE] = m.compensate ? 1 : 0;
+  p[FACET_P_MS_EAVG] = m.ms_eavg;
+  for (int c = 0; c < 3; ++c) p[FACET_P_MS_F_R + c] = m.ms_f[c];
+  for (int k = 0; k < FACET_MS_TABLE_SIZE; ++k) p[FACET_P_MS_TABLE + k] = m.ms_table[k];
   return p;
 }
 

@@ -23,6 +23,12 @@ struct Material {
   double ior = 1.5;
   Rgb eta{0.2, 0.92, 1.1}, k{3.9, 2.45, 2.14};  // gold at ~650/550/450 nm (pbrt's Au)
   Rgb diffuse_albedo{0.5, 0.5, 0.5};
+  // Kulla-Conty energy compensation (host/integrate/compensation.h builds it from facet's own
+  // directional-albedo table): E(μ) at μ_k = (k + ½)/K, E_avg and the Fresnel tint F_ms.
+  bool compensate = false;
+  std::array<double, FACET_MS_TABLE_SIZE> ms_table{};
+  double ms_eavg = 0;
+  Rgb ms_f{1, 1, 1};
 };
 
 // Names, as the CLI and the docs spell them (from the X-lists of shared/model.h).

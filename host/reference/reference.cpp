@@ -200,10 +200,46 @@ Terms eval(const Material& m, const glm::dvec3& l, const glm::dvec3& v) {
     }
     spec = t.F * (t.D * t.G / (4 * nl * nv));
   }
-  t.f = spec;
-  if (m.diffuse == FACET_DIFFUSE_LAMBERT)
-    t.f += glm::dvec3(m.diffuse_albedo[0], m.diffuse_albedo[1], m.diffuse_albedo[2]) / kPi;
+  t.f = spec + broad(m, nl, nv);
   return t;
+}
+
+double ms_table_E(const Material& m, double mu) {
+  // Piecewise linear through (μ_k, E_k), μ_k = (k + ½)/K, constant outside [μ_0, μ_{K−1}].
+  const int K = FACET_MS_TABLE_SIZE;
+  const double x = std::clamp(mu * K - 0.5, 0.0, double(K - 1));
+  const int i = std::min(int(x), K - 2);
+  return m.ms_table[i] + (x - i) * (m.ms_table[i + 1] - m.ms_table[i]);
+}
+
+glm::dvec3 broad(const Material& m, double nl, double nv) {
+  glm::dvec3 f(0.0);
+  if (nl <= double(FACET_COS_MIN) || nv <= double(FACET_COS_MIN)) return f;
+  if (m.diffuse == FACET_DIFFUSE_LAMBERT)
+    f += glm::dvec3(m.diffuse_albedo[0], m.diffuse_albedo[1], m.diffuse_albedo[2]) / kPi;
+  if (m.compensate) {  // Kulla & Conty 2017
+    const double ms = (1 - ms_table_E(m, nl)) * (1 - ms_table_E(m, nv)) / (kPi * std::max(1 - m.ms_eavg, 1e-6));
+    f += ms * glm::dvec3(m.ms_f[0], m.ms_f[1], m.ms_f[2]);
+  }
+  return f;
+}
+
+double masking_G1(const Material& m, const glm::dvec3& o, const glm::dvec3& mf) {
+  double ax, ay;
+  lambda_alphas(m, ax, ay);
+  switch (m.masking) {
+  case FACET_MASKING_COOK_TORRANCE:
+  case FACET_MASKING_COOK_TORRANCE_PRODUCT:
+    return std::min(1.0, 2 * mf.z * o.z / std::max(glm::dot(o, mf), double(FACET_COS_MIN)));
+  case FACET_MASKING_SMITH:
+  case FACET_MASKING_SMITH_CORRELATED: return 1 / (1 + smith_lambda(m, o));
+  case FACET_MASKING_SMITH_WALTER: return walter_G1(o, ax, ay);
+  case FACET_MASKING_SCHLICK_SMITH: {
+    const double k = std::sqrt(ax * ay) * std::sqrt(2 / kPi);
+    return o.z / (o.z * (1 - k) + k);
+  }
+  default: return 1;
+  }
 }
 
 }  // namespace facet::ref

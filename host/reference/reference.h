@@ -27,5 +27,11 @@ double ndf_D(const Material& m, const glm::dvec3& h);
 double smith_lambda(const Material& m, const glm::dvec3& w);
 double fresnel_dielectric(double cos_i, double eta);
 double fresnel_conductor(double cos_i, double eta, double k);
+// The broad lobes (Lambert, Kulla-Conty f_ms) at cosines nl, nv; 0 below the horizon.
+glm::dvec3 broad(const Material& m, double nl, double nv);
+// The compensation table's E(μ), interpolated as the kernels do.
+double ms_table_E(const Material& m, double mu);
+// G1(o, m) of the material's masking term (1 for none and Kelemen), for the white furnace.
+double masking_G1(const Material& m, const glm::dvec3& o, const glm::dvec3& mf);
 
 }  // namespace facet::ref

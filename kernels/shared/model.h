@@ -55,6 +55,29 @@ enum facet_diffuse { FACET_DIFFUSE_LIST(FACET_ENUM_DIFFUSE_) FACET_DIFFUSE_COUNT
 #define FACET_NDF_IS_LOBE(ndf)                                                                  \
   ((ndf) == FACET_NDF_WARD || (ndf) == FACET_NDF_WARD_GMD || (ndf) == FACET_NDF_ASHIKHMIN_SHIRLEY)
 
+/* Hemisphere integration (kernels/integrate.cl).
+ * Quantities:  NDF      ∫ D(m) (n·m) dω_m                                   (over m)
+ *              FURNACE  (1/n·o) ∫ G1(o, m) max(0, o·m) D(m) dω_m            (over m)
+ *              ALBEDO   ∫ f(l, o) (n·l) dω_l, o the outgoing direction      (over l)
+ * Points:      GAUSS_LEGENDRE product rule, RANDOM (hash-based MC), SOBOL (digitally shifted).
+ * Samplers map a point of [0,1)² to a direction with its pdf:
+ *              SLOPE    m from slope radius ρ = u/(1 − u) in units of α, φ = 2πu (quadrature)
+ *              UNIFORM, COSINE  in the integration domain
+ *              NDF      m from the model's NDF (D·cos); l = reflect(o, m) for ALBEDO
+ *              VNDF     m from GGX's visible normals (Heitz 2018) at the model's width */
+#define FACET_QUANTITY_LIST(X) X(NDF, "ndf") X(FURNACE, "furnace") X(ALBEDO, "albedo")
+#define FACET_POINTS_LIST(X) X(GAUSS_LEGENDRE, "quadrature") X(RANDOM, "mc") X(SOBOL, "rqmc")
+#define FACET_SAMPLER_LIST(X) X(SLOPE, "slope") X(UNIFORM, "uniform") X(COSINE, "cosine") X(NDF, "ndf") X(VNDF, "vndf")
+#define FACET_ENUM_QUANTITY_(e, s) FACET_QUANTITY_##e,
+#define FACET_ENUM_POINTS_(e, s) FACET_POINTS_##e,
+#define FACET_ENUM_SAMPLER_(e, s) FACET_SAMPLER_##e,
+enum facet_quantity { FACET_QUANTITY_LIST(FACET_ENUM_QUANTITY_) FACET_QUANTITY_COUNT };
+enum facet_points { FACET_POINTS_LIST(FACET_ENUM_POINTS_) FACET_POINTS_COUNT };
+enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT };
+
+/* Kulla-Conty energy compensation table: E(μ) at μ_k = (k + ½)/FACET_MS_TABLE_SIZE. */
+#define FACET_MS_TABLE_SIZE 64
+
 /* Parameter layout: the kernels read params[FACET_P_...] from one array of reals.
  *  ALPHA_X/Y   lobe widths (Beckmann, GGX, Ward; Gaussian m is ALPHA_X)
  *  EXPONENT_X/Y  Blinn-Phong exponent (X), Ashikhmin-Shirley nu (X) and nv (Y)
@@ -62,14 +85,18 @@ enum facet_diffuse { FACET_DIFFUSE_LIST(FACET_ENUM_DIFFUSE_) FACET_DIFFUSE_COUNT
  *  F0_*        Schlick reflectance at normal incidence, per channel
  *  IOR         dielectric relative index of refraction η (inside / outside)
  *  ETA_*, K_*  conductor complex IOR η + ik, per channel
- *  DIFFUSE_*   Lambert albedo ρd, per channel */
+ *  DIFFUSE_*   Lambert albedo ρd, per channel
+ *  COMPENSATE  1 to add the Kulla-Conty multiple-scattering lobe, 0 not to
+ *  MS_EAVG, MS_F_*, MS_TABLE  its E_avg, Fresnel tint F_ms per channel, and E(μ) table */
 #define FACET_PARAM_LIST(X)                                                                     \
   X(ALPHA_X) X(ALPHA_Y) X(EXPONENT_X) X(EXPONENT_Y) X(GAUSS_C)                                  \
   X(F0_R) X(F0_G) X(F0_B) X(IOR)                                                                \
   X(ETA_R) X(ETA_G) X(ETA_B) X(K_R) X(K_G) X(K_B)                                               \
-  X(DIFFUSE_R) X(DIFFUSE_G) X(DIFFUSE_B)
+  X(DIFFUSE_R) X(DIFFUSE_G) X(DIFFUSE_B)                                                       \
+  X(COMPENSATE) X(MS_EAVG) X(MS_F_R) X(MS_F_G) X(MS_F_B) X(MS_TABLE)
 #define FACET_ENUM_PARAM_(e) FACET_P_##e,
-enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT };
+/* MS_TABLE is the first of FACET_MS_TABLE_SIZE entries: the table is the end of the array. */
+enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT = FACET_P_MS_TABLE + FACET_MS_TABLE_SIZE };
 
 /* Numerical policy, shared so that the kernels and the double reference agree on it.
  *

@@ -1,0 +1,204 @@
+#include "integrate/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "integrate/gauss_legendre.h"
+
+namespace facet {
+
+namespace {
+#define FACET_NAME_(e, s) s,
+const char* const kPointNames[] = {FACET_POINTS_LIST(FACET_NAME_)};
+const char* const kSamplerNames[] = {FACET_SAMPLER_LIST(FACET_NAME_)};
+#undef FACET_NAME_
+
+uint32_t mix_seed(uint32_t a, uint32_t b) {  // splitmix-style, for replicate seeds
+  uint64_t z = (uint64_t(a) << 32 | b) + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return uint32_t(z ^ (z >> 31));
+}
+}  // namespace
+
+std::string Estimator::name() const {
+  if (points == FACET_POINTS_GAUSS_LEGENDRE) return "quadrature";
+  return fmt::format("{}-{}", kPointNames[points], kSamplerNames[sampler]);
+}
+
+std::vector<Estimator> all_estimators() {
+  std::vector<Estimator> out{{}};
+  for (facet_points p : {FACET_POINTS_RANDOM, FACET_POINTS_SOBOL})
+    for (facet_sampler s : {FACET_SAMPLER_UNIFORM, FACET_SAMPLER_COSINE, FACET_SAMPLER_NDF, FACET_SAMPLER_VNDF})
+      out.push_back({p, s});
+  return out;
+}
+
+Estimator parse_estimator(const std::string& name) {
+  std::string names;
+  for (const auto& e : all_estimators()) {
+    if (e.name() == name) return e;
+    names += (names.empty() ? "" : ", ") + e.name();
+  }
+  throw std::invalid_argument(fmt::format("--method '{}' is unknown; expected one of: {}", name, names));
+}
+
+ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const IntegrateOptions& o) {
+  ProgramKey key;
+  key.source = "integrate.cl";
+  key.precision = o.precision;
+  if (o.specialized) {
+    const Material& m = in.material;
+    key.defines = {{"FACET_NDF", std::to_string(m.ndf)},
+                   {"FACET_MASKING", std::to_string(m.masking)},
+                   {"FACET_FRESNEL", std::to_string(m.fresnel)},
+                   {"FACET_DIFFUSE", std::to_string(m.diffuse)},
+                   {"FACET_COMPENSATE", m.compensate ? "1" : "0"},
+                   {"FACET_QUANTITY", std::to_string(in.quantity)},
+                   {"FACET_POINTS", std::to_string(e.points)},
+                   {"FACET_SAMPLER", std::to_string(e.sampler)}};
+  }
+  return key;
+}
+
+namespace {
+template <typename T>
+cl::Buffer upload_as(Runtime& rt, const std::vector<double>& v) {
+  std::vector<T> t(v.begin(), v.end());
+  if (t.empty()) t.push_back(T(0));
+  return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t.size() * sizeof(T), t.data());
+}
+template <typename T>
+void read_as(Runtime& rt, const cl::Buffer& b, size_t n, double* out) {
+  std::vector<T> t(n);
+  rt.queue.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(T), t.data());
+  std::copy(t.begin(), t.end(), out);
+}
+size_t pow2_at_most(size_t v) {
+  size_t p = 1;
+  while (p * 2 <= v) p *= 2;
+  return p;
+}
+}  // namespace
+
+Integrator::Sums Integrator::launch(const Integral& in, const Estimator& e, const std::vector<double>& gl,
+                                    unsigned qn, unsigned seed, size_t count, const IntegrateOptions& o,
+                                    double& seconds) {
+  const bool dbl = o.precision == Precision::Double;
+  const size_t real_size = dbl ? sizeof(double) : sizeof(float);
+  const cl::Program& program = cache_.get(integrate_program_key(in, e, o));
+  cl::Kernel k(program, "facet_integrate");
+  const auto packed = pack_params(in.material);
+  const std::vector<double> pv(packed.begin(), packed.end());
+  cl::Buffer params = dbl ? upload_as<double>(rt_, pv) : upload_as<float>(rt_, pv);
+  cl::Buffer nodes = dbl ? upload_as<double>(rt_, gl) : upload_as<float>(rt_, gl);
+  const size_t local = std::min<size_t>(128, pow2_at_most(rt_.info.max_work_group));
+  const size_t groups = (count + local - 1) / local;
+  if (groups * local > 0xffffffffull) throw std::invalid_argument("--samples: at most 2^32 points per integral");
+  cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * real_size);
+  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * real_size);
+  const Material& m = in.material;
+  int a = 0;
+  k.setArg(a++, params);
+  for (int id : {int(m.ndf), int(m.masking), int(m.fresnel), int(m.diffuse), int(in.quantity), int(e.points),
+                 int(e.sampler)})
+    k.setArg(a++, id);
+  for (double c : {in.o.x, in.o.y, in.o.z}) dbl ? k.setArg(a++, c) : k.setArg(a++, float(c));
+  k.setArg(a++, nodes);
+  k.setArg(a++, cl_uint(qn));
+  k.setArg(a++, cl_uint(seed));
+  k.setArg(a++, cl_uint(0));
+  k.setArg(a++, cl_uint(count));
+  k.setArg(a++, cl::Local(6 * local * real_size));
+  k.setArg(a++, partials);
+  cl::Kernel r(program, "facet_reduce");
+  const size_t rlocal = std::min<size_t>(256, pow2_at_most(rt_.info.max_work_group));
+  r.setArg(0, partials);
+  r.setArg(1, cl_uint(groups));
+  r.setArg(2, cl::Local(6 * rlocal * real_size));
+  r.setArg(3, out);
+  cl::Event e1, e2;
+  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * local), cl::NDRange(local), nullptr, &e1);
+  rt_.queue.enqueueNDRangeKernel(r, cl::NullRange, cl::NDRange(rlocal), cl::NDRange(rlocal), nullptr, &e2);
+  Sums s;
+  dbl ? read_as<double>(rt_, out, 6, s.s) : read_as<float>(rt_, out, 6, s.s);
+  seconds += event_seconds(e1) + event_seconds(e2);
+  return s;
+}
+
+Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samples, const IntegrateOptions& o) {
+  validate(in_raw.material);
+  Integral in = in_raw;
+  const Material& m = in.material;
+  if (FACET_NDF_IS_LOBE(m.ndf) && in.quantity != FACET_QUANTITY_ALBEDO)
+    throw std::invalid_argument(fmt::format("--ndf {} has no microfacet distribution D: only albedo applies to it",
+                                            ndf_name(m.ndf)));
+  if (in.quantity == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN)
+    throw std::invalid_argument("--masking kelemen has no single-direction G1: the furnace test does not apply");
+  if ((e.points == FACET_POINTS_GAUSS_LEGENDRE) != (e.sampler == FACET_SAMPLER_SLOPE))
+    throw std::invalid_argument(fmt::format("estimator {}: quadrature uses the slope map, MC and RQMC a sampler",
+                                            e.name()));
+  if (in.quantity != FACET_QUANTITY_NDF) {
+    in.o = glm::normalize(in.o);
+    if (!(in.o.z > double(FACET_COS_MIN)))
+      throw std::invalid_argument("the outgoing direction must be above the horizon (θo < 90°)");
+  }
+  if (samples < 4) throw std::invalid_argument(fmt::format("--samples {} is invalid: expected at least 4", samples));
+  const bool dbl = o.precision == Precision::Double;
+  if (!dbl) {  // the float kernel sees a float direction
+    in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
+  }
+
+  Estimate est;
+  est.estimator = e.name();
+  if (e.points == FACET_POINTS_GAUSS_LEGENDRE) {
+    const unsigned n = std::max<unsigned>(2, unsigned(std::lround(std::sqrt(double(samples)))) & ~1u);
+    double q[2][3];
+    for (int pass = 0; pass < 2; ++pass) {
+      const unsigned qn = pass == 0 ? n : n / 2;
+      const QuadratureRule rule = gauss_legendre01(int(qn));
+      std::vector<double> gl = rule.nodes;
+      gl.insert(gl.end(), rule.weights.begin(), rule.weights.end());
+      const Sums s = launch(in, e, gl, qn, 0, size_t(qn) * qn, o, est.seconds);
+      for (int c = 0; c < 3; ++c) q[pass][c] = s.s[c];
+      est.samples += size_t(qn) * qn;
+    }
+    for (int c = 0; c < 3; ++c) est.value[c] = q[0][c], est.error_estimate[c] = std::abs(q[0][c] - q[1][c]);
+    return est;
+  }
+  if (e.points == FACET_POINTS_RANDOM) {
+    const Sums s = launch(in, e, {}, 1, o.seed, samples, o, est.seconds);
+    const double N = double(samples);
+    for (int c = 0; c < 3; ++c) {
+      const double mean = s.s[c] / N;
+      const double var = std::max(0.0, (s.s[3 + c] - N * mean * mean) / (N - 1));
+      est.value[c] = mean, est.error_estimate[c] = std::sqrt(var / N);
+    }
+    est.samples = samples;
+    return est;
+  }
+  // RQMC: R independent digital shifts of the same Sobol' points.
+  const int R = std::max(2, o.replicates);
+  const size_t M = std::max<size_t>(2, (samples + R - 1) / R);
+  double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+  for (int r = 0; r < R; ++r) {
+    const Sums s = launch(in, e, {}, 1, mix_seed(o.seed, uint32_t(r)), M, o, est.seconds);
+    for (int c = 0; c < 3; ++c) {
+      const double v = s.s[c] / double(M);
+      sum[c] += v, sum2[c] += v * v;
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    const double mean = sum[c] / R;
+    est.value[c] = mean;
+    est.error_estimate[c] = std::sqrt(std::max(0.0, (sum2[c] - R * mean * mean) / (R - 1)) / R);
+  }
+  est.samples = size_t(R) * M;
+  return est;
+}
+
+}  // namespace facet

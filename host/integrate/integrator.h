@@ -1,0 +1,67 @@
+#pragma once
+// Hemisphere integrals on the OpenCL device (kernels/integrate.cl). Every estimate carries its
+// error estimate, its sample count and its device time.
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "cl/program_cache.h"
+#include "model/material.h"
+
+namespace facet {
+
+// An estimator: a point set and a sampler. Names: "quadrature" (Gauss-Legendre product rule over
+// the slope map), "mc-S" and "rqmc-S" with S one of uniform, cosine, ndf, vndf.
+struct Estimator {
+  facet_points points = FACET_POINTS_GAUSS_LEGENDRE;
+  facet_sampler sampler = FACET_SAMPLER_SLOPE;
+  std::string name() const;
+};
+Estimator parse_estimator(const std::string& name);  // throws std::invalid_argument
+std::vector<Estimator> all_estimators();
+
+struct Estimate {
+  double value[3] = {0, 0, 0};           // per channel (equal for ndf and furnace)
+  double error_estimate[3] = {0, 0, 0};  // MC, RQMC: standard error; quadrature: |Q_n − Q_{n/2}|
+  size_t samples = 0;                    // integrand evaluations
+  double seconds = 0;                    // device time of the integration and reduction kernels
+  std::string estimator;
+};
+
+// What to integrate: the quantity, the material, and the outgoing direction o (furnace, albedo).
+struct Integral {
+  facet_quantity quantity = FACET_QUANTITY_NDF;
+  Material material;
+  glm::dvec3 o{0, 0, 1};
+};
+
+struct IntegrateOptions {
+  Precision precision = Precision::Float;
+  bool specialized = true;
+  unsigned seed = 1;
+  int replicates = 16;  // RQMC: independent digital shifts for the standard error
+};
+
+class Integrator {
+ public:
+  Integrator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
+  // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n).
+  // Throws std::invalid_argument for a quantity the model lacks (ndf and furnace of Ward,
+  // Ward-GMD and Ashikhmin-Shirley, which have no D) or an estimator it cannot use.
+  Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
+
+ private:
+  struct Sums {
+    double s[6] = {0, 0, 0, 0, 0, 0};
+  };
+  // One launch over points [0, count) plus the reduction; adds device seconds.
+  Sums launch(const Integral& in, const Estimator& e, const std::vector<double>& gl, unsigned qn, unsigned seed,
+              size_t count, const IntegrateOptions& o, double& seconds);
+  Runtime& rt_;
+  ProgramCache& cache_;
+};
+
+ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const IntegrateOptions& o);
+
+}  // namespace facet

@@ -1,0 +1,41 @@
+#pragma once
+// The quantities of `facet integrate`, built on Integrator: single values, sweeps over θo,
+// E_avg, and the E(μ, α) table that Kulla-Conty compensation needs.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "integrate/integrator.h"
+
+namespace facet {
+
+struct Point {          // one estimate with its coordinates (NaN where they do not apply)
+  Estimate e;
+  double theta_deg = NAN, mu = NAN, roughness = NAN, alpha = NAN;
+};
+
+// Effort: the estimator and its samples per integral.
+struct Effort {
+  Estimator estimator;
+  size_t samples = 65536;
+  IntegrateOptions options;
+};
+
+glm::dvec3 outgoing(double theta_deg);  // (sin θ, 0, cos θ)
+
+std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,
+                         const Effort& effort);
+
+// E_avg = 2 ∫ E(μ) μ dμ by Gauss-Legendre in μ (n nodes and n/2 for the error estimate, plus
+// the propagated errors of the E(μ) estimates).
+Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu = 24);
+
+struct AlbedoTable {
+  int n_mu = 32, n_alpha = 32;   // μ_i = (i + ½)/n_mu, r_j = (j + ½)/n_alpha, α = r²
+  std::vector<Point> cells;      // row-major: j (roughness) major, i (μ) minor
+  std::vector<Point> averages;   // E_avg per roughness
+  double seconds = 0;
+};
+AlbedoTable albedo_table(Integrator& in, const Material& m, int n_mu, int n_alpha, const Effort& effort);
+
+}  // namespace facet

@@ -1,0 +1,181 @@
+/* Hemisphere integration: one point per work-item, a contribution c = w · integrand / pdf, and
+ * a work-group reduction of c and c² (per channel) in local memory; facet_reduce then sums the
+ * group partials of each segment. Quantities, points and samplers: shared/model.h. The model is
+ * specialized as in eval.cl (specialize.h); quantity, points and sampler likewise when
+ * FACET_QUANTITY, FACET_POINTS, FACET_SAMPLER are defined. */
+#include "brdf.h"
+#include "sampling/hemisphere.h"
+#include "sampling/microfacet.h"
+#include "sampling/sequences.h"
+#include "specialize.h"
+
+#ifdef FACET_QUANTITY
+#define FACET_QUANTITY_ID FACET_QUANTITY
+#define FACET_POINTS_ID FACET_POINTS
+#define FACET_SAMPLER_ID FACET_SAMPLER
+#else
+#define FACET_QUANTITY_ID quantity
+#define FACET_POINTS_ID points
+#define FACET_SAMPLER_ID sampler
+#endif
+
+/* The width the samplers and the quadrature map use: the model's own (Ashikhmin-Shirley: the
+ * Blinn-Phong-equivalent width of each exponent). */
+FACET_FN real map_alpha(int ndf, __constant const real* p, int y) {
+  if (ndf == FACET_NDF_ASHIKHMIN_SHIRLEY)
+    return blinn_phong_alpha(p[y ? FACET_P_EXPONENT_Y : FACET_P_EXPONENT_X]);
+  return y ? facet_alpha_y(ndf, p) : facet_alpha_x(ndf, p);
+}
+
+/* NDF importance sampling: exact D·cos sampling for GGX, Beckmann and Blinn-Phong; the other
+ * models draw from Beckmann at their width, with Beckmann's density (still unbiased). */
+FACET_FN v3 ndf_sample(int ndf, real u1, real u2, real ax, real ay, __constant const real* p) {
+  if (ndf == FACET_NDF_GGX) return sample_ggx(u1, u2, ax, ay);
+  if (ndf == FACET_NDF_BLINN_PHONG) return sample_blinn_phong(u1, u2, p[FACET_P_EXPONENT_X]);
+  return sample_beckmann(u1, u2, ax, ay);
+}
+FACET_FN real ndf_sample_pdf(int ndf, v3 m, real ax, real ay, __constant const real* p) {
+  if (ndf == FACET_NDF_GGX) return ggx_D(m, ax, ay) * m.z;
+  if (ndf == FACET_NDF_BLINN_PHONG) return blinn_phong_D(m, p[FACET_P_EXPONENT_X]) * m.z;
+  return beckmann_D(m, ax, ay) * m.z;
+}
+
+/* G1(o, m) of the masking term, for the weak white furnace. Kelemen has none (1). */
+FACET_FN real facet_G1(int masking, int ndf, v3 o, v3 m, real ax, real ay) {
+  const real om = v3_dot(o, m);
+  switch (masking) {
+  case FACET_MASKING_COOK_TORRANCE:
+  case FACET_MASKING_COOK_TORRANCE_PRODUCT:
+    return vcavity_G1(m.z, o.z, fmax(om, (real)FACET_COS_MIN));
+  case FACET_MASKING_SMITH:
+  case FACET_MASKING_SMITH_CORRELATED: return smith_G1(ndf, o, ax, ay);
+  case FACET_MASKING_SMITH_WALTER: return R(1.0) / (R(1.0) + beckmann_lambda_walter(o, ax, ay));
+  case FACET_MASKING_SCHLICK_SMITH:
+    return schlick_smith_G1(o.z, sqrt(ax * ay) * R(0.797884560802865355879));
+  default: return R(1.0);
+  }
+}
+
+FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials) {
+  const uint lid = get_local_id(0), n = get_local_size(0);
+  scratch[lid] = c.r;
+  scratch[n + lid] = c.g;
+  scratch[2 * n + lid] = c.b;
+  scratch[3 * n + lid] = c.r * c.r;
+  scratch[4 * n + lid] = c.g * c.g;
+  scratch[5 * n + lid] = c.b * c.b;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (uint stride = n / 2; stride > 0; stride /= 2) {  /* pairwise: error grows as log2(n) */
+    if (lid < stride)
+      for (int k = 0; k < 6; ++k) scratch[k * n + lid] += scratch[k * n + lid + stride];
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid < 6) partials[get_group_id(0) * 6 + lid] = scratch[lid * n];
+}
+
+/* Points `first` .. `first + count` of the rule or sequence. qnodes holds the Gauss-Legendre
+ * rule on [0,1]: qn abscissae, then qn weights; point i is (node i / qn, node i % qn). */
+__kernel void facet_integrate(__constant real* params, int ndf, int masking, int fresnel, int diffuse,
+                              int quantity, int points, int sampler, real ox, real oy, real oz,
+                              __global const real* qnodes, uint qn, uint seed, uint first, uint count,
+                              __local real* scratch, __global real* partials) {
+  const uint i = get_global_id(0);
+  const uint idx = first + i;
+  const v3 o = v3_make(ox, oy, oz);
+  /* Locals, so that a specialized build compares constants without clang's warnings. */
+  const int ndf_id = FACET_NDF_ID, masking_id = FACET_MASKING_ID, fresnel_id = FACET_FRESNEL_ID;
+  const int diffuse_id = FACET_DIFFUSE_ID, compensate_id = FACET_COMPENSATE_ID;
+  const int quantity_id = FACET_QUANTITY_ID, points_id = FACET_POINTS_ID, sampler_id = FACET_SAMPLER_ID;
+
+  real u1, u2, w = R(1.0);
+  if (points_id == FACET_POINTS_GAUSS_LEGENDRE) {
+    const uint a = min(idx / qn, qn - 1), b = idx % qn;
+    u1 = qnodes[a];
+    u2 = qnodes[b];
+    w = qnodes[qn + a] * qnodes[qn + b];
+  } else if (points_id == FACET_POINTS_SOBOL) {
+    u1 = unit_from_bits(reverse_bits(idx) ^ pcg_hash(seed));
+    u2 = unit_from_bits(sobol_dim1(idx) ^ pcg_hash(seed ^ 0x9e3779b9u));
+  } else {
+    u1 = unit_from_bits(pcg_hash(2u * idx ^ pcg_hash(seed)));
+    u2 = unit_from_bits(pcg_hash((2u * idx + 1u) ^ pcg_hash(seed + 1u)));
+  }
+
+  const real ax = map_alpha(ndf_id, params, 0), ay = map_alpha(ndf_id, params, 1);
+  const int over_m = quantity_id != FACET_QUANTITY_ALBEDO;
+  v3 d;           /* the direction in the integration domain (m, or l for ALBEDO) */
+  real inv_pdf;   /* 1 / its density per solid angle (0 where the sample has none) */
+  if ((sampler_id == FACET_SAMPLER_UNIFORM) | (sampler_id == FACET_SAMPLER_COSINE)) {
+    const int cosine = sampler_id == FACET_SAMPLER_COSINE;
+    d = cosine ? sample_cosine_hemisphere(u1, u2) : sample_uniform_hemisphere(u1, u2);
+    inv_pdf = cosine ? (d.z > R(0.0) ? FACET_PI / d.z : R(0.0)) : R(2.0) * FACET_PI;
+  } else {
+    v3 m;
+    real jac;
+    if (sampler_id == FACET_SAMPLER_SLOPE) {
+      const int clip = quantity_id == FACET_QUANTITY_ALBEDO   ? SLOPE_CLIP_REFLECT
+                       : quantity_id == FACET_QUANTITY_FURNACE ? SLOPE_CLIP_FACING
+                                                               : SLOPE_CLIP_NONE;
+      m = slope_map(u1, u2, ax, ay, o, clip, &jac);
+    } else if (sampler_id == FACET_SAMPLER_NDF) {
+      m = ndf_sample(ndf_id, u1, u2, ax, ay, params);
+      const real pdf = ndf_sample_pdf(ndf_id, m, ax, ay, params);
+      jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
+    } else {
+      m = sample_ggx_vndf(o, u1, u2, ax, ay);
+      const real pdf = ggx_G1(o, ax, ay) * fmax(v3_dot(o, m), R(0.0)) * ggx_D(m, ax, ay) / o.z;
+      jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
+    }
+    if (over_m) {
+      d = m;
+      inv_pdf = jac;
+    } else {  /* l = reflect(o, m), dω_l = 4 |o·m| dω_m (Walter 2007, eq. 14) */
+      const real om = v3_dot(o, m);
+      d = v3_make(R(2.0) * om * m.x - o.x, R(2.0) * om * m.y - o.y, R(2.0) * om * m.z - o.z);
+      inv_pdf = om > R(0.0) ? jac * R(4.0) * om : R(0.0);
+    }
+  }
+
+  rgb c;
+  if (quantity_id == FACET_QUANTITY_NDF) {
+    c = rgb_splat(d.z > R(0.0) ? facet_ndf_D(ndf_id, d, ax, ay, params) * d.z * inv_pdf * w : R(0.0));
+  } else if (quantity_id == FACET_QUANTITY_FURNACE) {
+    const real om = v3_dot(o, d);
+    const real g1 = facet_G1(masking_id, ndf_id, o, d, ax, ay);
+    const real D = facet_ndf_D(ndf_id, d, ax, ay, params);
+    c = rgb_splat(d.z > R(0.0) && om > R(0.0) ? g1 * om * D / o.z * inv_pdf * w : R(0.0));
+  } else {
+    /* The specular lobe through the sampler; the broad lobes (Lambert, Kulla-Conty) through
+     * cosine-weighted points from the same (u1, u2): f cosθ / pdf = π f, which integrates a
+     * constant exactly and the smooth f_ms with low variance. */
+    const facet_terms t = facet_brdf(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0,
+                                     params, d, o);
+    c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
+    if ((diffuse_id != FACET_DIFFUSE_NONE) | compensate_id) {
+      const v3 lc = sample_cosine_hemisphere(u1, u2);
+      const int ok = lc.z > (real)FACET_COS_MIN && o.z > (real)FACET_COS_MIN;
+      const rgb b = facet_broad(diffuse_id, compensate_id, params, lc.z, o.z);
+      c = rgb_add(c, rgb_scale(b, ok ? FACET_PI * w : R(0.0)));
+    }
+  }
+  if (i >= count) c = rgb_splat(R(0.0));
+  group_reduce(scratch, c, partials);
+}
+
+/* Sums the group partials (6 values each) of one segment per work-group: segment s covers
+ * groups [s·per_segment, (s + 1)·per_segment). out receives 6 values per segment. */
+__kernel void facet_reduce(__global const real* partials, uint per_segment, __local real* scratch,
+                           __global real* out) {
+  const uint lid = get_local_id(0), n = get_local_size(0), seg = get_group_id(0);
+  real acc[6] = {R(0.0), R(0.0), R(0.0), R(0.0), R(0.0), R(0.0)};
+  for (uint g = lid; g < per_segment; g += n)
+    for (int k = 0; k < 6; ++k) acc[k] += partials[(seg * per_segment + g) * 6 + k];
+  for (int k = 0; k < 6; ++k) scratch[k * n + lid] = acc[k];
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (uint stride = n / 2; stride > 0; stride /= 2) {
+    if (lid < stride)
+      for (int k = 0; k < 6; ++k) scratch[k * n + lid] += scratch[k * n + lid + stride];
+    barrier(CLK_LOCAL_MEM_FENCE);
+  }
+  if (lid < 6) out[seg * 6 + lid] = scratch[lid * n];
+}

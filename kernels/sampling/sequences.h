@@ -1,0 +1,38 @@
+/* Points in [0,1)²: hash-based pseudo-random numbers and the first two dimensions of Sobol'
+ * with a random digital shift (Owen 1995/ L'Ecuyer & Lemieux 2002: each shift gives an
+ * unbiased replicate, so independent shifts give a standard error). */
+#ifndef FACET_SAMPLING_SEQUENCES_H
+#define FACET_SAMPLING_SEQUENCES_H
+#include "../common/real.h"
+
+/* PCG hash (Jarzynski & Olano 2020, "Hash Functions for GPU Rendering"). */
+FACET_FN uint pcg_hash(uint v) {
+  const uint state = v * 747796405u + 2891336453u;
+  const uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+  return (word >> 22u) ^ word;
+}
+
+/* 24 high bits to [0, 1): exact in float, never 1. */
+FACET_FN real unit_from_bits(uint bits) { return (real)(bits >> 8) * R(5.9604644775390625e-8); }
+
+/* Sobol' dimension 0 is the van der Corput sequence (bit reversal); dimension 1 uses the
+ * direction numbers of x + 1: v_1 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1). */
+FACET_FN uint reverse_bits(uint v) {
+  v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+  v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+  v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
+  v = ((v >> 8) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8);
+  return (v >> 16) | (v << 16);
+}
+
+FACET_FN uint sobol_dim1(uint i) {
+  uint x = 0u, v = 0x80000000u;
+#pragma unroll
+  for (int k = 0; k < 32; ++k) {
+    x ^= ((i >> k) & 1u) ? v : 0u;
+    v ^= v >> 1;
+  }
+  return x;
+}
+
+#endif
