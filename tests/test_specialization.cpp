@@ -36,7 +36,7 @@ TEST(Specialization, KeysAndCache) {
   EvalOptions spec, gen;
   gen.specialized = false;
   const ProgramKey ks = eval_program_key(m, spec), kg = eval_program_key(m, gen);
-  EXPECT_EQ(ks.defines.size(), 4u);
+  EXPECT_EQ(ks.defines.size(), 5u);  // NDF, masking, Fresnel, diffuse, compensation
   EXPECT_TRUE(kg.defines.empty());
   EXPECT_NE(build_options(ks), build_options(kg));
   EXPECT_NE(build_options(ks).find("-cl-std=CL1.2"), std::string::npos);
