@@ -73,10 +73,9 @@ FACET_FN rgb facet_fresnel(int fresnel, real c, __constant const real* p) {
   }
 }
 
-/* E(μ) from the compensation table, linear between the cell centers μ_k = (k + ½)/K and
- * constant beyond the first and last. */
+/* E(μ) from the compensation table: linear in sqrt(μ) between the nodes μ_k = (k/(K − 1))². */
 FACET_FN real facet_ms_E(__constant const real* p, real mu) {
-  const real x = clamp(mu * (real)FACET_MS_TABLE_SIZE - R(0.5), R(0.0), (real)(FACET_MS_TABLE_SIZE - 1));
+  const real x = sqrt(clamp(mu, R(0.0), R(1.0))) * (real)(FACET_MS_TABLE_SIZE - 1);
   const int i = min((int)x, FACET_MS_TABLE_SIZE - 2);
   const real t = x - (real)i;
   return p[FACET_P_MS_TABLE + i] * (R(1.0) - t) + p[FACET_P_MS_TABLE + i + 1] * t;

@@ -56,6 +56,42 @@ FACET_FN real facet_G1(int masking, int ndf, v3 o, v3 m, real ax, real ay) {
   }
 }
 
+/* A direction in the integration domain (m for NDF and FURNACE, l for ALBEDO) from the point
+ * (u1, u2), and 1 / its density per solid angle in *inv_pdf (0 where it has none). */
+FACET_FN v3 draw(int sampler, int ndf, int quantity, real u1, real u2, v3 o, real ax, real ay,
+                 __constant const real* params, real* inv_pdf) {
+  if ((sampler == FACET_SAMPLER_UNIFORM) | (sampler == FACET_SAMPLER_COSINE)) {
+    const int cosine = sampler == FACET_SAMPLER_COSINE;
+    const v3 d = cosine ? sample_cosine_hemisphere(u1, u2) : sample_uniform_hemisphere(u1, u2);
+    *inv_pdf = cosine ? (d.z > R(0.0) ? FACET_PI / d.z : R(0.0)) : R(2.0) * FACET_PI;
+    return d;
+  }
+  v3 m;
+  real jac;
+  if (sampler == FACET_SAMPLER_SLOPE) {
+    const int clip = quantity == FACET_QUANTITY_ALBEDO    ? SLOPE_CLIP_REFLECT
+                     : quantity == FACET_QUANTITY_FURNACE ? SLOPE_CLIP_FACING
+                                                          : SLOPE_CLIP_NONE;
+    m = slope_map(u1, u2, ax, ay, o, clip, &jac);
+  } else if (sampler == FACET_SAMPLER_NDF) {
+    m = ndf_sample(ndf, u1, u2, ax, ay, params);
+    const real pdf = ndf_sample_pdf(ndf, m, ax, ay, params);
+    jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
+  } else {
+    m = sample_ggx_vndf(o, u1, u2, ax, ay);
+    const real pdf = ggx_G1(o, ax, ay) * fmax(v3_dot(o, m), R(0.0)) * ggx_D(m, ax, ay) / o.z;
+    jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
+  }
+  if (quantity != FACET_QUANTITY_ALBEDO) {
+    *inv_pdf = jac;
+    return m;
+  }
+  /* l = reflect(o, m), dω_l = 4 |o·m| dω_m (Walter 2007, eq. 14) */
+  const real om = v3_dot(o, m);
+  *inv_pdf = om > R(0.0) ? jac * R(4.0) * om : R(0.0);
+  return v3_make(R(2.0) * om * m.x - o.x, R(2.0) * om * m.y - o.y, R(2.0) * om * m.z - o.z);
+}
+
 FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials) {
   const uint lid = get_local_id(0), n = get_local_size(0);
   scratch[lid] = c.r;
@@ -102,39 +138,8 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
   }
 
   const real ax = map_alpha(ndf_id, params, 0), ay = map_alpha(ndf_id, params, 1);
-  const int over_m = quantity_id != FACET_QUANTITY_ALBEDO;
-  v3 d;           /* the direction in the integration domain (m, or l for ALBEDO) */
-  real inv_pdf;   /* 1 / its density per solid angle (0 where the sample has none) */
-  if ((sampler_id == FACET_SAMPLER_UNIFORM) | (sampler_id == FACET_SAMPLER_COSINE)) {
-    const int cosine = sampler_id == FACET_SAMPLER_COSINE;
-    d = cosine ? sample_cosine_hemisphere(u1, u2) : sample_uniform_hemisphere(u1, u2);
-    inv_pdf = cosine ? (d.z > R(0.0) ? FACET_PI / d.z : R(0.0)) : R(2.0) * FACET_PI;
-  } else {
-    v3 m;
-    real jac;
-    if (sampler_id == FACET_SAMPLER_SLOPE) {
-      const int clip = quantity_id == FACET_QUANTITY_ALBEDO   ? SLOPE_CLIP_REFLECT
-                       : quantity_id == FACET_QUANTITY_FURNACE ? SLOPE_CLIP_FACING
-                                                               : SLOPE_CLIP_NONE;
-      m = slope_map(u1, u2, ax, ay, o, clip, &jac);
-    } else if (sampler_id == FACET_SAMPLER_NDF) {
-      m = ndf_sample(ndf_id, u1, u2, ax, ay, params);
-      const real pdf = ndf_sample_pdf(ndf_id, m, ax, ay, params);
-      jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
-    } else {
-      m = sample_ggx_vndf(o, u1, u2, ax, ay);
-      const real pdf = ggx_G1(o, ax, ay) * fmax(v3_dot(o, m), R(0.0)) * ggx_D(m, ax, ay) / o.z;
-      jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
-    }
-    if (over_m) {
-      d = m;
-      inv_pdf = jac;
-    } else {  /* l = reflect(o, m), dω_l = 4 |o·m| dω_m (Walter 2007, eq. 14) */
-      const real om = v3_dot(o, m);
-      d = v3_make(R(2.0) * om * m.x - o.x, R(2.0) * om * m.y - o.y, R(2.0) * om * m.z - o.z);
-      inv_pdf = om > R(0.0) ? jac * R(4.0) * om : R(0.0);
-    }
-  }
+  real inv_pdf;
+  const v3 d = draw(sampler_id, ndf_id, quantity_id, u1, u2, o, ax, ay, params, &inv_pdf);
 
   rgb c;
   if (quantity_id == FACET_QUANTITY_NDF) {
@@ -178,4 +183,21 @@ __kernel void facet_reduce(__global const real* partials, uint per_segment, __lo
     barrier(CLK_LOCAL_MEM_FENCE);
   }
   if (lid < 6) out[seg * 6 + lid] = scratch[lid * n];
+}
+
+/* Directions for the χ² tests of the samplers (tests/test_samplers.cpp): out holds 4 planes of
+ * count values, x, y, z and the density (1/inv_pdf) of the direction in the quantity's domain. */
+__kernel void facet_sample(__constant real* params, int ndf, int quantity, int sampler, real ox, real oy, real oz,
+                           uint seed, uint count, __global real* out) {
+  const uint i = get_global_id(0);
+  if (i >= count) return;
+  const real u1 = unit_from_bits(pcg_hash(2u * i ^ pcg_hash(seed)));
+  const real u2 = unit_from_bits(pcg_hash((2u * i + 1u) ^ pcg_hash(seed + 1u)));
+  const real ax = map_alpha(ndf, params, 0), ay = map_alpha(ndf, params, 1);
+  real inv_pdf;
+  const v3 d = draw(sampler, ndf, quantity, u1, u2, v3_make(ox, oy, oz), ax, ay, params, &inv_pdf);
+  out[i] = d.x;
+  out[count + i] = d.y;
+  out[2 * count + i] = d.z;
+  out[3 * count + i] = inv_pdf > R(0.0) ? R(1.0) / inv_pdf : R(0.0);
 }

@@ -130,6 +130,34 @@ Integrator::Sums Integrator::launch(const Integral& in, const Estimator& e, cons
   return s;
 }
 
+std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sampler, size_t n, unsigned seed) {
+  validate(in.material);
+  IntegrateOptions o;
+  o.specialized = false;
+  const cl::Program& program = cache_.get(integrate_program_key(in, Estimator{FACET_POINTS_RANDOM, sampler}, o));
+  cl::Kernel k(program, "facet_sample");
+  const auto packed = pack_params(in.material);
+  cl::Buffer params = upload_as<float>(rt_, std::vector<double>(packed.begin(), packed.end()));
+  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
+  const glm::dvec3 dir = glm::normalize(in.o);
+  int a = 0;
+  k.setArg(a++, params);
+  k.setArg(a++, int(in.material.ndf));
+  k.setArg(a++, int(in.quantity));
+  k.setArg(a++, int(sampler));
+  for (double c : {dir.x, dir.y, dir.z}) k.setArg(a++, float(c));
+  k.setArg(a++, cl_uint(seed));
+  k.setArg(a++, cl_uint(n));
+  k.setArg(a++, out);
+  const size_t local = 128, global = (n + local - 1) / local * local;
+  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local));
+  std::vector<double> v(4 * n);
+  read_as<float>(rt_, out, 4 * n, v.data());
+  std::vector<glm::dvec4> r(n);
+  for (size_t i = 0; i < n; ++i) r[i] = {v[i], v[n + i], v[2 * n + i], v[3 * n + i]};
+  return r;
+}
+
 Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samples, const IntegrateOptions& o) {
   validate(in_raw.material);
   Integral in = in_raw;

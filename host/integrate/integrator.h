@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "cl/program_cache.h"
 #include "model/material.h"
@@ -50,6 +51,10 @@ class Integrator {
   // Throws std::invalid_argument for a quantity the model lacks (ndf and furnace of Ward,
   // Ward-GMD and Ashikhmin-Shirley, which have no D) or an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
+
+  // n directions of a sampler, in the integral's domain (m, or l for albedo), each with its
+  // density per solid angle (w = pdf), from the generic float program. For the χ² tests.
+  std::vector<glm::dvec4> sample(const Integral& in, facet_sampler s, size_t n, unsigned seed = 1);
 
  private:
   struct Sums {

@@ -24,7 +24,7 @@ struct Material {
   Rgb eta{0.2, 0.92, 1.1}, k{3.9, 2.45, 2.14};  // gold at ~650/550/450 nm (pbrt's Au)
   Rgb diffuse_albedo{0.5, 0.5, 0.5};
   // Kulla-Conty energy compensation (host/integrate/compensation.h builds it from facet's own
-  // directional-albedo table): E(μ) at μ_k = (k + ½)/K, E_avg and the Fresnel tint F_ms.
+  // directional-albedo table): E(μ) at μ_k = (k/(K − 1))², E_avg and the Fresnel tint F_ms.
   bool compensate = false;
   std::array<double, FACET_MS_TABLE_SIZE> ms_table{};
   double ms_eavg = 0;

@@ -11,7 +11,7 @@ namespace facet::ref {
 
 namespace {
 
-constexpr double kTol = 1e-12;
+constexpr double kTol = 1e-11;  // relative, per level; kinks (the V-cavity min) stop short of it
 using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
 
 // The lobe widths the slope map uses (as kernels/integrate.cl's map_alpha).
@@ -27,39 +27,54 @@ void map_alphas(const Material& m, double& ax, double& ay) {
   }
 }
 
-// ∫₀¹ du ∫₀^{2π} dφ  g(m(u, φ)) · dω_m/(du dφ), with dω = cos³θ αx αy ρ dρ dφ, ρ = u/(1 − u).
+enum class Clip { None, Facing, Reflect };
+
+// ∫₀¹ du ∫₀^{2π} dφ  g(m(u, φ)) · dω_m/(du dφ), with dω = cos³θ αx αy ρ dρ dφ, ρ = t/(1 − t),
+// t = u·t_max(φ): the slope radius is cut where o·m ≤ 0 (Facing) or where reflect(o, m) falls
+// below the horizon (Reflect), as kernels/sampling/microfacet.h derives, so that the
+// integrand has no discontinuity inside the domain.
 template <typename G>
-Integral over_m(const Material& mat, G g) {
+Integral over_m(const Material& mat, const glm::dvec3& o, Clip clip, G g) {
   double ax, ay;
   map_alphas(mat, ax, ay);
   double err_outer = 0, err_inner_max = 0;
-  auto outer = [&](double u) {
-    if (u >= 1) return 0.0;
-    const double rho = u / (1 - u), drho = 1 / ((1 - u) * (1 - u));
-    auto inner = [&](double phi) {
-      const double sx = ax * rho * std::cos(phi), sy = ay * rho * std::sin(phi);
-      const glm::dvec3 m = glm::normalize(glm::dvec3(-sx, -sy, 1));
+  auto outer = [&](double phi) {
+    const double A = -ax * std::cos(phi), B = -ay * std::sin(phi);
+    const double P = o.x * A + o.y * B, Q = A * A + B * B, S = std::sqrt(P * P + o.z * o.z * Q);
+    double t_max = 1;
+    if (clip == Clip::Reflect) {
+      const double rho = P >= 0 ? (P + S) / (o.z * Q) : o.z / (S - P);
+      t_max = rho / (1 + rho);
+    } else if (clip == Clip::Facing && P < 0) {
+      const double rho = o.z / -P;
+      t_max = rho / (1 + rho);
+    }
+    auto inner = [&](double u) {
+      const double t = u * t_max;
+      if (t >= 1) return 0.0;
+      const double rho = t / (1 - t), drho = t_max / ((1 - t) * (1 - t));
+      const glm::dvec3 m = glm::normalize(glm::dvec3(-ax * rho * std::cos(phi), -ay * rho * std::sin(phi), 1));
       return g(m) * m.z * m.z * m.z * ax * ay * rho * drho;
     };
     double e = 0;
-    const double v = GK::integrate(inner, 0.0, 2 * M_PI, 12, kTol, &e);
+    const double v = GK::integrate(inner, 0.0, 1.0, 10, kTol, &e);
     err_inner_max = std::max(err_inner_max, e);
     return v;
   };
   Integral r;
-  r.value = GK::integrate(outer, 0.0, 1.0, 15, kTol, &err_outer);
-  r.error_estimate = err_outer + err_inner_max;
+  r.value = GK::integrate(outer, 0.0, 2 * M_PI, 10, kTol, &err_outer);
+  r.error_estimate = err_outer + 2 * M_PI * err_inner_max;
   return r;
 }
 
 }  // namespace
 
 Integral integrate_ndf(const Material& m) {
-  return over_m(m, [&](const glm::dvec3& h) { return ndf_D(m, h) * h.z; });
+  return over_m(m, {0, 0, 1}, Clip::None, [&](const glm::dvec3& h) { return ndf_D(m, h) * h.z; });
 }
 
 Integral integrate_furnace(const Material& m, const glm::dvec3& o) {
-  return over_m(m, [&](const glm::dvec3& h) {
+  return over_m(m, o, Clip::Facing, [&](const glm::dvec3& h) {
     const double om = glm::dot(o, h);
     return om > 0 ? masking_G1(m, o, h) * om * ndf_D(m, h) / o.z : 0.0;
   });
@@ -69,7 +84,7 @@ Integral integrate_albedo(const Material& m, const glm::dvec3& o, int channel) {
   Material spec = m;
   spec.diffuse = FACET_DIFFUSE_NONE;
   spec.compensate = false;
-  Integral r = over_m(m, [&](const glm::dvec3& h) {
+  Integral r = over_m(m, o, Clip::Reflect, [&](const glm::dvec3& h) {
     const double om = glm::dot(o, h);
     if (om <= 0) return 0.0;
     const glm::dvec3 l = 2 * om * h - o;

@@ -205,9 +205,9 @@ Terms eval(const Material& m, const glm::dvec3& l, const glm::dvec3& v) {
 }
 
 double ms_table_E(const Material& m, double mu) {
-  // Piecewise linear through (μ_k, E_k), μ_k = (k + ½)/K, constant outside [μ_0, μ_{K−1}].
+  // Piecewise linear in sqrt(μ) through the nodes μ_k = (k/(K − 1))².
   const int K = FACET_MS_TABLE_SIZE;
-  const double x = std::clamp(mu * K - 0.5, 0.0, double(K - 1));
+  const double x = std::sqrt(std::clamp(mu, 0.0, 1.0)) * (K - 1);
   const int i = std::min(int(x), K - 2);
   return m.ms_table[i] + (x - i) * (m.ms_table[i + 1] - m.ms_table[i]);
 }

@@ -75,7 +75,8 @@ enum facet_quantity { FACET_QUANTITY_LIST(FACET_ENUM_QUANTITY_) FACET_QUANTITY_C
 enum facet_points { FACET_POINTS_LIST(FACET_ENUM_POINTS_) FACET_POINTS_COUNT };
 enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT };
 
-/* Kulla-Conty energy compensation table: E(μ) at μ_k = (k + ½)/FACET_MS_TABLE_SIZE. */
+/* Kulla-Conty energy compensation table: E(μ) at μ_k = (k/(K − 1))², K = FACET_MS_TABLE_SIZE:
+ * both ends included, denser near grazing where E changes fastest. */
 #define FACET_MS_TABLE_SIZE 64
 
 /* Parameter layout: the kernels read params[FACET_P_...] from one array of reals.

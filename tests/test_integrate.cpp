@@ -1,0 +1,187 @@
+// Hemisphere integrals on the device against identities, closed forms and the double
+// reference (nested adaptive Gauss-Kronrod, host/reference/integrate_ref.h).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "integrate/compensation.h"
+#include "integrate/quantities.h"
+#include "reference/integrate_ref.h"
+#include "support/device.h"
+
+namespace facet::test {
+namespace {
+
+Integrator& integrator() {
+  static Integrator in(runtime(), programs());
+  return in;
+}
+
+Material mat(facet_ndf ndf, facet_masking g, double ax, double ay = -1) {
+  Material m;
+  m.ndf = ndf, m.masking = g, m.fresnel = FACET_FRESNEL_NONE;
+  m.alpha_x = ax, m.alpha_y = ay < 0 ? ax : ay;
+  return m;
+}
+
+const Estimator kQuadrature{};
+
+// Float kernels: the pairwise sums of ~65k float terms carry ~1e-7; 1e-6 is the bar.
+TEST(Integrate, NdfIsOneWithQuadrature) {
+  std::vector<Material> ms;
+  for (facet_ndf n : {FACET_NDF_BECKMANN, FACET_NDF_GGX})
+    for (auto [ax, ay] : {std::pair{1e-3, 1e-3}, {0.1, 0.1}, {1.0, 1.0}, {0.01, 1.0}, {0.3, 0.03}, {3.0, 3.0}})
+      ms.push_back(mat(n, FACET_MASKING_NONE, ax, ay));
+  for (double m : {1e-3, 0.01, 0.3, 1.0}) ms.push_back(mat(FACET_NDF_GAUSSIAN, FACET_MASKING_NONE, m));
+  for (double e : {0.0, 1.0, 100.0, 1e4}) {
+    Material m = mat(FACET_NDF_BLINN_PHONG, FACET_MASKING_NONE, 1);
+    m.exponent_x = e;
+    ms.push_back(m);
+  }
+  for (const auto& m : ms) {
+    const Estimate e = integrator().run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, kQuadrature, 65536);
+    EXPECT_NEAR(e.value[0], 1.0, 1e-6) << model_label(m) << " alpha " << m.alpha_x << "x" << m.alpha_y << " e "
+                                       << m.exponent_x;
+  }
+}
+
+TEST(Integrate, FurnaceIsOneForMatchedSmithAndTheVCavity) {
+  for (auto [n, g] : {std::pair{FACET_NDF_GGX, FACET_MASKING_SMITH}, {FACET_NDF_BECKMANN, FACET_MASKING_SMITH},
+                      {FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED}, {FACET_NDF_GGX, FACET_MASKING_COOK_TORRANCE},
+                      {FACET_NDF_BECKMANN, FACET_MASKING_COOK_TORRANCE}})
+    for (auto [ax, ay] : {std::pair{0.05, 0.05}, {0.5, 0.5}, {1.0, 0.1}})
+      for (double t : {0.0, 30.0, 60.0, 80.0}) {
+        const Material m = mat(n, g, ax, ay);
+        const Estimate e = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256);
+        // The V-cavity's min() puts a kink inside the domain: quadrature converges as O(h²) there.
+        EXPECT_NEAR(e.value[0], 1.0, 1e-4) << model_label(m) << " alpha " << ax << "x" << ay << " theta " << t;
+      }
+}
+
+TEST(Integrate, FurnaceDiffersForApproximationsAndMismatchedLambda) {
+  const auto furnace = [](const Material& m, double t) {
+    return integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256).value[0];
+  };
+  // Schlick-Smith and Beckmann's Λ on GGX: off by far more than the quadrature's 1e-5.
+  EXPECT_GT(std::abs(furnace(mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH, 0.5), 70) - 1), 1e-2);
+  EXPECT_GT(std::abs(furnace(mat(FACET_NDF_GGX, FACET_MASKING_SMITH_WALTER, 0.5), 70) - 1), 1e-2);
+  // Walter's rational fit of Beckmann's own Λ is close, but measurably not exact.
+  EXPECT_GT(std::abs(furnace(mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH_WALTER, 0.5), 80) - 1), 1e-4);
+}
+
+// At normal incidence with G = F = 1, E = ∫ D/(4 n·v) (n·l)... = ∫_{θm < 45°} D (n·m) dω_m,
+// since dω_l = 4 (v·m) dω_m and l stays above the horizon while θm < 45°. That is the
+// projected-area CDF at 45°: tan²/(α² + tan²) = 1/(1 + α²) for GGX and 1 − exp(−1/α²) for Beckmann.
+TEST(Integrate, AlbedoAtNormalIncidenceClosedForms) {
+  for (double a : {0.05, 0.3, 0.5, 1.0, 2.0}) {
+    const double ggx = integrator().run({FACET_QUANTITY_ALBEDO, mat(FACET_NDF_GGX, FACET_MASKING_NONE, a), {0, 0, 1}},
+                                        kQuadrature, 65536).value[0];
+    const double beck = integrator().run({FACET_QUANTITY_ALBEDO, mat(FACET_NDF_BECKMANN, FACET_MASKING_NONE, a), {0, 0, 1}},
+                                         kQuadrature, 65536).value[0];
+    EXPECT_NEAR(ggx, 1 / (1 + a * a), 2e-6) << "alpha " << a;
+    EXPECT_NEAR(beck, 1 - std::exp(-1 / (a * a)), 2e-6) << "alpha " << a;
+  }
+}
+
+struct Case {
+  Material m;
+  double theta;
+};
+
+std::vector<Case> reference_cases() {
+  std::vector<Case> c;
+  Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.3);
+  m.fresnel = FACET_FRESNEL_SCHLICK;
+  c.push_back({m, 45});
+  m = mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH, 0.1, 0.4);
+  m.fresnel = FACET_FRESNEL_DIELECTRIC, m.diffuse = FACET_DIFFUSE_LAMBERT, m.diffuse_albedo = {0.3, 0.3, 0.3};
+  c.push_back({m, 70});
+  m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH, 0.8);
+  m.fresnel = FACET_FRESNEL_CONDUCTOR;
+  c.push_back({m, 20});
+  m = mat(FACET_NDF_WARD, FACET_MASKING_NONE, 0.2, 0.05);
+  c.push_back({m, 30});
+  m = mat(FACET_NDF_ASHIKHMIN_SHIRLEY, FACET_MASKING_NONE, 1);
+  m.exponent_x = 200, m.exponent_y = 20, m.fresnel = FACET_FRESNEL_SCHLICK;
+  c.push_back({m, 50});
+  m = mat(FACET_NDF_BLINN_PHONG, FACET_MASKING_SMITH_CORRELATED, 1);
+  m.exponent_x = 500;
+  c.push_back({m, 60});
+  m = mat(FACET_NDF_GAUSSIAN, FACET_MASKING_SCHLICK_SMITH, 0.25);
+  c.push_back({m, 85});
+  return c;
+}
+
+TEST(Integrate, QuadratureMatchesTheReference) {
+  for (const auto& c : reference_cases()) {
+    const auto ref = ref::integrate_albedo(c.m, outgoing(c.theta));
+    // Boost's estimate (the sum of |Gauss − Kronrod| over the finest intervals) is pessimistic;
+    // it stays above 1e-10 only for the Ward and Ashikhmin-Shirley lobes.
+    EXPECT_LE(ref.error_estimate, FACET_NDF_IS_LOBE(c.m.ndf) ? 1e-7 : 1e-10) << model_label(c.m);
+    const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, kQuadrature, 256 * 256);
+    EXPECT_NEAR(e.value[0], ref.value, 1e-5 + 4 * e.error_estimate[0]) << model_label(c.m) << " theta " << c.theta;
+  }
+}
+
+// Every MC and RQMC estimator lands within 4σ of the reference (σ its own error estimate;
+// plus 1e-6 for the float sums). Fixed seeds: the test is deterministic.
+TEST(Integrate, MonteCarloWithinFourSigma) {
+  for (const auto& c : reference_cases()) {
+    const double ref = ref::integrate_albedo(c.m, outgoing(c.theta)).value;
+    for (const Estimator& est : all_estimators()) {
+      if (est.points == FACET_POINTS_GAUSS_LEGENDRE) continue;
+      const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 16);
+      EXPECT_GT(e.error_estimate[0], 0) << est.name();
+      EXPECT_LE(std::abs(e.value[0] - ref), 4 * e.error_estimate[0] + 1e-6)
+          << est.name() << " " << model_label(c.m) << " theta " << c.theta << ": " << e.value[0] << " vs " << ref
+          << " ± " << e.error_estimate[0];
+    }
+  }
+  const Material m = mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH, 0.4);
+  const double ref_ndf = ref::integrate_ndf(m).value, ref_f = ref::integrate_furnace(m, outgoing(50)).value;
+  for (const Estimator& est : all_estimators()) {
+    if (est.points == FACET_POINTS_GAUSS_LEGENDRE) continue;
+    const Estimate n = integrator().run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, est, 1 << 16);
+    const Estimate f = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(50)}, est, 1 << 16);
+    EXPECT_LE(std::abs(n.value[0] - ref_ndf), 4 * n.error_estimate[0] + 1e-6) << est.name();
+    EXPECT_LE(std::abs(f.value[0] - ref_f), 4 * f.error_estimate[0] + 1e-6) << est.name();
+  }
+}
+
+TEST(Integrate, CompensatedAlbedoIsOne) {
+  for (auto [n, a] : {std::pair{FACET_NDF_GGX, 0.2}, {FACET_NDF_GGX, 0.6}, {FACET_NDF_GGX, 1.0}, {FACET_NDF_BECKMANN, 0.7}}) {
+    Material m = mat(n, FACET_MASKING_SMITH_CORRELATED, a);
+    const double before = integrator().run({FACET_QUANTITY_ALBEDO, m, outgoing(75)}, kQuadrature, 65536).value[0];
+    add_compensation(m, integrator());
+    EXPECT_LT(before, 0.99) << "the uncompensated lobe loses energy";
+    for (double t : {0.0, 30.0, 60.0, 75.0, 85.0}) {
+      const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, m, outgoing(t)}, kQuadrature, 65536);
+      // Exact at the table's 64 nodes; between them the residue is the linear interpolation of
+      // E(μ) (measured ≤ 6.2e-5 at α = 1 over θ = 0…89°).
+      EXPECT_NEAR(e.value[0], 1.0, 2e-4) << model_label(m) << " alpha " << a << " theta " << t;
+    }
+  }
+}
+
+TEST(Integrate, SpecializedMatchesGeneric) {
+  for (const auto& c : reference_cases())
+    for (const Estimator& est : {kQuadrature, Estimator{FACET_POINTS_SOBOL, FACET_SAMPLER_NDF}}) {
+      IntegrateOptions gen;
+      gen.specialized = false;
+      const Estimate a = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 14);
+      const Estimate b = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 14, gen);
+      EXPECT_NEAR(a.value[0], b.value[0], 1e-6 * std::max(1.0, std::abs(b.value[0]))) << model_label(c.m) << " " << est.name();
+    }
+}
+
+TEST(Integrate, BadRequests) {
+  const Material ward = mat(FACET_NDF_WARD, FACET_MASKING_NONE, 0.2);
+  EXPECT_THROW(integrator().run({FACET_QUANTITY_NDF, ward, {0, 0, 1}}, kQuadrature, 1024), std::invalid_argument);
+  const Material k = mat(FACET_NDF_GGX, FACET_MASKING_KELEMEN, 0.2);
+  EXPECT_THROW(integrator().run({FACET_QUANTITY_FURNACE, k, {0, 0, 1}}, kQuadrature, 1024), std::invalid_argument);
+  EXPECT_THROW(integrator().run({FACET_QUANTITY_ALBEDO, k, {1, 0, 0}}, kQuadrature, 1024), std::invalid_argument);
+  EXPECT_THROW(parse_estimator("mc-bogus"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace facet::test
