@@ -26,6 +26,13 @@ Material mat(facet_ndf ndf, facet_masking g, double ax, double ay = -1) {
 
 const Estimator kQuadrature{};
 
+// One program for many models and estimators: builds dominate otherwise.
+IntegrateOptions generic() {
+  IntegrateOptions o;
+  o.specialized = false;
+  return o;
+}
+
 // Float kernels: the pairwise sums of ~65k float terms carry ~1e-7; 1e-6 is the bar.
 TEST(Integrate, NdfIsOneWithQuadrature) {
   std::vector<Material> ms;
@@ -130,7 +137,7 @@ TEST(Integrate, MonteCarloWithinFourSigma) {
     const double ref = ref::integrate_albedo(c.m, outgoing(c.theta)).value;
     for (const Estimator& est : all_estimators()) {
       if (est.points == FACET_POINTS_GAUSS_LEGENDRE) continue;
-      const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 16);
+      const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 16, generic());
       EXPECT_GT(e.error_estimate[0], 0) << est.name();
       EXPECT_LE(std::abs(e.value[0] - ref), 4 * e.error_estimate[0] + 1e-6)
           << est.name() << " " << model_label(c.m) << " theta " << c.theta << ": " << e.value[0] << " vs " << ref
@@ -141,8 +148,8 @@ TEST(Integrate, MonteCarloWithinFourSigma) {
   const double ref_ndf = ref::integrate_ndf(m).value, ref_f = ref::integrate_furnace(m, outgoing(50)).value;
   for (const Estimator& est : all_estimators()) {
     if (est.points == FACET_POINTS_GAUSS_LEGENDRE) continue;
-    const Estimate n = integrator().run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, est, 1 << 16);
-    const Estimate f = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(50)}, est, 1 << 16);
+    const Estimate n = integrator().run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, est, 1 << 16, generic());
+    const Estimate f = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(50)}, est, 1 << 16, generic());
     EXPECT_LE(std::abs(n.value[0] - ref_ndf), 4 * n.error_estimate[0] + 1e-6) << est.name();
     EXPECT_LE(std::abs(f.value[0] - ref_f), 4 * f.error_estimate[0] + 1e-6) << est.name();
   }
