@@ -98,24 +98,17 @@ FACET_FN rgb facet_broad(int diffuse, int compensate, __constant const real* p, 
   return f;
 }
 
-FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse, int compensate,
-                                __constant const real* p, v3 l, v3 v) {
+/* The BRDF given its half vector: h = normalize(l + v), vh = v·h, len2 = |l + v|². Integrators
+ * that draw h call this directly: recomputing h from l + v in float tilts it by ~ε/|l + v|, which
+ * at grazing angles and α ~ 1e-4 is a visible fraction of the lobe width. */
+FACET_FN facet_terms facet_brdf_half(int ndf, int masking, int fresnel, int diffuse, int compensate,
+                                     __constant const real* p, v3 l, v3 v, v3 h, real vh, real len2) {
   facet_terms t;
   const int valid = l.z > (real)FACET_COS_MIN && v.z > (real)FACET_COS_MIN;
   /* Clamped cosines keep every lane finite; invalid lanes are zeroed at the end. */
   const real nl = fmax(l.z, (real)FACET_COS_MIN);
   const real nv = fmax(v.z, (real)FACET_COS_MIN);
-  /* l + v, with its z from the clamped cosines so that |l + v| > 0 even for v = −l. */
-  const v3 hs = v3_make(l.x + v.x, l.y + v.y, nl + nv);
-  const real len2 = v3_dot(hs, hs);
-  const real inv_len = rsqrt(len2);
-  const v3 h = v3_make(hs.x * inv_len, hs.y * inv_len, hs.z * inv_len);
   const real nh = h.z;
-  /* v·h = l·h = |l + v|/2 for unit vectors. This form is symmetric in l and v (reciprocity holds
-   * to the last bit) and well conditioned for inputs that are unit only to float precision: the
-   * dot product v·h errs by 2(|v| − 1)/(1 + l·v) relative, which grows without bound as v → −l.
-   * Clamped to 1: above it (v = l, rounding) Schlick's (1 − v·h)⁵ would turn negative. */
-  const real vh = clamp(R(0.5) * len2 * inv_len, (real)FACET_COS_MIN, R(1.0));
   const real ax = facet_alpha_x(ndf, p);
   const real ay = facet_alpha_y(ndf, p);
 
@@ -140,6 +133,23 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse, 
   const rgb f = rgb_add(spec, facet_broad(diffuse, compensate, p, nl, nv));
   t.f = rgb_make(valid ? f.r : R(0.0), valid ? f.g : R(0.0), valid ? f.b : R(0.0));
   return t;
+}
+
+FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse, int compensate,
+                                __constant const real* p, v3 l, v3 v) {
+  const real nl = fmax(l.z, (real)FACET_COS_MIN);
+  const real nv = fmax(v.z, (real)FACET_COS_MIN);
+  /* l + v, with its z from the clamped cosines so that |l + v| > 0 even for v = −l. */
+  const v3 hs = v3_make(l.x + v.x, l.y + v.y, nl + nv);
+  const real len2 = v3_dot(hs, hs);
+  const real inv_len = rsqrt(len2);
+  const v3 h = v3_make(hs.x * inv_len, hs.y * inv_len, hs.z * inv_len);
+  /* v·h = l·h = |l + v|/2 for unit vectors. This form is symmetric in l and v (reciprocity holds
+   * to the last bit) and well conditioned for inputs that are unit only to float precision: the
+   * dot product v·h errs by 2(|v| − 1)/(1 + l·v) relative, which grows without bound as v → −l.
+   * Clamped to 1: above it (v = l, rounding) Schlick's (1 − v·h)⁵ would turn negative. */
+  const real vh = clamp(R(0.5) * len2 * inv_len, (real)FACET_COS_MIN, R(1.0));
+  return facet_brdf_half(ndf, masking, fresnel, diffuse, compensate, p, l, v, h, vh, len2);
 }
 
 #endif

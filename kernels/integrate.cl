@@ -59,7 +59,8 @@ FACET_FN real facet_G1(int masking, int ndf, v3 o, v3 m, real ax, real ay) {
 /* A direction in the integration domain (m for NDF and FURNACE, l for ALBEDO) from the point
  * (u1, u2), and 1 / its density per solid angle in *inv_pdf (0 where it has none). */
 FACET_FN v3 draw(int sampler, int ndf, int quantity, real u1, real u2, v3 o, real ax, real ay,
-                 __constant const real* params, real* inv_pdf) {
+                 __constant const real* params, real* inv_pdf, v3* m_out) {
+  *m_out = v3_make(R(0.0), R(0.0), R(0.0)); /* set when the sampler draws m */
   if ((sampler == FACET_SAMPLER_UNIFORM) | (sampler == FACET_SAMPLER_COSINE)) {
     const int cosine = sampler == FACET_SAMPLER_COSINE;
     const v3 d = cosine ? sample_cosine_hemisphere(u1, u2) : sample_uniform_hemisphere(u1, u2);
@@ -88,6 +89,7 @@ FACET_FN v3 draw(int sampler, int ndf, int quantity, real u1, real u2, v3 o, rea
   }
   /* l = reflect(o, m), dω_l = 4 |o·m| dω_m (Walter 2007, eq. 14) */
   const real om = v3_dot(o, m);
+  *m_out = m;
   *inv_pdf = om > R(0.0) ? jac * R(4.0) * om : R(0.0);
   return v3_make(R(2.0) * om * m.x - o.x, R(2.0) * om * m.y - o.y, R(2.0) * om * m.z - o.z);
 }
@@ -139,7 +141,8 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
 
   const real ax = map_alpha(ndf_id, params, 0), ay = map_alpha(ndf_id, params, 1);
   real inv_pdf;
-  const v3 d = draw(sampler_id, ndf_id, quantity_id, u1, u2, o, ax, ay, params, &inv_pdf);
+  v3 drawn_m;
+  const v3 d = draw(sampler_id, ndf_id, quantity_id, u1, u2, o, ax, ay, params, &inv_pdf, &drawn_m);
 
   rgb c;
   if (quantity_id == FACET_QUANTITY_NDF) {
@@ -153,8 +156,13 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     /* The specular lobe through the sampler; the broad lobes (Lambert, Kulla-Conty) through
      * cosine-weighted points from the same (u1, u2): f cosθ / pdf = π f, which integrates a
      * constant exactly and the smooth f_ms with low variance. */
-    const facet_terms t = facet_brdf(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0,
-                                     params, d, o);
+    /* With a drawn m, evaluate at it (facet_brdf_half): |l + o| = 2 o·m for l = reflect(o, m). */
+    const real om = v3_dot(o, drawn_m);
+    const int drawn = drawn_m.z > R(0.0);
+    const facet_terms t =
+        drawn ? facet_brdf_half(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0, params, d, o, drawn_m,
+                                clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om)
+              : facet_brdf(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0, params, d, o);
     c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
     if ((diffuse_id != FACET_DIFFUSE_NONE) | compensate_id) {
       const v3 lc = sample_cosine_hemisphere(u1, u2);
@@ -195,7 +203,8 @@ __kernel void facet_sample(__constant real* params, int ndf, int quantity, int s
   const real u2 = unit_from_bits(pcg_hash((2u * i + 1u) ^ pcg_hash(seed + 1u)));
   const real ax = map_alpha(ndf, params, 0), ay = map_alpha(ndf, params, 1);
   real inv_pdf;
-  const v3 d = draw(sampler, ndf, quantity, u1, u2, v3_make(ox, oy, oz), ax, ay, params, &inv_pdf);
+  v3 drawn_m;
+  const v3 d = draw(sampler, ndf, quantity, u1, u2, v3_make(ox, oy, oz), ax, ay, params, &inv_pdf, &drawn_m);
   out[i] = d.x;
   out[count + i] = d.y;
   out[2 * count + i] = d.z;

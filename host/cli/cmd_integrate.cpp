@@ -89,7 +89,9 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
                   "Estimator: quadrature (default), mc-uniform, mc-cosine, mc-ndf, mc-vndf, rqmc-uniform, "
                   "rqmc-cosine, rqmc-ndf, rqmc-vndf");
   a->o_samples = cmd->add_option("--samples", a->samples, "Samples per integral (quadrature: nodes of the finer rule; default 65536)");
-  cmd->add_option("--tol", a->tol, "Pick the fastest estimator whose error estimate reaches this tolerance");
+  cmd->add_option("--tol", a->tol,
+                  "ndf, furnace, albedo: pick the fastest estimator whose error estimate reaches this tolerance; "
+                  "avg-albedo, table: refine each quadrature until its error estimate reaches it");
   cmd->add_option("--mu-size", a->mu_size, "table: μ cells (default 32)");
   cmd->add_option("--alpha-size", a->alpha_size, "table: roughness cells (default 32), α = r²");
   cmd->add_option("--output,-o", a->output, "table: write PREFIX.exr and PREFIX.csv");
@@ -121,7 +123,10 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
       return;
     }
     nlohmann::json j{{"quantity", a->quantity}, {"model", material_json(m)}};
-    if (a->tol > 0) {
+    const bool tabulated = a->quantity == "table" || a->quantity == "avg-albedo";
+    if (a->tol > 0 && tabulated) {
+      effort.tol = a->tol;  // many integrals: refine each quadrature to the tolerance
+    } else if (a->tol > 0) {
       const facet_quantity q = a->quantity == "ndf" ? FACET_QUANTITY_NDF
                                : a->quantity == "furnace" ? FACET_QUANTITY_FURNACE
                                                           : FACET_QUANTITY_ALBEDO;
@@ -153,7 +158,8 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
       for (const auto& c : t.cells) values.push_back(point_json(c, true)), samples += c.e.samples;
       for (const auto& c : t.averages) avgs.push_back(point_json(c, true)), samples += c.e.samples;
       j.update({{"value", nullptr}, {"error_estimate", nullptr}, {"samples", samples}, {"seconds", t.seconds},
-                {"estimator", effort.estimator.name()}, {"values", values}, {"averages", avgs}});
+                {"estimator", effort.tol > 0 ? "quadrature-adaptive" : effort.estimator.name()}, {"values", values},
+                {"averages", avgs}});
       if (a->json) {
         fmt::print("{}\n", j.dump(2));
       } else {

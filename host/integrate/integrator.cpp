@@ -158,6 +158,32 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
   return r;
 }
 
+Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o) {
+  if (!(tol > 0)) throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a value > 0", tol));
+  Integral in = in_raw;
+  Estimate est = run(in, Estimator{}, 16 * 16, o);  // Q_16 against Q_8
+  est.estimator = "quadrature-adaptive";
+  double prev[3] = {est.value[0], est.value[1], est.value[2]};
+  for (unsigned n = 32; n <= max_n; n *= 2) {
+    const double err = std::max({est.error_estimate[0], est.error_estimate[1], est.error_estimate[2]});
+    if (err <= tol) break;
+    const QuadratureRule rule = gauss_legendre01(int(n));
+    std::vector<double> gl = rule.nodes;
+    gl.insert(gl.end(), rule.weights.begin(), rule.weights.end());
+    if (in.quantity != FACET_QUANTITY_NDF) {
+      in.o = glm::normalize(in.o);
+      if (o.precision == Precision::Float) in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
+    }
+    const Sums s = launch(in, Estimator{}, gl, n, 0, size_t(n) * n, o, est.seconds);
+    est.samples += size_t(n) * n;
+    for (int c = 0; c < 3; ++c) {
+      est.error_estimate[c] = std::abs(s.s[c] - prev[c]);
+      est.value[c] = prev[c] = s.s[c];
+    }
+  }
+  return est;
+}
+
 Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samples, const IntegrateOptions& o) {
   validate(in_raw.material);
   Integral in = in_raw;

@@ -52,6 +52,10 @@ class Integrator {
   // Ward-GMD and Ashikhmin-Shirley, which have no D) or an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
+  // Quadrature refined until |Q_n − Q_{n/2}| <= tol: n = 16, 32, ... up to max_n, each step
+  // reusing the previous rule as its comparison. The estimate is that of the last rule.
+  Estimate run_to_tolerance(const Integral& in, double tol, unsigned max_n = 2048, const IntegrateOptions& o = {});
+
   // n directions of a sampler, in the integral's domain (m, or l for albedo), each with its
   // density per solid angle (w = pdf), from the generic float program. For the χ² tests.
   std::vector<glm::dvec4> sample(const Integral& in, facet_sampler s, size_t n, unsigned seed = 1);

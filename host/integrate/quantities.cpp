@@ -11,6 +11,11 @@ glm::dvec3 outgoing(double theta_deg) {
   return {std::sin(t), 0, std::cos(t)};
 }
 
+Estimate estimate(Integrator& in, const Integral& what, const Effort& effort) {
+  return effort.tol > 0 ? in.run_to_tolerance(what, effort.tol, 2048, effort.options)
+                        : in.run(what, effort.estimator, effort.samples, effort.options);
+}
+
 std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,
                          const Effort& effort) {
   std::vector<Point> out;
@@ -18,25 +23,32 @@ std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, co
     Point p;
     p.theta_deg = t;
     p.mu = std::cos(t * M_PI / 180);
-    p.e = in.run({q, m, outgoing(t)}, effort.estimator, effort.samples, effort.options);
+    p.e = estimate(in, {q, m, outgoing(t)}, effort);
     out.push_back(p);
   }
   return out;
 }
 
 Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu) {
+  // E_avg = 2 ∫₀¹ E(μ) μ dμ = 4 ∫₀¹ E(t²) t³ dt (μ = t²), Gauss-Legendre in t. Small-α lobes
+  // lose their energy in a band μ ≲ α near grazing, which the stretch t = √μ resolves; the
+  // integrand stays smooth (s = μ², the other obvious choice, leaves a √s kink at 0).
   Estimate total;
-  total.estimator = effort.estimator.name() + " + gauss-legendre in μ";
+  total.estimator = (effort.tol > 0 ? std::string("quadrature-adaptive") : effort.estimator.name()) +
+                    " + gauss-legendre in √μ";
   double q[2][3] = {{0, 0, 0}, {0, 0, 0}}, err2[3] = {0, 0, 0};
   for (int pass = 0; pass < 2; ++pass) {
     const QuadratureRule r = gauss_legendre01(pass == 0 ? n_mu : n_mu / 2);
     for (size_t k = 0; k < r.nodes.size(); ++k) {
-      const double mu = r.nodes[k];
-      const Estimate e = in.run({FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - mu * mu), 0, mu}}, effort.estimator,
-                                effort.samples, effort.options);
+      const double t = r.nodes[k], mu = t * t, weight = 4 * r.weights[k] * t * t * t;
+      // Node k enters E_avg with this weight: its E(μ_k) needs only tol / (n · weight) for the
+      // sum to reach tol, which spares the costly grazing nodes.
+      Effort node = effort;
+      if (effort.tol > 0) node.tol = std::min(1e-2, effort.tol / (double(r.nodes.size()) * weight));
+      const Estimate e = estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - mu * mu), 0, mu}}, node);
       for (int c = 0; c < 3; ++c) {
-        q[pass][c] += 2 * r.weights[k] * mu * e.value[c];
-        if (pass == 0) err2[c] += std::pow(2 * r.weights[k] * mu * e.error_estimate[c], 2);
+        q[pass][c] += weight * e.value[c];
+        if (pass == 0) err2[c] += std::pow(weight * e.error_estimate[c], 2);
       }
       total.samples += e.samples;
       total.seconds += e.seconds;
@@ -61,8 +73,7 @@ AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_a
       p.mu = (i + 0.5) / n_mu;
       p.theta_deg = std::acos(p.mu) * 180 / M_PI;
       p.roughness = r, p.alpha = r * r;
-      p.e = in.run({FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - p.mu * p.mu), 0, p.mu}}, effort.estimator,
-                   effort.samples, effort.options);
+      p.e = estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - p.mu * p.mu), 0, p.mu}}, effort);
       t.seconds += p.e.seconds;
       t.cells.push_back(p);
     }

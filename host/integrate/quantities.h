@@ -19,16 +19,20 @@ struct Effort {
   Estimator estimator;
   size_t samples = 65536;
   IntegrateOptions options;
+  double tol = 0;  // > 0: adaptive quadrature to this error estimate instead of a fixed effort
 };
+
+// One integral at the effort: adaptive quadrature when effort.tol > 0, else a fixed run.
+Estimate estimate(Integrator& in, const Integral& what, const Effort& effort);
 
 glm::dvec3 outgoing(double theta_deg);  // (sin θ, 0, cos θ)
 
 std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,
                          const Effort& effort);
 
-// E_avg = 2 ∫ E(μ) μ dμ by Gauss-Legendre in μ (n nodes and n/2 for the error estimate, plus
+// E_avg = 2 ∫ E(μ) μ dμ by Gauss-Legendre in μ (n nodes, and n/2 for the error estimate, plus
 // the propagated errors of the E(μ) estimates).
-Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu = 24);
+Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu = 16);
 
 struct AlbedoTable {
   int n_mu = 32, n_alpha = 32;   // μ_i = (i + ½)/n_mu, r_j = (j + ½)/n_alpha, α = r²
