@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -108,6 +110,90 @@ TEST(Cli, BadCsvLineLeavesNoOutput) {
   EXPECT_FALSE(fs::exists(out));
   expect_error("eval --csv " + (dir / "missing.csv").string() + " --output " + out.string(), "missing.csv");
   EXPECT_FALSE(fs::exists(out));
+}
+
+void expect_estimate_keys(const nlohmann::json& j) {
+  for (const char* k : {"value", "error_estimate", "samples", "seconds", "estimator"})
+    EXPECT_TRUE(j.contains(k)) << "missing key " << k << " in " << j.dump();
+}
+
+TEST(Cli, IntegrateJsonContract) {
+  CliRun r = facet("integrate ndf --ndf beckmann --alpha 0.001 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["quantity"], "ndf");
+  EXPECT_EQ(j["model"]["ndf"], "beckmann");
+  expect_estimate_keys(j);
+  EXPECT_NEAR(j["value"].get<double>(), 1.0, 1e-6);
+  EXPECT_EQ(j["estimator"], "quadrature");
+
+  r = facet("integrate furnace --masking smith --theta 0:60:3 --method rqmc-vndf --samples 20000 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["values"].size(), 3u);
+  for (const auto& v : j["values"]) {
+    expect_estimate_keys(v);
+    EXPECT_NEAR(v["value"].get<double>(), 1.0, 4 * v["error_estimate"].get<double>() + 1e-5);
+  }
+  EXPECT_DOUBLE_EQ(j["values"][1]["theta_deg"].get<double>(), 30.0);
+
+  r = facet("integrate albedo --theta 45 --tol 1e-4 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["selection"]["reached"].get<bool>());
+  EXPECT_EQ(j["selection"]["trials"].size(), 9u);
+  EXPECT_EQ(j["estimator"], j["selection"]["chosen"]);
+  EXPECT_LE(j["error_estimate"].get<double>(), 1e-4);
+}
+
+TEST(Cli, IntegrateTableWritesExrAndCsv) {
+  const fs::path prefix = temp_dir() / "table";
+  const CliRun r = facet("integrate table --fresnel none --mu-size 4 --alpha-size 3 --tol 1e-4 -o " + prefix.string() +
+                         " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["values"].size(), 12u);
+  ASSERT_EQ(j["averages"].size(), 3u);
+  for (const auto& v : j["values"]) {
+    expect_estimate_keys(v);
+    EXPECT_LE(v["error_estimate"].get<double>(), 1e-4);
+    EXPECT_TRUE(v.contains("mu") && v.contains("alpha"));
+    EXPECT_LE(v["value"].get<double>(), 1.0 + 1e-6);  // single scattering never gains energy
+  }
+  const Image img = read_exr(prefix.string() + ".exr");
+  EXPECT_EQ(img.width, 4);
+  EXPECT_EQ(img.height, 3);
+  EXPECT_EQ(img.channels, (std::vector<std::string>{"E", "E_error"}));
+  EXPECT_TRUE(fs::exists(prefix.string() + ".csv"));
+}
+
+TEST(Cli, IntegrateReportParses) {
+  const fs::path dir = temp_dir() / "report";
+  const CliRun r = facet("integrate albedo --report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(dir / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_FALSE(j["error_vs_time"].empty());
+  const auto& evt = j["error_vs_time"][0];
+  EXPECT_GT(evt["runs"].size(), 50u);
+  for (const char* t : {"1e-02", "1e-04", "1e-06"}) EXPECT_TRUE(evt["winner"].contains(t));
+  for (const auto& n : j["energy"]["normalization"]) EXPECT_TRUE(n["pass"].get<bool>()) << n.dump();
+  for (const auto& f : j["energy"]["furnace"]) EXPECT_TRUE(f["pass"].get<bool>()) << f.dump();
+  EXPECT_EQ(j["stiff"].size(), 5u);
+  std::ifstream html(dir / "report.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("<svg"), std::string::npos);
+  EXPECT_NE(page.find("</html>"), std::string::npos);
+}
+
+TEST(Cli, IntegrateBadInput) {
+  expect_error("integrate ndff", "quantity 'ndff' is unknown");
+  expect_error("integrate albedo --theta 95", "--theta 95 is invalid");
+  expect_error("integrate albedo --theta 0:x:3", "--theta '0:x:3'");
+  expect_error("integrate albedo --method mc-foo", "--method 'mc-foo' is unknown");
+  expect_error("integrate ndf --ndf ward --masking none", "--ndf ward has no microfacet distribution");
+  expect_error("integrate albedo --samples 2", "--samples 2 is invalid");
+  expect_error("integrate albedo --tol -1", "--tol -1 is invalid");
 }
 
 TEST(Cli, NoPlatformNamesThePackage) {

@@ -100,7 +100,9 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of a specialized one");
   cmd->add_flag("--compensate", a->compensate, "Add the Kulla-Conty multiple-scattering lobe, from facet's own table");
   cmd->add_flag("--json", a->json, "Print JSON");
-  cmd->callback([a, &global] {
+  cmd->callback([a, cmd, &global] {
+    if (cmd->count("--tol") && !(a->tol > 0))
+      throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a value > 0", a->tol));
     static const char* kQuantities[] = {"ndf", "furnace", "albedo", "avg-albedo", "table"};
     if (std::find(std::begin(kQuantities), std::end(kQuantities), a->quantity) == std::end(kQuantities))
       throw std::invalid_argument(fmt::format(

@@ -197,7 +197,8 @@ Section stiff(Integrator& in, const IntegrateOptions& o, size_t budget) {
                         {"GGX αx:αy = 100:1 (1, 0.01), θo = 60°", mk(FACET_NDF_GGX, 1, 0.01), 60}};
   nlohmann::json out = nlohmann::json::array();
   s.html += fmt::format("<h3>Stiff and extreme cases: albedo at {} samples per estimator</h3>"
-                        "<p>ok: |error| ≤ 4 × error estimate + 1e-9 and error estimate ≤ 1e-2.</p><table><tr><th>case</th>"
+                        "<p>ok: |error| ≤ 4 × error estimate + 2e-6 (float rounding; 1e-9 in double) and error "
+                        "estimate ≤ 1e-2.</p><table><tr><th>case</th>"
                         "<th>reference</th>",
                         budget);
   for (const auto& e : all_estimators()) s.html += "<th>" + e.name() + "</th>";
@@ -209,7 +210,10 @@ Section stiff(Integrator& in, const IntegrateOptions& o, size_t budget) {
     for (const auto& e : all_estimators()) {
       const Estimate r = in.run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, e, budget, o);
       const double err = std::abs(r.value[0] - ref), est = r.error_estimate[0];
-      const bool honest = err <= 4 * est + 1e-9, precise = est <= 1e-2;
+      // Float kernels round each sum to ~1e-7 relative; an estimator with (near) zero variance
+      // is still only that accurate.
+      const double floor = o.precision == Precision::Float ? 2e-6 : 1e-9;
+      const bool honest = err <= 4 * est + floor, precise = est <= 1e-2;
       const std::string verdict = honest && precise ? "ok" : !honest ? "error estimate too small" : "too noisy";
       row["estimators"].push_back({{"estimator", e.name()}, {"value", r.value[0]}, {"error_estimate", est},
                                    {"error", err}, {"verdict", verdict}});
