@@ -6,3 +6,7 @@ target_link_libraries(bench_eval PRIVATE facet_core benchmark::benchmark Threads
 set_source_files_properties(cpu_scalar.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-tree-vectorize")
 set_source_files_properties(cpu_fastmath.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math;-march=native")
 set_target_properties(bench_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(bench_integrate bench_integrate.cpp)
+target_link_libraries(bench_integrate PRIVATE facet_core benchmark::benchmark)
+set_target_properties(bench_integrate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,8 @@
 #include "integrate/gauss_legendre.h"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace facet {
@@ -30,6 +32,20 @@ QuadratureRule gauss_legendre01(int n) {
     r.weights[i] = r.weights[n - 1 - i] = 0.5 * w;
   }
   return r;
+}
+
+const std::vector<double>& gauss_legendre01_packed(int n) {
+  static std::mutex mutex;
+  static std::map<int, std::vector<double>> rules;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = rules.find(n);
+  if (it == rules.end()) {
+    const QuadratureRule r = gauss_legendre01(n);
+    std::vector<double> packed = r.nodes;
+    packed.insert(packed.end(), r.weights.begin(), r.weights.end());
+    it = rules.emplace(n, std::move(packed)).first;
+  }
+  return it->second;
 }
 
 }  // namespace facet

@@ -167,14 +167,11 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   for (unsigned n = 32; n <= max_n; n *= 2) {
     const double err = std::max({est.error_estimate[0], est.error_estimate[1], est.error_estimate[2]});
     if (err <= tol) break;
-    const QuadratureRule rule = gauss_legendre01(int(n));
-    std::vector<double> gl = rule.nodes;
-    gl.insert(gl.end(), rule.weights.begin(), rule.weights.end());
     if (in.quantity != FACET_QUANTITY_NDF) {
       in.o = glm::normalize(in.o);
       if (o.precision == Precision::Float) in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
     }
-    const Sums s = launch(in, Estimator{}, gl, n, 0, size_t(n) * n, o, est.seconds);
+    const Sums s = launch(in, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, o, est.seconds);
     est.samples += size_t(n) * n;
     for (int c = 0; c < 3; ++c) {
       est.error_estimate[c] = std::abs(s.s[c] - prev[c]);
@@ -214,10 +211,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
     double q[2][3];
     for (int pass = 0; pass < 2; ++pass) {
       const unsigned qn = pass == 0 ? n : n / 2;
-      const QuadratureRule rule = gauss_legendre01(int(qn));
-      std::vector<double> gl = rule.nodes;
-      gl.insert(gl.end(), rule.weights.begin(), rule.weights.end());
-      const Sums s = launch(in, e, gl, qn, 0, size_t(qn) * qn, o, est.seconds);
+      const Sums s = launch(in, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, o, est.seconds);
       for (int c = 0; c < 3; ++c) q[pass][c] = s.s[c];
       est.samples += size_t(qn) * qn;
     }

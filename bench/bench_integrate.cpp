@@ -1,0 +1,107 @@
+// Integration throughput and the cost of an E(μ, α) table.
+//   build/bench_integrate [--benchmark_filter=REGEX]
+// - Samples per second of every estimator (albedo of GGX + height-correlated Smith + Schlick,
+//   α = 0.25, θo = 60°, 2^20 samples; device time of the integration and reduction kernels).
+// - The 32×32 E(μ, α) table (plus E_avg per α) to an error estimate of 1e-5 by adaptive
+//   quadrature: wall time in this process (programs already built) and device time.
+// - For comparison in the same run, the way Cycles regenerates its table: Monte Carlo with 1e6
+//   samples per cell, here mc-ndf on the same device, timed on one row of 32 cells and scaled to 32
+//   rows. Ratios are printed at the end.
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include "integrate/quantities.h"
+
+using namespace facet;
+
+namespace {
+std::map<std::string, double> g_results;  // name → value, for the summary
+}
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  Runtime rt;
+  ProgramCache cache(rt);
+  Integrator in(rt, cache);
+  Material m;  // ggx / smith-correlated / schlick, α = 0.25
+  const Integral what{FACET_QUANTITY_ALBEDO, m, outgoing(60)};
+  const size_t n = size_t(1) << 20;
+
+  for (const Estimator& e : all_estimators()) {
+    benchmark::RegisterBenchmark(("estimator/" + e.name()).c_str(), [&, e](benchmark::State& s) {
+      in.run(what, e, 1024);  // warm-up: program build and first launch
+      double seconds = 0;
+      size_t samples = 0;
+      for (auto _ : s) {
+        const Estimate r = in.run(what, e, n);
+        s.SetIterationTime(r.seconds);
+        seconds += r.seconds, samples += r.samples;
+      }
+      s.SetItemsProcessed(int64_t(samples));
+      g_results["samples/s " + e.name()] = double(samples) / seconds;
+    })->UseManualTime()->Unit(benchmark::kMillisecond);
+  }
+
+  Material table_m = m;
+  table_m.fresnel = FACET_FRESNEL_NONE;
+  benchmark::RegisterBenchmark("table/32x32-quadrature-to-1e-5", [&](benchmark::State& s) {
+    Effort eff;
+    eff.tol = 1e-5;
+    in.run_to_tolerance({FACET_QUANTITY_ALBEDO, table_m, outgoing(45)}, 1e-5);  // warm-up
+    for (auto _ : s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const AlbedoTable t = albedo_table(in, table_m, 32, 32, eff);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double worst = 0;
+      for (const auto& c : t.cells) worst = std::max(worst, c.e.error_estimate[0]);
+      g_results["table wall s"] = wall, g_results["table device s"] = t.seconds, g_results["table worst cell error"] = worst;
+      s.SetIterationTime(wall);
+    }
+  })->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+
+  benchmark::RegisterBenchmark("table/one-row-mc-ndf-1e6-per-cell", [&](benchmark::State& s) {
+    const Estimator mc{FACET_POINTS_RANDOM, FACET_SAMPLER_NDF};
+    Material row = table_m;
+    row.alpha_x = row.alpha_y = 0.25;
+    in.run({FACET_QUANTITY_ALBEDO, row, outgoing(45)}, mc, 1024);  // warm-up
+    for (auto _ : s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      double worst = 0;
+      for (int i = 0; i < 32; ++i) {
+        const double mu = (i + 0.5) / 32;
+        const Estimate e = in.run({FACET_QUANTITY_ALBEDO, row, {std::sqrt(1 - mu * mu), 0, mu}}, mc, 1000000);
+        worst = std::max(worst, e.error_estimate[0]);
+      }
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      g_results["mc row wall s"] = wall, g_results["mc row worst cell error"] = worst;
+      s.SetIterationTime(wall);
+    }
+  })->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
+
+  fmt::print("device: {}\n", rt.info.name);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+
+  fmt::print("\nSamples per second (albedo, {} samples, device time), ratio to quadrature:\n", n);
+  const double quad = g_results.count("samples/s quadrature") ? g_results["samples/s quadrature"] : 0;
+  for (const auto& [k, v] : g_results)
+    if (k.rfind("samples/s ", 0) == 0)
+      fmt::print("  {:<16} {:8.1f} Msamples/s  {:5.2f}x\n", k.substr(10), v * 1e-6, quad > 0 ? v / quad : 0);
+  if (g_results.count("table wall s")) {
+    fmt::print("32x32 E(mu, alpha) table + E_avg to 1e-5: {:.3f} s wall ({:.3f} s device), worst cell error estimate "
+               "{:.1e}; floor 2 s: {}\n",
+               g_results["table wall s"], g_results["table device s"], g_results["table worst cell error"],
+               g_results["table wall s"] < 2 ? "met" : "NOT met");
+    if (g_results.count("mc row wall s")) {
+      const double mc_table = 32 * g_results["mc row wall s"];
+      fmt::print("Monte Carlo table at 1e6 samples per cell (Cycles' approach), from one row x 32: {:.1f} s, worst cell "
+                 "error estimate {:.1e}; quadrature is {:.0f}x faster\n",
+                 mc_table, g_results["mc row worst cell error"], mc_table / g_results["table wall s"]);
+    }
+  }
+  return 0;
+}
