@@ -186,6 +186,16 @@ TEST(Cli, IntegrateReportParses) {
   EXPECT_NE(page.find("</html>"), std::string::npos);
 }
 
+TEST(Cli, EvalCompensateAddsEnergy) {
+  const std::string pair = "eval --roughness 0.8 --wi 0.5,0,0.5 --wo -0.3,0.2,0.8 --json";
+  const CliRun a = facet(pair), b = facet(pair + " --compensate");
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_GT(jb["f"][0].get<double>(), ja["f"][0].get<double>());
+  EXPECT_TRUE(jb["model"].contains("kulla_conty"));
+}
+
 TEST(Cli, IntegrateBadInput) {
   expect_error("integrate ndff", "quantity 'ndff' is unknown");
   expect_error("integrate albedo --theta 95", "--theta 95 is invalid");

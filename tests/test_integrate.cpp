@@ -7,7 +7,9 @@
 #include "integrate/compensation.h"
 #include "integrate/quantities.h"
 #include "reference/integrate_ref.h"
+#include "reference/reference.h"
 #include "support/device.h"
+#include "support/grids.h"
 
 namespace facet::test {
 namespace {
@@ -168,6 +170,34 @@ TEST(Integrate, CompensatedAlbedoIsOne) {
       EXPECT_NEAR(e.value[0], 1.0, 2e-4) << model_label(m) << " alpha " << a << " theta " << t;
     }
   }
+}
+
+// The compensated BRDF in eval: kernel against reference, both reading the same table through
+// their own interpolation code. Tolerance as in test_kernel_vs_reference: 64 ulp (f_ms is smooth).
+TEST(Integrate, CompensatedEvalMatchesReference) {
+  Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.7);
+  m.fresnel = FACET_FRESNEL_CONDUCTOR;
+  add_compensation(m, integrator());
+  for (double& v : m.ms_table) v = round_to_float(v);
+  m.ms_eavg = round_to_float(m.ms_eavg);
+  for (double& v : m.ms_f) v = round_to_float(v);
+  Directions d;
+  for (double tl : {0.0, 0.3, 0.9, 1.3, 1.55})
+    for (double tv : {0.05, 0.7, 1.2, 1.5}) {
+      const glm::dvec3 l(std::sin(tl), 0, std::cos(tl)), v(-std::sin(tv) * 0.6, std::sin(tv) * 0.8, std::cos(tv));
+      auto f = [](const glm::dvec3& w) { return glm::dvec3(round_to_float(w.x), round_to_float(w.y), round_to_float(w.z)); };
+      d.push(f(l), f(v));
+    }
+  const EvalResult r = evaluator().run(m, d);
+  Material plain = m;
+  plain.compensate = false;
+  const EvalResult r0 = evaluator().run(plain, d);
+  for (size_t i = 0; i < d.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double want = ref::eval(m, d.l(i), d.v(i)).f[c];
+      EXPECT_NEAR(r.f(i, c), want, 64 * 1.2e-7 * want + 1e-30) << "pair " << i << " channel " << c;
+      EXPECT_GT(r.f(i, c), r0.f(i, c)) << "the lobe adds energy";
+    }
 }
 
 TEST(Integrate, SpecializedMatchesGeneric) {

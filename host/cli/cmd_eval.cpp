@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "eval/evaluator.h"
+#include "integrate/compensation.h"
 #include "eval/slice.h"
 #include "io/csv_pairs.h"
 #include "io/exr_image.h"
@@ -21,7 +22,7 @@ struct EvalArgs {
   std::string wi, wo, csv, output, slice, precision = "float";
   int size = 256;
   double phi_d = 90, phi_h = 0;
-  bool generic = false, fast_math = false, json = false;
+  bool generic = false, fast_math = false, json = false, compensate = false;
 };
 
 struct Session {
@@ -162,15 +163,21 @@ void register_eval(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--generic", a->generic, "Use the generic kernel (model IDs at run time) instead of a specialized one");
   cmd->add_flag("--fast-math", a->fast_math, "Build with -cl-fast-relaxed-math");
   cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->add_flag("--compensate", a->compensate,
+                "Add the Kulla-Conty multiple-scattering lobe, built from facet's own E(μ) table");
   cmd->callback([a, &global] {
     const int modes = int(!a->wi.empty() || !a->wo.empty()) + int(!a->csv.empty()) + int(!a->slice.empty());
     if (modes != 1) throw std::invalid_argument("give exactly one input: --wi/--wo, --csv or --slice");
-    const Material m = a->material.build();
+    Material m = a->material.build();
     EvalOptions o;
     o.precision = parse_precision(a->precision);
     o.specialized = !a->generic;
     o.fast_math = a->fast_math;
     Session s(global.device);
+    if (a->compensate) {
+      Integrator in(s.rt, s.cache);
+      add_compensation(m, in);
+    }
     if (global.verbose && !a->json) fmt::print("device   {} [{}]\n", s.rt.info.name, s.rt.info.platform_name);
     if (!a->slice.empty()) run_slice(*a, m, o, s, global.verbose);
     else if (!a->csv.empty()) run_csv(*a, m, o, s);

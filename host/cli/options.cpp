@@ -123,6 +123,7 @@ nlohmann::json material_json(const Material& m) {
   default: break;
   }
   if (m.diffuse == FACET_DIFFUSE_LAMBERT) j["diffuse_albedo"] = m.diffuse_albedo;
+  if (m.compensate) j["kulla_conty"] = {{"E_avg", m.ms_eavg}, {"F_ms", m.ms_f}};
   return j;
 }
 
