@@ -24,7 +24,7 @@ find_package(Boost REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
-set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl)
+set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl shade.cl)
 add_executable(facet_embed host/cl/embed_tool.cpp)
 set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
@@ -51,6 +51,9 @@ add_library(facet_core STATIC
   host/reference/integrate_ref.cpp
   host/report/svg_plot.cpp
   host/report/integration_report.cpp
+  host/shade/gbuffer.cpp
+  host/shade/scene.cpp
+  host/shade/shader.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp

@@ -101,16 +101,16 @@ FACET_FN rgb facet_broad(int diffuse, int compensate, __constant const real* p, 
 /* The BRDF given its half vector: h = normalize(l + v), vh = v·h, len2 = |l + v|². Integrators
  * that draw h call this directly: recomputing h from l + v in float tilts it by ~ε/|l + v|, which
  * at grazing angles and α ~ 1e-4 is a visible fraction of the lobe width. */
+/* ax, ay: the lobe widths (facet_alpha_x/y of the parameters, or a per-pixel override). */
 FACET_FN facet_terms facet_brdf_half(int ndf, int masking, int fresnel, int diffuse, int compensate,
-                                     __constant const real* p, v3 l, v3 v, v3 h, real vh, real len2) {
+                                     __constant const real* p, v3 l, v3 v, v3 h, real vh, real len2,
+                                     real ax, real ay) {
   facet_terms t;
   const int valid = l.z > (real)FACET_COS_MIN && v.z > (real)FACET_COS_MIN;
   /* Clamped cosines keep every lane finite; invalid lanes are zeroed at the end. */
   const real nl = fmax(l.z, (real)FACET_COS_MIN);
   const real nv = fmax(v.z, (real)FACET_COS_MIN);
   const real nh = h.z;
-  const real ax = facet_alpha_x(ndf, p);
-  const real ay = facet_alpha_y(ndf, p);
 
   t.F = facet_fresnel(fresnel, vh, p);
   rgb spec;
@@ -149,7 +149,8 @@ FACET_FN facet_terms facet_brdf(int ndf, int masking, int fresnel, int diffuse, 
    * dot product v·h errs by 2(|v| − 1)/(1 + l·v) relative, which grows without bound as v → −l.
    * Clamped to 1: above it (v = l, rounding) Schlick's (1 − v·h)⁵ would turn negative. */
   const real vh = clamp(R(0.5) * len2 * inv_len, (real)FACET_COS_MIN, R(1.0));
-  return facet_brdf_half(ndf, masking, fresnel, diffuse, compensate, p, l, v, h, vh, len2);
+  return facet_brdf_half(ndf, masking, fresnel, diffuse, compensate, p, l, v, h, vh, len2,
+                         facet_alpha_x(ndf, p), facet_alpha_y(ndf, p));
 }
 
 #endif

@@ -161,7 +161,8 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     const int drawn = drawn_m.z > R(0.0);
     const facet_terms t =
         drawn ? facet_brdf_half(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0, params, d, o, drawn_m,
-                                clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om)
+                                clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om,
+                                facet_alpha_x(ndf_id, params), facet_alpha_y(ndf_id, params))
               : facet_brdf(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0, params, d, o);
     c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
     if ((diffuse_id != FACET_DIFFUSE_NONE) | compensate_id) {

@@ -1,0 +1,41 @@
+#pragma once
+// G-buffer channels by role, mapped by name (never by position: notes/exr.md).
+#include <array>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace facet {
+
+// Roles and their component counts. normal and position are required; the others are optional.
+enum class Role { Normal, Position, Material, Roughness, DiffuseColor, SpecularColor };
+struct RoleInfo {
+  Role role;
+  const char* name;  // as --channel ROLE=... and scene files spell it
+  int components;
+  bool required;
+};
+const std::vector<RoleInfo>& roles();
+
+// Channel names per role component: a preset, with overrides.
+using ChannelMap = std::map<Role, std::vector<std::string>>;
+// Presets: "blender" (ViewLayer.Normal.X, ...), "generic" (N.X, P.X, material.X, roughness.X,
+// diffuse.R, specular.R), "pbrt" (pbrt-v4's G-buffer film: N.X, P.X, Albedo.R).
+ChannelMap channel_preset(const std::string& name);
+// "roughness=ViewLayer.roughness.X" or "normal=N.X,N.Y,N.Z"; throws naming the override.
+void apply_channel_override(ChannelMap& map, const std::string& spec);
+
+// The planes of one frame, in float, one vector per role component; absent optional roles are empty.
+struct GBuffer {
+  int width = 0, height = 0;
+  std::map<Role, std::vector<std::vector<float>>> planes;
+  bool has(Role r) const { return planes.count(r) > 0; }
+  size_t pixels() const { return size_t(width) * height; }
+};
+
+// Reads the mapped channels of an EXR (every subimage is searched). A missing required channel
+// throws, naming the file, the channels found and what the map expects.
+GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map);
+
+}  // namespace facet

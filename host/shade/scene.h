@@ -1,0 +1,44 @@
+#pragma once
+// A scene file (JSON): camera, lights, materials by G-buffer material id, channel mapping.
+//   {
+//     "camera":    {"position": [0.5, -10, 3]},
+//     "lights":    [{"type": "directional", "direction": [x, y, z], "irradiance": 4.0},
+//                   {"type": "point", "position": [x, y, z], "intensity": [r, g, b]}],
+//     "materials": {"1": {"ndf": "ggx", "masking": "smith", "fresnel": "none", "roughness": 0.05,
+//                         "diffuse": [0.6, 0.1, 0.1]}, ...},
+//     "channels":  {"preset": "blender", "overrides": {"roughness": "ViewLayer.roughness.X"}}
+//   }
+// Directions point from the surface towards the light; irradiance is on a surface facing it.
+// Material fields: ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior,
+// eta, k, diffuse (adds Lambert); channels override them per pixel (roughness: α = r²).
+#include <array>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/material.h"
+#include "shade/gbuffer.h"
+
+namespace facet {
+
+struct Light {
+  bool point = false;
+  std::array<double, 3> vec{0, 0, 1};  // direction towards the light, or position
+  std::array<double, 3> rgb{1, 1, 1};  // irradiance (directional) or intensity (point)
+};
+
+struct Scene {
+  std::array<double, 3> camera{0, 0, 0};
+  std::vector<Light> lights;
+  std::map<int, Material> materials;  // id >= 1
+  ChannelMap channels = channel_preset("generic");
+  std::string source_hash;            // FNV-1a of the file, for output metadata
+};
+
+// Throws std::runtime_error naming the file and the field's path ("materials.3.ndf") for an
+// unknown model, a missing or malformed field.
+Scene read_scene(const std::filesystem::path& path);
+Scene parse_scene(const std::string& text, const std::string& name);
+
+}  // namespace facet

@@ -1,0 +1,113 @@
+#include "shade/shader.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace facet {
+
+ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description) {
+  ProgramKey key;
+  key.source = "shade.cl";
+  bool uniform = !s.materials.empty();
+  const Material& first = s.materials.begin()->second;
+  for (const auto& [id, m] : s.materials)
+    uniform = uniform && m.ndf == first.ndf && m.masking == first.masking && m.fresnel == first.fresnel;
+  if (o.specialized && uniform) {
+    key.defines = {{"FACET_NDF", std::to_string(first.ndf)},
+                   {"FACET_MASKING", std::to_string(first.masking)},
+                   {"FACET_FRESNEL", std::to_string(first.fresnel)},
+                   {"FACET_DIFFUSE", "0"},
+                   {"FACET_COMPENSATE", "0"},
+                   {"FACET_LIGHT_COUNT", std::to_string(s.lights.size())}};
+    if (description)
+      *description = fmt::format("shade.cl specialized: {}/{}/{}, {} light(s)", ndf_name(first.ndf),
+                                 masking_name(first.masking), fresnel_name(first.fresnel), s.lights.size());
+  } else if (description) {
+    *description = fmt::format("shade.cl generic{}: {} materials, {} light(s)",
+                               uniform ? "" : " (materials differ in model)", s.materials.size(), s.lights.size());
+  }
+  return key;
+}
+
+ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
+  ShadeResult r;
+  r.width = g.width, r.height = g.height;
+  const size_t n = g.pixels();
+  const ProgramKey key = shade_program_key(scene, o, &r.variant);
+  const cl::Program& program = cache_.get(key);
+  cl::Kernel k(program, "facet_shade");
+
+  auto plane = [&](Role role, int c) -> cl::Buffer {
+    const auto it = g.planes.find(role);
+    if (it == g.planes.end()) return cl::Buffer(rt_.context, CL_MEM_READ_ONLY, sizeof(float));
+    return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float),
+                      const_cast<float*>(it->second[c].data()));
+  };
+  std::vector<float> ones;
+  const bool has_mat = g.has(Role::Material);
+  if (!has_mat) ones.assign(n, 1.0f);  // no material channel: every pixel is material 1
+  const int max_id = scene.materials.rbegin()->first;
+  std::vector<float> materials(size_t(max_id + 1) * FACET_P_COUNT, 0.0f);
+  std::vector<cl_int> models(size_t(max_id + 1) * 4, -1);
+  for (const auto& [id, m] : scene.materials) {
+    const auto p = pack_params(m);
+    std::copy(p.begin(), p.end(), materials.begin() + size_t(id) * FACET_P_COUNT);
+    models[4 * id] = m.ndf, models[4 * id + 1] = m.masking, models[4 * id + 2] = m.fresnel, models[4 * id + 3] = m.diffuse;
+  }
+  std::vector<float> lights;
+  for (const auto& l : scene.lights) {
+    lights.push_back(l.point ? 1.0f : 0.0f);
+    for (double v : l.vec) lights.push_back(float(v));
+    for (double v : l.rgb) lights.push_back(float(v));
+  }
+  int a = 0;
+  cl::Buffer bufs[14] = {plane(Role::Normal, 0), plane(Role::Normal, 1), plane(Role::Normal, 2),
+                         plane(Role::Position, 0), plane(Role::Position, 1), plane(Role::Position, 2),
+                         has_mat ? plane(Role::Material, 0)
+                                 : cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float), ones.data()),
+                         plane(Role::Roughness, 0), plane(Role::DiffuseColor, 0), plane(Role::DiffuseColor, 1),
+                         plane(Role::DiffuseColor, 2), plane(Role::SpecularColor, 0), plane(Role::SpecularColor, 1),
+                         plane(Role::SpecularColor, 2)};
+  for (auto& b : bufs) k.setArg(a++, b);
+  k.setArg(a++, int(g.has(Role::Roughness)));
+  k.setArg(a++, int(g.has(Role::DiffuseColor)));
+  k.setArg(a++, int(g.has(Role::SpecularColor)));
+  cl::Buffer mbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, materials.size() * sizeof(float), materials.data());
+  cl::Buffer mod(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, models.size() * sizeof(cl_int), models.data());
+  cl::Buffer lbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, lights.size() * sizeof(float), lights.data());
+  k.setArg(a++, mbuf);
+  k.setArg(a++, mod);
+  k.setArg(a++, int(max_id + 1));
+  k.setArg(a++, lbuf);
+  k.setArg(a++, int(scene.lights.size()));
+  for (double c : scene.camera) k.setArg(a++, float(c));
+  k.setArg(a++, cl_uint(n));
+  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
+  cl::Buffer aov(rt_.context, CL_MEM_WRITE_ONLY, (o.aovs ? 9 * n : 1) * sizeof(float));
+  k.setArg(a++, out);
+  k.setArg(a++, int(o.aovs ? 9 : 0));
+  k.setArg(a++, aov);
+  const size_t local = 128, global = (n + local - 1) / local * local;
+  cl::Event ev;
+  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &ev);
+  r.rgba.resize(4 * n);
+  rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, 4 * n * sizeof(float), r.rgba.data());
+  if (o.aovs) {
+    r.aov.resize(9 * n);
+    rt_.queue.enqueueReadBuffer(aov, CL_TRUE, 0, 9 * n * sizeof(float), r.aov.data());
+  }
+  r.seconds = event_seconds(ev);
+  // Count the pixels of known materials whose normal could not be used.
+  const auto& N = g.planes.at(Role::Normal);
+  for (size_t i = 0; i < n; ++i) {
+    const int id = has_mat ? int(g.planes.at(Role::Material)[0][i]) : 1;
+    if (!scene.materials.count(id)) continue;
+    const double l2 = double(N[0][i]) * N[0][i] + double(N[1][i]) * N[1][i] + double(N[2][i]) * N[2][i];
+    if (!(l2 > 1e-12) || !std::isfinite(l2)) ++r.bad_normals;
+  }
+  return r;
+}
+
+}  // namespace facet

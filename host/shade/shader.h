@@ -1,0 +1,39 @@
+#pragma once
+// Shades a G-buffer with a scene on the OpenCL device (kernels/shade.cl).
+#include <string>
+#include <vector>
+
+#include "cl/program_cache.h"
+#include "shade/gbuffer.h"
+#include "shade/scene.h"
+
+namespace facet {
+
+struct ShadeOptions {
+  bool specialized = true;  // one model for every material: fixed by defines, with the light count
+  bool aovs = false;        // diffuse RGB, specular RGB, D, G, mean F
+};
+
+struct ShadeResult {
+  int width = 0, height = 0;
+  std::vector<float> rgba;  // 4 planes
+  std::vector<float> aov;   // 9 planes when requested
+  size_t bad_normals = 0;   // shaded-material pixels with a zero, NaN or Inf normal: left transparent
+  double seconds = 0;       // device time
+  std::string variant;      // what the kernel was specialized to
+};
+
+// The program key for a scene: specialized when every material shares ndf, masking and Fresnel.
+ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description = nullptr);
+
+class Shader {
+ public:
+  Shader(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
+  ShadeResult shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o = {});
+
+ private:
+  Runtime& rt_;
+  ProgramCache& cache_;
+};
+
+}  // namespace facet

@@ -1,0 +1,148 @@
+// Shading against a real renderer: Blender 3.4 Cycles' direct-light passes of
+// tests/data/blender/material_row.exr (data/blender/README.md says what Cycles computes there).
+// On lit pixels away from silhouettes, facet's Combined, specular (GlossDir·GlossCol) and diffuse
+// (DiffDir·DiffCol) must match to a median relative error below 1e-3.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "io/exr_image.h"
+#include "shade/shader.h"
+#include "support/device.h"
+
+namespace facet::test {
+namespace {
+
+const std::string kData = std::string(FACET_TEST_DATA) + "/blender/";
+
+struct Reference {
+  Image img;
+  std::map<std::string, int> index;
+  float at(const std::string& channel, size_t i) const {
+    return img.pixels[i * img.channels.size() + index.at(channel)];
+  }
+};
+
+Reference load_reference() {
+  Reference r;
+  r.img = read_exr(kData + "material_row.exr");
+  for (size_t c = 0; c < r.img.channels.size(); ++c) r.index[r.img.channels[c]] = int(c);
+  return r;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return INFINITY;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+TEST(ShadeBlender, MatchesCyclesDirectLight) {
+  const Scene scene = read_scene(kData + "material_row.scene.json");
+  const GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
+  Shader shader(runtime(), programs());
+  ShadeOptions o;
+  o.aovs = true;
+  const ShadeResult s = shader.shade(scene, g, o);
+  const Reference ref = load_reference();
+  const int w = g.width, h = g.height;
+  const size_t n = g.pixels();
+  const auto& mat = g.planes.at(Role::Material)[0];
+
+  std::vector<double> err_combined, err_gloss, err_diffuse;
+  const char* rgb = "RGB";
+  for (int y = 1; y < h - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      const size_t i = size_t(y) * w + x;
+      if (mat[i] < 0.5f) continue;
+      bool interior = true;  // away from silhouettes: the 3×3 neighborhood has one material
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) interior = interior && mat[i + dy * w + dx] == mat[i];
+      if (!interior) continue;
+      for (int c = 0; c < 3; ++c) {
+        const std::string ch(1, rgb[c]);
+        const double combined = ref.at("ViewLayer.Combined." + ch, i);
+        const double gloss = double(ref.at("ViewLayer.GlossDir." + ch, i)) * ref.at("ViewLayer.GlossCol." + ch, i);
+        const double diffuse = double(ref.at("ViewLayer.DiffDir." + ch, i)) * ref.at("ViewLayer.DiffCol." + ch, i);
+        // Shadows from other objects are in Cycles' passes only: compare where the pass is lit.
+        if (combined > 1e-6) err_combined.push_back(std::abs(s.rgba[c * n + i] - combined) / combined);
+        if (gloss > 1e-6) err_gloss.push_back(std::abs(s.aov[(3 + c) * n + i] - gloss) / gloss);
+        if (diffuse > 1e-6) err_diffuse.push_back(std::abs(s.aov[c * n + i] - diffuse) / diffuse);
+      }
+    }
+  ASSERT_GT(err_combined.size(), 10000u);
+  ASSERT_GT(err_gloss.size(), 10000u);
+  ASSERT_GT(err_diffuse.size(), 3000u);
+  EXPECT_LT(median(err_combined), 1e-3) << "Combined";
+  EXPECT_LT(median(err_gloss), 1e-3) << "GlossDir·GlossCol";
+  EXPECT_LT(median(err_diffuse), 1e-3) << "DiffDir·DiffCol";
+  std::printf("median relative error: combined %.2e (%zu samples), glossy %.2e, diffuse %.2e\n", median(err_combined),
+              err_combined.size(), median(err_gloss), median(err_diffuse));
+  // Background stays transparent.
+  EXPECT_EQ(s.rgba[3 * n + 0], 0.0f);
+}
+
+TEST(ShadeBlender, GenericKernelGivesTheSameImage) {
+  const Scene scene = read_scene(kData + "material_row.scene.json");
+  const GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
+  Shader shader(runtime(), programs());
+  // This scene mixes GGX and Beckmann, so force one model to compare the specialized path too.
+  Scene ggx = scene;
+  for (auto& [id, m] : ggx.materials) m.ndf = FACET_NDF_GGX, m.masking = FACET_MASKING_SMITH;
+  ShadeOptions spec, gen;
+  gen.specialized = false;
+  std::string a, b;
+  shade_program_key(ggx, spec, &a);
+  shade_program_key(ggx, gen, &b);
+  EXPECT_NE(a.find("specialized"), std::string::npos) << a;
+  EXPECT_NE(b.find("generic"), std::string::npos) << b;
+  const ShadeResult x = shader.shade(ggx, g, spec), y = shader.shade(ggx, g, gen);
+  ASSERT_EQ(x.rgba.size(), y.rgba.size());
+  for (size_t i = 0; i < x.rgba.size(); ++i)
+    ASSERT_NEAR(x.rgba[i], y.rgba[i], 1e-5f * std::max(1.0f, std::abs(y.rgba[i]))) << "value " << i;
+}
+
+TEST(ShadeScene, ErrorsNameTheField) {
+  const auto bad = [](const std::string& text, const std::string& mention) {
+    try {
+      parse_scene(text, "s.json");
+      FAIL() << "accepted: " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+    }
+  };
+  const std::string cam = R"("camera": {"position": [0, 0, 5]}, )";
+  const std::string light = R"("lights": [{"type": "directional", "direction": [0, 0, 1], "irradiance": 1}], )";
+  bad("{" + light + R"("materials": {"1": {"ndf": "ggx"}}})", "s.json: camera: missing");
+  bad("{" + cam + light + R"("materials": {"3": {"ndf": "ggxx"}}})", "materials.3.ndf");
+  bad("{" + cam + light + R"("materials": {"3": {"masking": "smith"}}})", "materials.3.ndf: missing");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "alpha": -1}}})", "materials.1");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "colour": 1}}})", "materials.1.colour: unknown field");
+  bad("{" + cam + R"("lights": [{"type": "spot"}], "materials": {"1": {"ndf": "ggx"}}})", "lights[0].type");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "channels": {"preset": "maya"}})", "channels");
+  bad("{ not json", "not valid JSON");
+}
+
+TEST(ShadeGBuffer, MissingChannelListsWhatWasFound) {
+  ChannelMap map = channel_preset("blender");
+  apply_channel_override(map, "roughness=ViewLayer.rough.X");
+  try {
+    read_gbuffer(kData + "material_row.exr", map);
+  } catch (...) {
+    FAIL() << "an absent optional channel is not an error";
+  }
+  apply_channel_override(map, "normal=N.X,N.Y,N.Z");
+  try {
+    read_gbuffer(kData + "material_row.exr", map);
+    FAIL() << "a missing normal must be an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("N.X"), std::string::npos) << what;
+    EXPECT_NE(what.find("ViewLayer.Normal.X"), std::string::npos) << "lists the channels found: " << what;
+  }
+  EXPECT_THROW(apply_channel_override(map, "albedo=A.R"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace facet::test
