@@ -54,6 +54,8 @@ add_library(facet_core STATIC
   host/shade/gbuffer.cpp
   host/shade/scene.cpp
   host/shade/shader.cpp
+  host/shade/batch.cpp
+  host/shade/demo.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp
@@ -70,7 +72,9 @@ add_executable(facet
   host/cli/options.cpp
   host/cli/cmd_devices.cpp
   host/cli/cmd_eval.cpp
-  host/cli/cmd_integrate.cpp)
+  host/cli/cmd_integrate.cpp
+  host/cli/cmd_shade.cpp
+  host/cli/cmd_demo.cpp)
 target_link_libraries(facet PRIVATE facet_core CLI11::CLI11)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -44,7 +44,9 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
   /* Background (id 0), unknown ids and unusable normals stay transparent black. */
   /* material_models[4·id] < 0 marks an id the scene does not define. */
   const int known = id > 0 && id < n_materials && material_models[4 * (id > 0 && id < n_materials ? id : 0)] >= 0;
-  const int lit = known && nlen2 > R(1e-12) && isfinite(nlen2);
+  /* A negative or non-finite roughness is bad input: the pixel stays transparent (and counted). */
+  const real r_in = has_rough ? (real)rough[i] : R(0.0);
+  const int lit = known && nlen2 > R(1e-12) && isfinite(nlen2) && r_in >= R(0.0) && isfinite(r_in);
   const int mid = lit ? id : 0;
   const real inv_n = rsqrt(lit ? nlen2 : R(1.0));
   const v3 N = v3_make(nx[i] * inv_n, ny[i] * inv_n, nz[i] * inv_n);
@@ -64,7 +66,7 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
 #endif
   const int diffuse = material_models[4 * mid + 3];
   /* Roughness channel: α = r² (Blender, Filament, glTF), else the material's widths. */
-  const real r = has_rough ? (real)rough[i] : R(0.0);
+  const real r = lit ? r_in : R(0.0);
   const real ax = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_x(ndf, p);
   const real ay = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_y(ndf, p);
   const rgb tint = has_spec ? rgb_make(sr[i], sg[i], sb[i]) : rgb_splat(R(1.0));

@@ -8,4 +8,6 @@ namespace facet::cli {
 void register_devices(CLI::App& app, GlobalOptions& global);
 void register_eval(CLI::App& app, GlobalOptions& global);
 void register_integrate(CLI::App& app, GlobalOptions& global);
+void register_shade(CLI::App& app, GlobalOptions& global);
+void register_demo(CLI::App& app, GlobalOptions& global);
 }  // namespace facet::cli

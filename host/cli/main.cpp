@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   facet::cli::register_devices(app, global);
   facet::cli::register_eval(app, global);
   facet::cli::register_integrate(app, global);
+  facet::cli::register_shade(app, global);
+  facet::cli::register_demo(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

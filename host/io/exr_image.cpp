@@ -1,5 +1,7 @@
 #include "io/exr_image.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
@@ -9,17 +11,38 @@
 
 namespace facet {
 
-void write_exr(const std::filesystem::path& path, const Image& img) {
+void write_exr(const std::filesystem::path& path, const Image& img, const ExrOptions& o) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) throw std::runtime_error(fmt::format("{}: cannot create an EXR writer: {}", path.string(), OIIO::geterror()));
-    OIIO::ImageSpec spec(img.width, img.height, int(img.channels.size()), OIIO::TypeDesc::FLOAT);
+    OIIO::ImageSpec spec(img.width, img.height, int(img.channels.size()),
+                         o.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
     spec.channelnames = img.channels;
-    spec.attribute("compression", "zip");
+    if (img.channels.size() == 4 && img.channels[3] == "A") spec.alpha_channel = 3;
+    spec.attribute("compression", o.compression);
     spec.attribute("Software", "facet " FACET_VERSION);
     for (const auto& [k, v] : img.meta) spec.attribute(k, v);
     if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()) ||
         !out->close())
+      throw std::runtime_error(fmt::format("{}: writing failed: {}", path.string(), out->geterror()));
+  });
+}
+
+void write_preview(const std::filesystem::path& path, const Image& linear) {
+  const int nc = std::min<int>(4, int(linear.channels.size()));
+  std::vector<unsigned char> px(size_t(linear.width) * linear.height * nc);
+  for (size_t i = 0; i < size_t(linear.width) * linear.height; ++i)
+    for (int c = 0; c < nc; ++c) {
+      float v = linear.pixels[i * linear.channels.size() + c];
+      v = std::isfinite(v) ? std::min(std::max(v, 0.0f), 1.0f) : 0.0f;
+      if (c < 3) v = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;  // sRGB
+      px[i * nc + c] = static_cast<unsigned char>(std::lround(v * 255));
+    }
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot create a writer: {}", path.string(), OIIO::geterror()));
+    OIIO::ImageSpec spec(linear.width, linear.height, nc, OIIO::TypeDesc::UINT8);
+    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
       throw std::runtime_error(fmt::format("{}: writing failed: {}", path.string(), out->geterror()));
   });
 }

@@ -14,8 +14,16 @@ struct Image {
   std::map<std::string, std::string> meta;  // string attributes stored in the header
 };
 
-// Writes float pixels with ZIP compression; throws naming the file on failure.
-void write_exr(const std::filesystem::path& path, const Image& img);
+struct ExrOptions {
+  bool half = false;                // store HALF (shaded output) instead of FLOAT
+  std::string compression = "zip";  // none, zip, piz, dwaa, ...
+};
+
+// Writes atomically; throws naming the file on failure.
+void write_exr(const std::filesystem::path& path, const Image& img, const ExrOptions& o = {});
+
+// An 8-bit sRGB preview (PNG or any format OIIO writes), from linear RGB(A), atomically.
+void write_preview(const std::filesystem::path& path, const Image& linear);
 
 // Reads an EXR (all channels as float); throws naming the file on failure.
 Image read_exr(const std::filesystem::path& path);

@@ -1,5 +1,6 @@
 #include "shade/gbuffer.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
@@ -63,49 +64,86 @@ void apply_channel_override(ChannelMap& map, const std::string& spec) {
       role));
 }
 
-GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), OIIO::geterror()));
-  // Where each channel name lives: (subimage, index).
-  std::map<std::string, std::pair<int, int>> where;
-  std::vector<std::string> found;
-  GBuffer g;
+namespace {
+
+// One file's channels of interest, read by name from whichever part holds them.
+struct FileChannels {
+  std::string path;
+  int width = 0, height = 0;
+  std::vector<std::string> names;                     // every channel of the file
+  std::map<std::string, std::vector<float>> planes;   // the wanted ones it has
+};
+
+FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
+  FileChannels f;
+  f.path = path.string();
+  auto in = OIIO::ImageInput::open(f.path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", f.path, OIIO::geterror()));
   for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
     const OIIO::ImageSpec& spec = in->spec();
-    if (sub == 0) g.width = spec.width, g.height = spec.height;
-    if (spec.width != g.width || spec.height != g.height)
-      throw std::runtime_error(fmt::format("{}: part {} is {}x{}, part 0 is {}x{}", path.string(), sub, spec.width,
-                                           spec.height, g.width, g.height));
+    if (sub == 0) f.width = spec.width, f.height = spec.height;
+    if (spec.width != f.width || spec.height != f.height)
+      throw std::runtime_error(fmt::format("{}: part {} is {}x{}, part 0 is {}x{}", f.path, sub, spec.width,
+                                           spec.height, f.width, f.height));
     for (int c = 0; c < spec.nchannels; ++c) {
-      where.emplace(spec.channelnames[c], std::pair{sub, c});
-      found.push_back(spec.channelnames[c]);
+      const std::string& name = spec.channelnames[c];
+      f.names.push_back(name);
+      if (std::find(wanted.begin(), wanted.end(), name) == wanted.end() || f.planes.count(name)) continue;
+      std::vector<float> plane(size_t(f.width) * f.height);
+      if (!in->read_image(sub, 0, c, c + 1, OIIO::TypeDesc::FLOAT, plane.data()))
+        throw std::runtime_error(fmt::format("{}: reading channel {} failed: {}", f.path, name, in->geterror()));
+      f.planes.emplace(name, std::move(plane));
     }
   }
+  return f;
+}
+
+}  // namespace
+
+GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map) {
+  std::vector<std::string> wanted;
+  for (const auto& [role, names] : map) wanted.insert(wanted.end(), names.begin(), names.end());
+  std::vector<FileChannels> files;
+  for (const auto& p : paths) {
+    files.push_back(read_channels(p, wanted));
+    if (files.back().width != files.front().width || files.back().height != files.front().height)
+      throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}: per-pass files must match in size",
+                                           files.back().path, files.back().width, files.back().height,
+                                           files.front().path, files.front().width, files.front().height));
+  }
+  GBuffer g;
+  g.width = files.front().width, g.height = files.front().height;
+  std::vector<std::string> found;
+  for (const auto& f : files) found.insert(found.end(), f.names.begin(), f.names.end());
+  const std::string where = paths.size() == 1 ? paths[0].string() : fmt::format("{} (+{} files)", paths[0].string(), paths.size() - 1);
   for (const auto& r : roles()) {
     const auto it = map.find(r.role);
     if (it == map.end()) {
-      if (r.required) throw std::runtime_error(fmt::format("{}: the channel map has no {} channels", path.string(), r.name));
+      if (r.required) throw std::runtime_error(fmt::format("{}: the channel map has no {} channels", where, r.name));
       continue;
     }
     std::vector<std::vector<float>> planes;
     for (const auto& name : it->second) {
-      const auto w = where.find(name);
-      if (w == where.end()) {
-        if (!r.required && planes.empty()) break;  // optional role absent: fine
-        throw std::runtime_error(fmt::format("{}: channel {} ({} of role {}) is missing; the map expects {}; "
-                                             "the file has: {}",
-                                             path.string(), name, planes.size(), r.name, fmt::join(it->second, ", "),
-                                             fmt::join(found, ", ")));
+      const std::vector<float>* plane = nullptr;
+      for (const auto& f : files)
+        if (auto p = f.planes.find(name); p != f.planes.end()) {
+          plane = &p->second;
+          break;
+        }
+      if (!plane) {
+        if (!r.required && planes.empty()) break;  // an optional role that is absent: fine
+        throw std::runtime_error(fmt::format("{}: channel {} (role {}) is missing; the map expects {}; found: {}",
+                                             where, name, r.name, fmt::join(it->second, ", "), fmt::join(found, ", ")));
       }
-      std::vector<float> plane(g.pixels());
-      if (!in->read_image(w->second.first, 0, w->second.second, w->second.second + 1, OIIO::TypeDesc::FLOAT,
-                          plane.data()))
-        throw std::runtime_error(fmt::format("{}: reading channel {} failed: {}", path.string(), name, in->geterror()));
-      planes.push_back(std::move(plane));
+      planes.push_back(*plane);
     }
     if (!planes.empty()) g.planes[r.role] = std::move(planes);
   }
   return g;
+}
+
+GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map) {
+  return read_gbuffer(std::vector<std::filesystem::path>{path}, map);
 }
 
 }  // namespace facet

@@ -38,4 +38,8 @@ struct GBuffer {
 // throws, naming the file, the channels found and what the map expects.
 GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map);
 
+// The same over several files (one EXR per pass): each channel comes from the first file that
+// has it; every file must have the same size.
+GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map);
+
 }  // namespace facet

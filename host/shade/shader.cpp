@@ -106,6 +106,10 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
     if (!scene.materials.count(id)) continue;
     const double l2 = double(N[0][i]) * N[0][i] + double(N[1][i]) * N[1][i] + double(N[2][i]) * N[2][i];
     if (!(l2 > 1e-12) || !std::isfinite(l2)) ++r.bad_normals;
+    if (g.has(Role::Roughness)) {
+      const float rough = g.planes.at(Role::Roughness)[0][i];
+      if (!(rough >= 0) || !std::isfinite(rough)) ++r.bad_roughness;
+    }
   }
   return r;
 }

@@ -19,6 +19,7 @@ struct ShadeResult {
   std::vector<float> rgba;  // 4 planes
   std::vector<float> aov;   // 9 planes when requested
   size_t bad_normals = 0;   // shaded-material pixels with a zero, NaN or Inf normal: left transparent
+  size_t bad_roughness = 0; // ... with a negative or non-finite roughness: left transparent
   double seconds = 0;       // device time
   std::string variant;      // what the kernel was specialized to
 };

@@ -1,0 +1,56 @@
+// facet demo: generates a G-buffer, shades it, and writes a PNG preview beside the EXR.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/exr_image.h"
+#include "shade/batch.h"
+#include "shade/demo.h"
+
+namespace facet::cli {
+
+void register_demo(CLI::App& app, GlobalOptions& global) {
+  auto dir = std::make_shared<std::string>("facet-demo");
+  auto size = std::make_shared<std::string>("960x540");
+  auto* cmd = app.add_subcommand(
+      "demo", "Generate a G-buffer of spheres of increasing roughness on a plane, shade it, write EXRs and a PNG preview");
+  cmd->add_option("--output,-o", *dir, "Folder for the files (default facet-demo)");
+  cmd->add_option("--size", *size, "WIDTHxHEIGHT (default 960x540)");
+  cmd->callback([dir, size, &global] {
+    int w = 0, h = 0;
+    if (std::sscanf(size->c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw std::invalid_argument(fmt::format("--size '{}': expected WIDTHxHEIGHT, 16 to 8192 each", *size));
+    namespace fs = std::filesystem;
+    fs::create_directories(*dir);
+    const fs::path gpath = fs::path(*dir) / "demo_gbuffer.exr", spath = fs::path(*dir) / "demo_scene.json";
+    const fs::path opath = fs::path(*dir) / "demo_shaded.exr", ppath = fs::path(*dir) / "demo_shaded.png";
+    const DemoGBuffer d = make_demo_gbuffer(w, h);
+    Image g;
+    g.width = d.width, g.height = d.height, g.channels = d.channels, g.pixels = d.pixels;
+    write_exr(gpath, g);
+    write_atomically(spath, [&](const fs::path& tmp) { std::ofstream(tmp) << demo_scene_json(); });
+
+    const Scene scene = read_scene(spath);
+    Runtime rt(global.device);
+    ProgramCache cache(rt);
+    Shader shader(rt, cache);
+    BatchOptions o;
+    o.force = true;
+    const BatchReport r = run_batch(shader, scene, {Frame{{gpath}, opath, gpath.string()}}, o, spath.string());
+    if (r.failed) throw std::runtime_error(r.frames.front().message);
+    Image shaded = read_exr(opath);
+    write_preview(ppath, shaded);
+    std::string variant;
+    shade_program_key(scene, o.shade, &variant);
+    fmt::print("G-buffer {} ({}x{}, {} channels)\nscene    {} (6 materials: GGX, Beckmann, Ward-GMD; sun + point light)\n",
+               gpath.string(), w, h, g.channels.size(), spath.string());
+    fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}\n", opath.string(), r.frames.front().seconds * 1e3,
+               rt.info.name, variant, ppath.string());
+  });
+}
+
+}  // namespace facet::cli

@@ -1,0 +1,80 @@
+// facet shade: batch-shade G-buffer EXRs with a scene file.
+#include <unistd.h>
+
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "shade/batch.h"
+
+namespace facet::cli {
+
+namespace {
+struct ShadeArgs {
+  std::vector<std::string> inputs, channels;
+  std::string scene, output, shard, compression = "zip";
+  bool aov = false, as_float = false, force = false, json = false, generic = false;
+  int jobs = 2;
+};
+}  // namespace
+
+void register_shade(CLI::App& app, GlobalOptions& global) {
+  auto a = std::make_shared<ShadeArgs>();
+  auto* cmd = app.add_subcommand(
+      "shade",
+      "Shade G-buffer EXRs with a scene: files, folders, sequences (gbuf.####.exr) or per-pass files joined by '+'");
+  cmd->add_option("inputs", a->inputs, "G-buffer EXRs, folders, sequence patterns, or pass files a.exr+b.exr")->required();
+  cmd->add_option("--scene", a->scene, "Scene file (JSON): camera, lights, materials, channels")->required();
+  cmd->add_option("--output,-o", a->output, "Output folder, pattern with #s, or file (one frame)")->required();
+  cmd->add_option("--channel", a->channels, "Channel override ROLE=NAME[,NAME...], e.g. roughness=ViewLayer.roughness.X");
+  cmd->add_flag("--aov", a->aov, "Also write diffuse, specular, D, G and F channels");
+  cmd->add_flag("--float", a->as_float, "Write float instead of half");
+  cmd->add_option("--compression", a->compression, "EXR compression: none, zip (default), piz, dwaa, ...");
+  cmd->add_flag("--force", a->force, "Overwrite outputs that are newer than their inputs");
+  cmd->add_option("--jobs", a->jobs, "Frames encoding in parallel behind the one shading (default 2)");
+  cmd->add_option("--shard", a->shard, "I/N: shade only frames with index % N == I (render-farm array jobs)");
+  cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of one specialized to the scene");
+  cmd->add_flag("--json", a->json, "Print a JSON report");
+  cmd->callback([a, &global] {
+    Scene scene = read_scene(a->scene);
+    for (const auto& c : a->channels) apply_channel_override(scene.channels, c);
+    if (a->jobs < 1 || a->jobs > 64) throw std::invalid_argument(fmt::format("--jobs {} is invalid: expected 1 to 64", a->jobs));
+    std::vector<Frame> frames = expand_frames(a->inputs, a->output);
+    if (!a->shard.empty()) frames = shard(frames, a->shard);
+    Runtime rt(global.device);
+    ProgramCache cache(rt);
+    Shader shader(rt, cache);
+    BatchOptions o;
+    o.shade.aovs = a->aov;
+    o.shade.specialized = !a->generic;
+    o.exr = {!a->as_float, a->compression};
+    o.force = a->force;
+    o.jobs = a->jobs;
+    o.progress = !a->json && isatty(STDERR_FILENO);
+    std::string variant;
+    shade_program_key(scene, o.shade, &variant);
+    if (global.verbose && !a->json) fmt::print("kernel   {}\ndevice   {}\nframes   {}\n", variant, rt.info.name, frames.size());
+    const BatchReport r = run_batch(shader, scene, frames, o, a->scene);
+    if (a->json) {
+      nlohmann::json fs = nlohmann::json::array();
+      for (const auto& f : r.frames)
+        fs.push_back({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", f.message},
+                      {"seconds", f.seconds}, {"bad_normals", f.bad_normals}, {"bad_roughness", f.bad_roughness}});
+      fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},
+                                        {"failed", r.failed}, {"wall_seconds", r.wall_seconds}, {"frames", fs}}
+                             .dump(2));
+    } else {
+      for (const auto& f : r.frames)
+        if (f.status != "shaded" || !f.message.empty())
+          fmt::print(stderr, "facet: {}: {} {}: {}\n", f.status == "failed" ? "error" : "warning", f.name, f.status,
+                     f.message);
+      fmt::print("{} shaded, {} skipped, {} failed in {:.2f} s ({})\n", r.shaded, r.skipped, r.failed, r.wall_seconds,
+                 variant);
+    }
+    if (r.failed) throw std::runtime_error(fmt::format("{} of {} frames failed", r.failed, frames.size()));
+  });
+}
+
+}  // namespace facet::cli
