@@ -13,27 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "io/exr_image.h"
+#include "support/cli_run.h"
 
 namespace fs = std::filesystem;
 
 namespace facet::test {
 namespace {
-
-struct CliRun {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-// env: assignments put before the command, e.g. "OCL_ICD_VENDORS=/x ".
-CliRun facet(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + std::string(FACET_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
 
 fs::path temp_dir() {
   const fs::path d = fs::temp_directory_path() / ("facet-cli-test-" + std::to_string(::getpid()));

@@ -73,6 +73,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       fmt::print("{} shaded, {} skipped, {} failed in {:.2f} s ({})\n", r.shaded, r.skipped, r.failed, r.wall_seconds,
                  variant);
     }
+    std::fflush(stdout);  // the report first, then the error line on stderr
     if (r.failed) throw std::runtime_error(fmt::format("{} of {} frames failed", r.failed, frames.size()));
   });
 }
