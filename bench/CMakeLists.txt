@@ -10,3 +10,7 @@ set_target_properties(bench_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 add_executable(bench_integrate bench_integrate.cpp)
 target_link_libraries(bench_integrate PRIVATE facet_core benchmark::benchmark)
 set_target_properties(bench_integrate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(bench_shade bench_shade.cpp)
+target_link_libraries(bench_shade PRIVATE facet_core)
+set_target_properties(bench_shade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
