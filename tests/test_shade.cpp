@@ -4,9 +4,11 @@
 // (DiffDir·DiffCol) must match to a median relative error below 1e-3.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "io/exr_image.h"
 #include "shade/shader.h"
@@ -38,18 +40,17 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-TEST(ShadeBlender, MatchesCyclesDirectLight) {
-  const Scene scene = read_scene(kData + "material_row.scene.json");
-  const GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
-  Shader shader(runtime(), programs());
-  ShadeOptions o;
-  o.aovs = true;
-  const ShadeResult s = shader.shade(scene, g, o);
+struct Medians {
+  double combined, gloss, diffuse;
+  size_t samples;
+};
+
+// Median relative errors against Cycles' passes on lit pixels away from silhouettes.
+Medians compare_with_cycles(const ShadeResult& s, const GBuffer& g) {
   const Reference ref = load_reference();
   const int w = g.width, h = g.height;
   const size_t n = g.pixels();
   const auto& mat = g.planes.at(Role::Material)[0];
-
   std::vector<double> err_combined, err_gloss, err_diffuse;
   const char* rgb = "RGB";
   for (int y = 1; y < h - 1; ++y)
@@ -71,16 +72,70 @@ TEST(ShadeBlender, MatchesCyclesDirectLight) {
         if (diffuse > 1e-6) err_diffuse.push_back(std::abs(s.aov[c * n + i] - diffuse) / diffuse);
       }
     }
-  ASSERT_GT(err_combined.size(), 10000u);
-  ASSERT_GT(err_gloss.size(), 10000u);
-  ASSERT_GT(err_diffuse.size(), 3000u);
-  EXPECT_LT(median(err_combined), 1e-3) << "Combined";
-  EXPECT_LT(median(err_gloss), 1e-3) << "GlossDir·GlossCol";
-  EXPECT_LT(median(err_diffuse), 1e-3) << "DiffDir·DiffCol";
-  std::printf("median relative error: combined %.2e (%zu samples), glossy %.2e, diffuse %.2e\n", median(err_combined),
-              err_combined.size(), median(err_gloss), median(err_diffuse));
-  // Background stays transparent.
-  EXPECT_EQ(s.rgba[3 * n + 0], 0.0f);
+  EXPECT_GT(err_combined.size(), 10000u);
+  EXPECT_GT(err_gloss.size(), 10000u);
+  EXPECT_GT(err_diffuse.size(), 3000u);
+  return {median(err_combined), median(err_gloss), median(err_diffuse), err_combined.size()};
+}
+
+ShadeResult shade_with_aovs(const Scene& scene, const GBuffer& g) {
+  Shader shader(runtime(), programs());
+  ShadeOptions o;
+  o.aovs = true;
+  return shader.shade(scene, g, o);
+}
+
+TEST(ShadeBlender, MatchesCyclesDirectLight) {
+  const Scene scene = read_scene(kData + "material_row.scene.json");
+  const GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
+  const ShadeResult s = shade_with_aovs(scene, g);
+  const Medians m = compare_with_cycles(s, g);
+  EXPECT_LT(m.combined, 1e-3) << "Combined";
+  EXPECT_LT(m.gloss, 1e-3) << "GlossDir·GlossCol";
+  EXPECT_LT(m.diffuse, 1e-3) << "DiffDir·DiffCol";
+  std::printf("median relative error: combined %.2e (%zu samples), glossy %.2e, diffuse %.2e\n", m.combined, m.samples,
+              m.gloss, m.diffuse);
+  EXPECT_EQ(s.rgba[3 * g.pixels() + 0], 0.0f);  // background stays transparent
+}
+
+// The camera of material_row.json: its world matrix, and the horizontal field of view of a
+// 45 mm lens on a 36 mm sensor.
+Scene scene_with_camera_matrix() {
+  Scene scene = read_scene(kData + "material_row.scene.json");
+  std::ifstream in(kData + "material_row.json");
+  const auto j = nlohmann::json::parse(in);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) scene.camera_matrix[r][c] = j["camera_matrix_world"][r][c].get<double>();
+  scene.has_matrix = true;
+  scene.fov_deg = 2 * std::atan(j["sensor_width_mm"].get<double>() / (2 * j["lens_mm"].get<double>())) * 180 / M_PI;
+  return scene;
+}
+
+TEST(ShadeBlender, DepthAndTheCameraStandInForPositions) {
+  const Scene scene = scene_with_camera_matrix();
+  GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
+  ASSERT_TRUE(g.has(Role::Depth));
+  g.planes.erase(Role::Position);
+  const Medians m = compare_with_cycles(shade_with_aovs(scene, g), g);
+  EXPECT_LT(m.combined, 1e-3);
+  EXPECT_LT(m.gloss, 1e-3);
+  std::printf("from depth: median relative error combined %.2e, glossy %.2e\n", m.combined, m.gloss);
+}
+
+TEST(ShadeBlender, ViewDirectionChannel) {
+  const Scene scene = read_scene(kData + "material_row.scene.json");
+  GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
+  const auto& P = g.planes.at(Role::Position);
+  std::vector<std::vector<float>> V(3, std::vector<float>(g.pixels()));
+  for (size_t i = 0; i < g.pixels(); ++i) {
+    double v[3], len = 0;
+    for (int k = 0; k < 3; ++k) v[k] = scene.camera[k] - P[k][i], len += v[k] * v[k];
+    for (int k = 0; k < 3; ++k) V[k][i] = float(v[k] / std::sqrt(len));
+  }
+  g.planes.erase(Role::Position);
+  g.planes[Role::View] = V;
+  const Medians m = compare_with_cycles(shade_with_aovs(scene, g), g);
+  EXPECT_LT(m.combined, 1e-3);
 }
 
 TEST(ShadeBlender, GenericKernelGivesTheSameImage) {

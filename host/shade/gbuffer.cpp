@@ -11,11 +11,13 @@ namespace facet {
 
 const std::vector<RoleInfo>& roles() {
   static const std::vector<RoleInfo> r = {{Role::Normal, "normal", 3, true},
-                                          {Role::Position, "position", 3, true},
+                                          {Role::Position, "position", 3, false},
                                           {Role::Material, "material", 1, false},
                                           {Role::Roughness, "roughness", 1, false},
                                           {Role::DiffuseColor, "diffuse", 3, false},
-                                          {Role::SpecularColor, "specular", 3, false}};
+                                          {Role::SpecularColor, "specular", 3, false},
+                                          {Role::Depth, "depth", 1, false},
+                                          {Role::View, "view", 3, false}};
   return r;
 }
 
@@ -28,11 +30,13 @@ ChannelMap channel_preset(const std::string& name) {
   if (name == "blender")
     return {{Role::Normal, xyz("ViewLayer.Normal")},       {Role::Position, xyz("ViewLayer.Position")},
             {Role::Material, {"ViewLayer.IndexMA.X"}},    {Role::Roughness, {"ViewLayer.roughness.X"}},
-            {Role::DiffuseColor, rgb("ViewLayer.DiffCol")}, {Role::SpecularColor, rgb("ViewLayer.GlossCol")}};
+            {Role::DiffuseColor, rgb("ViewLayer.DiffCol")}, {Role::SpecularColor, rgb("ViewLayer.GlossCol")},
+            {Role::Depth, {"ViewLayer.Depth.Z"}}};
   if (name == "generic")
     return {{Role::Normal, xyz("N")},          {Role::Position, xyz("P")},
             {Role::Material, {"material.X"}},  {Role::Roughness, {"roughness.X"}},
-            {Role::DiffuseColor, rgb("diffuse")}, {Role::SpecularColor, rgb("specular")}};
+            {Role::DiffuseColor, rgb("diffuse")}, {Role::SpecularColor, rgb("specular")},
+            {Role::Depth, {"depth.Z"}}, {Role::View, xyz("view")}};
   if (name == "pbrt")
     return {{Role::Normal, xyz("N")}, {Role::Position, xyz("P")}, {Role::DiffuseColor, rgb("Albedo")}};
   throw std::invalid_argument(fmt::format("channel preset '{}' is unknown; expected blender, generic or pbrt", name));
@@ -138,6 +142,12 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
       planes.push_back(*plane);
     }
     if (!planes.empty()) g.planes[r.role] = std::move(planes);
+  }
+  if (!g.has(Role::Position) && !g.has(Role::Depth) && !g.has(Role::View)) {
+    const auto it = map.find(Role::Position);
+    throw std::runtime_error(fmt::format("{}: no position channels ({}), depth or view direction; found: {}", where,
+                                         it == map.end() ? std::string("none mapped") : fmt::format("{}", fmt::join(it->second, ", ")),
+                                         fmt::join(found, ", ")));
   }
   return g;
 }

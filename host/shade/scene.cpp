@@ -100,7 +100,22 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   }
   Scene s;
   s.source_hash = fmt::format("fnv1a64:{:016x}", fnv1a(text));
-  s.camera = c.triple(c.need(c.need(j, "camera", ""), "position", "camera"), "camera.position", false);
+  const json& cam = c.need(j, "camera", "");
+  if (cam.contains("matrix")) {
+    const json& m = cam["matrix"];
+    if (!m.is_array() || m.size() != 4) c.fail("camera.matrix", "expected 4 rows of 4 numbers");
+    for (int r = 0; r < 4; ++r) {
+      if (!m[r].is_array() || m[r].size() != 4) c.fail(fmt::format("camera.matrix[{}]", r), "expected 4 numbers");
+      for (int k = 0; k < 4; ++k) s.camera_matrix[r][k] = c.number(m[r][k], fmt::format("camera.matrix[{}][{}]", r, k));
+    }
+    s.has_matrix = true;
+    s.camera = {s.camera_matrix[0][3], s.camera_matrix[1][3], s.camera_matrix[2][3]};
+    s.fov_deg = c.number(c.need(cam, "fov_deg", "camera"), "camera.fov_deg");
+    if (!(s.fov_deg > 0 && s.fov_deg < 180)) c.fail("camera.fov_deg", "expected degrees in (0, 180)");
+    if (cam.contains("position")) c.fail("camera", "give position or matrix, not both");
+  } else {
+    s.camera = c.triple(c.need(cam, "position", "camera"), "camera.position", false);
+  }
   const json& lights = c.need(j, "lights", "");
   if (!lights.is_array() || lights.empty()) c.fail("lights", "expected a non-empty array");
   for (size_t i = 0; i < lights.size(); ++i) {

@@ -1,7 +1,7 @@
 #pragma once
 // A scene file (JSON): camera, lights, materials by G-buffer material id, channel mapping.
 //   {
-//     "camera":    {"position": [0.5, -10, 3]},
+//     "camera":    {"position": [0.5, -10, 3]}   or   {"matrix": [[4 rows of 4]], "fov_deg": 43.6},
 //     "lights":    [{"type": "directional", "direction": [x, y, z], "irradiance": 4.0},
 //                   {"type": "point", "position": [x, y, z], "intensity": [r, g, b]}],
 //     "materials": {"1": {"ndf": "ggx", "masking": "smith", "fresnel": "none", "roughness": 0.05,
@@ -9,6 +9,9 @@
 //     "channels":  {"preset": "blender", "overrides": {"roughness": "ViewLayer.roughness.X"}}
 //   }
 // Directions point from the surface towards the light; irradiance is on a surface facing it.
+// camera.matrix is world-from-camera (row-major; the camera looks along its −Z, up +Y, as in
+// Blender); with fov_deg (horizontal) it lets a depth channel (distance along −Z) stand in for
+// positions.
 // Material fields: ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior,
 // eta, k, diffuse (adds Lambert); channels override them per pixel (roughness: α = r²).
 #include <array>
@@ -30,6 +33,9 @@ struct Light {
 
 struct Scene {
   std::array<double, 3> camera{0, 0, 0};
+  bool has_matrix = false;
+  std::array<std::array<double, 4>, 4> camera_matrix{};  // world from camera
+  double fov_deg = 0;                                    // horizontal
   std::vector<Light> lights;
   std::map<int, Material> materials;  // id >= 1
   ChannelMap channels = channel_preset("generic");

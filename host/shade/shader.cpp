@@ -31,7 +31,47 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
   return key;
 }
 
+namespace {
+
+// Positions for the kernel when the G-buffer has none: from depth along the camera's −Z (needs the
+// scene's camera matrix and field of view), or, with a view-direction channel, camera − view
+// (so that the kernel's v = normalize(camera − P) is the given view direction).
+std::vector<std::vector<float>> stand_in_positions(const Scene& scene, const GBuffer& g) {
+  const size_t n = g.pixels();
+  std::vector<std::vector<float>> P(3, std::vector<float>(n));
+  if (g.has(Role::Depth) && (scene.has_matrix || !g.has(Role::View))) {
+    if (!scene.has_matrix)
+      throw std::runtime_error("the G-buffer has depth but no positions: the scene needs camera.matrix and camera.fov_deg");
+    const auto& M = scene.camera_matrix;
+    const auto& depth = g.planes.at(Role::Depth)[0];
+    const double t = std::tan(scene.fov_deg * M_PI / 360);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) {
+        const size_t i = size_t(y) * g.width + x;
+        // The pixel's ray in camera space, scaled so that its z is −1: depth is along −Z.
+        const double cx = (2 * (x + 0.5) / g.width - 1) * t, cy = (1 - 2 * (y + 0.5) / g.height) * t * g.height / g.width;
+        const double d = depth[i];
+        for (int k = 0; k < 3; ++k)
+          P[k][i] = float(M[k][3] + d * (M[k][0] * cx + M[k][1] * cy - M[k][2]));
+      }
+    return P;
+  }
+  for (const auto& l : scene.lights)
+    if (l.point) throw std::runtime_error("point lights need positions (or depth and a camera matrix), not just view directions");
+  const auto& V = g.planes.at(Role::View);
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) P[k][i] = float(scene.camera[k] - V[k][i]);
+  return P;
+}
+
+}  // namespace
+
 ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
+  if (!g.has(Role::Position) && (g.has(Role::Depth) || g.has(Role::View))) {
+    GBuffer with = g;
+    with.planes[Role::Position] = stand_in_positions(scene, g);
+    return shade(scene, with, o);
+  }
   ShadeResult r;
   r.width = g.width, r.height = g.height;
   const size_t n = g.pixels();
