@@ -33,7 +33,11 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
                           __global const float* mat, __global const float* rough,
                           __global const float* dr, __global const float* dg, __global const float* db,
                           __global const float* sr, __global const float* sg, __global const float* sb,
-                          int has_rough, int has_diffuse, int has_spec,
+                          __global const float* br, __global const float* bg, __global const float* bb,
+                          __global const float* metal, __global const float* aniso,
+                          __global const float* tx, __global const float* ty, __global const float* tz,
+                          int has_rough, int has_diffuse, int has_spec, int has_metallic, int has_aniso,
+                          int has_tangent,
                           __constant real* materials, __constant int* material_models, int n_materials,
                           __constant real* lights, int n_lights, real cx, real cy, real cz,
                           uint n, __global float* out, int aov_planes, __global float* aov) {
@@ -52,6 +56,17 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
   const v3 N = v3_make(nx[i] * inv_n, ny[i] * inv_n, nz[i] * inv_n);
   v3 T, B;
   basis(N, &T, &B);
+  if (has_tangent) {  /* the tangent channel, made orthogonal to N (Gram-Schmidt) */
+    const v3 t0 = v3_make(tx[i], ty[i], tz[i]);
+    const real tn = v3_dot(t0, N);
+    const v3 t1 = v3_make(t0.x - tn * N.x, t0.y - tn * N.y, t0.z - tn * N.z);
+    const real tl2 = v3_dot(t1, t1);
+    if (tl2 > R(1e-12)) {
+      const real inv_t = rsqrt(tl2);
+      T = v3_make(t1.x * inv_t, t1.y * inv_t, t1.z * inv_t);
+      B = v3_make(N.y * T.z - N.z * T.y, N.z * T.x - N.x * T.z, N.x * T.y - N.y * T.x);
+    }
+  }
   const v3 P = v3_make(px[i], py[i], pz[i]);
   const v3 vw = v3_make(cx - P.x, cy - P.y, cz - P.z);
   const real inv_v = rsqrt(fmax(v3_dot(vw, vw), (real)FACET_TINY));
@@ -67,12 +82,29 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
   const int diffuse = material_models[4 * mid + 3];
   /* Roughness channel: α = r² (Blender, Filament, glTF), else the material's widths. */
   const real r = lit ? r_in : R(0.0);
-  const real ax = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_x(ndf, p);
-  const real ay = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_y(ndf, p);
-  const rgb tint = has_spec ? rgb_make(sr[i], sg[i], sb[i]) : rgb_splat(R(1.0));
-  const rgb kd = has_diffuse ? rgb_make(dr[i], dg[i], db[i])
-                             : rgb_make(p[FACET_P_DIFFUSE_R], p[FACET_P_DIFFUSE_G], p[FACET_P_DIFFUSE_B]);
-  const int use_diffuse = has_diffuse || diffuse == FACET_DIFFUSE_LAMBERT;
+  real ax = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_x(ndf, p);
+  real ay = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_y(ndf, p);
+  if (has_aniso) {  /* Kulla & Conty 2017: αt = α(1 + a), αb = α(1 − a), a in [−1, 1] */
+    const real an = clamp((real)aniso[i], R(-1.0), R(1.0));
+    const real a0 = sqrt(ax * ay);
+    ax = fmax(a0 * (R(1.0) + an), (real)FACET_ALPHA_MIN);
+    ay = fmax(a0 * (R(1.0) - an), (real)FACET_ALPHA_MIN);
+  }
+  rgb tint = has_spec ? rgb_make(sr[i], sg[i], sb[i]) : rgb_splat(R(1.0));
+  rgb kd = has_diffuse ? rgb_make(dr[i], dg[i], db[i])
+                       : rgb_make(p[FACET_P_DIFFUSE_R], p[FACET_P_DIFFUSE_G], p[FACET_P_DIFFUSE_B]);
+  int use_diffuse = has_diffuse || diffuse == FACET_DIFFUSE_LAMBERT;
+  /* Metallic workflow (glTF 2.0, Filament): diffuse = base (1 − m), F0 = 0.04 (1 − m) + base m,
+   * Schlick's Fresnel with that F0 in place of the material's. */
+  const real mt = has_metallic ? clamp((real)metal[i], R(0.0), R(1.0)) : R(0.0);
+  const rgb base = has_metallic ? rgb_make(br[i], bg[i], bb[i]) : rgb_splat(R(0.0));
+  const rgb f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
+                          R(0.04) * (R(1.0) - mt) + base.b * mt);
+  if (has_metallic) {
+    kd = rgb_scale(base, R(1.0) - mt);
+    use_diffuse = 1;
+  }
+  const int fresnel_used = has_metallic ? FACET_FRESNEL_NONE : fresnel;
 
   rgb Ld = rgb_splat(R(0.0)), Ls = rgb_splat(R(0.0));
   real sumD = R(0.0), sumG = R(0.0), sumF = R(0.0);
@@ -95,7 +127,11 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
     const real len2 = v3_dot(hs, hs), inv_len = rsqrt(len2);
     const v3 h = v3_make(hs.x * inv_len, hs.y * inv_len, hs.z * inv_len);
     const real vh = clamp(R(0.5) * len2 * inv_len, (real)FACET_COS_MIN, R(1.0));
-    const facet_terms t = facet_brdf_half(ndf, masking, fresnel, FACET_DIFFUSE_NONE, 0, p, l, v, h, vh, len2, ax, ay);
+    facet_terms t = facet_brdf_half(ndf, masking, fresnel_used, FACET_DIFFUSE_NONE, 0, p, l, v, h, vh, len2, ax, ay);
+    if (has_metallic) {
+      t.F = rgb_make(fresnel_schlick(vh, f0.r), fresnel_schlick(vh, f0.g), fresnel_schlick(vh, f0.b));
+      t.f = rgb_make(t.f.r * t.F.r, t.f.g * t.F.g, t.f.b * t.F.b);
+    }
     Ls = rgb_add(Ls, rgb_make(t.f.r * tint.r * E.r, t.f.g * tint.g * E.g, t.f.b * tint.b * E.b));
     if (use_diffuse) Ld = rgb_add(Ld, rgb_make(kd.r * FACET_INV_PI * E.r, kd.g * FACET_INV_PI * E.g, kd.b * FACET_INV_PI * E.b));
     sumD += t.D, sumG += t.G, sumF += (t.F.r + t.F.g + t.F.b) * R(0.333333333333333333);

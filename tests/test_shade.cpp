@@ -6,11 +6,14 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <glm/geometric.hpp>
 
 #include "io/exr_image.h"
+#include "reference/reference.h"
 #include "shade/shader.h"
 #include "support/device.h"
 
@@ -156,6 +159,66 @@ TEST(ShadeBlender, GenericKernelGivesTheSameImage) {
   ASSERT_EQ(x.rgba.size(), y.rgba.size());
   for (size_t i = 0; i < x.rgba.size(); ++i)
     ASSERT_NEAR(x.rgba[i], y.rgba[i], 1e-5f * std::max(1.0f, std::abs(y.rgba[i]))) << "value " << i;
+}
+
+// Per-pixel parameters against the double reference: roughness, metallic + base color,
+// anisotropy + tangent, a directional and a point light. The expected radiance is assembled on
+// the host from ref::eval in the same shading frame.
+TEST(ShadePixels, PerPixelParametersMatchTheReference) {
+  const int n = 96;
+  GBuffer g;
+  g.width = n, g.height = 1;
+  auto planes = [&](int k) { return std::vector<std::vector<float>>(k, std::vector<float>(n)); };
+  auto N = planes(3), P = planes(3), M = planes(1), Rg = planes(1), Base = planes(3), Met = planes(1), An = planes(1),
+       T = planes(3);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < n; ++i) {
+    const double th = 0.9 * u(rng), ph = 2 * M_PI * u(rng);
+    const double nn[3] = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+    for (int k = 0; k < 3; ++k) N[k][i] = float(nn[k]), P[k][i] = float(u(rng) - 0.5), Base[k][i] = float(u(rng));
+    P[2][i] = 0;
+    M[0][i] = float(1 + i % 2);
+    Rg[0][i] = float(0.1 + 0.8 * u(rng));
+    Met[0][i] = float(i % 3 == 0 ? 1.0 : i % 3 == 1 ? 0.0 : u(rng));
+    An[0][i] = float(i % 4 == 0 ? 0.0 : 1.6 * u(rng) - 0.8);
+    T[0][i] = 1, T[1][i] = float(u(rng) - 0.5), T[2][i] = 0;
+  }
+  g.planes = {{Role::Normal, N}, {Role::Position, P}, {Role::Material, M}, {Role::Roughness, Rg},
+              {Role::BaseColor, Base}, {Role::Metallic, Met}, {Role::Anisotropy, An}, {Role::Tangent, T}};
+  const Scene scene = parse_scene(R"({"camera": {"position": [0.3, -2, 3]},
+      "lights": [{"type": "directional", "direction": [0.3, 0.2, 1], "irradiance": [2, 1.5, 1]},
+                 {"type": "point", "position": [-1, 1, 2], "intensity": 5}],
+      "materials": {"1": {"ndf": "ggx", "masking": "smith-correlated", "fresnel": "schlick"},
+                    "2": {"ndf": "beckmann", "masking": "smith", "fresnel": "schlick"}}})",
+                                  "pixels.json");
+  Shader shader(runtime(), programs());
+  const ShadeResult s = shader.shade(scene, g, {});
+  for (int i = 0; i < n; ++i) {
+    const glm::dvec3 nrm = glm::normalize(glm::dvec3(N[0][i], N[1][i], N[2][i]));
+    const glm::dvec3 t0(T[0][i], T[1][i], T[2][i]);
+    const glm::dvec3 tan = glm::normalize(t0 - nrm * glm::dot(t0, nrm)), bit = glm::cross(nrm, tan);
+    auto local = [&](const glm::dvec3& w) { return glm::dvec3(glm::dot(w, tan), glm::dot(w, bit), glm::dot(w, nrm)); };
+    const glm::dvec3 pos(P[0][i], P[1][i], P[2][i]);
+    const glm::dvec3 v = local(glm::normalize(glm::dvec3(0.3, -2, 3) - pos));
+    Material m = scene.materials.at(int(M[0][i]));
+    const double a = double(Rg[0][i]) * Rg[0][i], an = An[0][i], mt = Met[0][i];
+    m.alpha_x = std::max(a * (1 + an), 1e-4), m.alpha_y = std::max(a * (1 - an), 1e-4);
+    for (int c = 0; c < 3; ++c) m.f0[c] = 0.04 * (1 - mt) + Base[c][i] * mt, m.diffuse_albedo[c] = Base[c][i] * (1 - mt);
+    m.diffuse = FACET_DIFFUSE_LAMBERT;
+    glm::dvec3 want(0.0);
+    for (const auto& L : scene.lights) {
+      glm::dvec3 lw(L.vec[0], L.vec[1], L.vec[2]);
+      double falloff = 1;
+      if (L.point) lw -= pos, falloff = 1 / glm::dot(lw, lw);
+      const glm::dvec3 l = local(glm::normalize(lw));
+      const glm::dvec3 f = ref::eval(m, l, v).f;
+      for (int c = 0; c < 3; ++c) want[c] += f[c] * L.rgb[c] * falloff * std::max(l.z, 0.0);
+    }
+    for (int c = 0; c < 3; ++c)
+      // Float shading of float inputs: the tolerance of test_kernel_vs_reference's smooth cases.
+      EXPECT_NEAR(s.rgba[c * n + i], want[c], 2e-5 * std::max(want[c], 1e-3)) << "pixel " << i << " channel " << c;
+  }
 }
 
 TEST(ShadeScene, ErrorsNameTheField) {

@@ -17,7 +17,11 @@ const std::vector<RoleInfo>& roles() {
                                           {Role::DiffuseColor, "diffuse", 3, false},
                                           {Role::SpecularColor, "specular", 3, false},
                                           {Role::Depth, "depth", 1, false},
-                                          {Role::View, "view", 3, false}};
+                                          {Role::View, "view", 3, false},
+                                          {Role::BaseColor, "base", 3, false},
+                                          {Role::Metallic, "metallic", 1, false},
+                                          {Role::Anisotropy, "anisotropy", 1, false},
+                                          {Role::Tangent, "tangent", 3, false}};
   return r;
 }
 
@@ -36,7 +40,8 @@ ChannelMap channel_preset(const std::string& name) {
     return {{Role::Normal, xyz("N")},          {Role::Position, xyz("P")},
             {Role::Material, {"material.X"}},  {Role::Roughness, {"roughness.X"}},
             {Role::DiffuseColor, rgb("diffuse")}, {Role::SpecularColor, rgb("specular")},
-            {Role::Depth, {"depth.Z"}}, {Role::View, xyz("view")}};
+            {Role::Depth, {"depth.Z"}}, {Role::View, xyz("view")}, {Role::BaseColor, rgb("base")},
+            {Role::Metallic, {"metallic.X"}}, {Role::Anisotropy, {"anisotropy.X"}}, {Role::Tangent, xyz("T")}};
   if (name == "pbrt")
     return {{Role::Normal, xyz("N")}, {Role::Position, xyz("P")}, {Role::DiffuseColor, rgb("Albedo")}};
   throw std::invalid_argument(fmt::format("channel preset '{}' is unknown; expected blender, generic or pbrt", name));

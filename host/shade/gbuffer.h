@@ -10,7 +10,10 @@ namespace facet {
 
 // Roles and their component counts. normal is required, and position unless depth (with a
 // camera matrix in the scene) or a view direction stands in for it; the others are optional.
-enum class Role { Normal, Position, Material, Roughness, DiffuseColor, SpecularColor, Depth, View };
+enum class Role {
+  Normal, Position, Material, Roughness, DiffuseColor, SpecularColor, Depth, View,
+  BaseColor, Metallic, Anisotropy, Tangent
+};
 struct RoleInfo {
   Role role;
   const char* name;  // as --channel ROLE=... and scene files spell it

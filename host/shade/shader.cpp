@@ -103,17 +103,21 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
     for (double v : l.rgb) lights.push_back(float(v));
   }
   int a = 0;
-  cl::Buffer bufs[14] = {plane(Role::Normal, 0), plane(Role::Normal, 1), plane(Role::Normal, 2),
+  cl::Buffer bufs[22] = {plane(Role::Normal, 0), plane(Role::Normal, 1), plane(Role::Normal, 2),
                          plane(Role::Position, 0), plane(Role::Position, 1), plane(Role::Position, 2),
                          has_mat ? plane(Role::Material, 0)
                                  : cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float), ones.data()),
                          plane(Role::Roughness, 0), plane(Role::DiffuseColor, 0), plane(Role::DiffuseColor, 1),
                          plane(Role::DiffuseColor, 2), plane(Role::SpecularColor, 0), plane(Role::SpecularColor, 1),
-                         plane(Role::SpecularColor, 2)};
+                         plane(Role::SpecularColor, 2), plane(Role::BaseColor, 0), plane(Role::BaseColor, 1),
+                         plane(Role::BaseColor, 2), plane(Role::Metallic, 0), plane(Role::Anisotropy, 0),
+                         plane(Role::Tangent, 0), plane(Role::Tangent, 1), plane(Role::Tangent, 2)};
   for (auto& b : bufs) k.setArg(a++, b);
-  k.setArg(a++, int(g.has(Role::Roughness)));
-  k.setArg(a++, int(g.has(Role::DiffuseColor)));
-  k.setArg(a++, int(g.has(Role::SpecularColor)));
+  for (Role role : {Role::Roughness, Role::DiffuseColor, Role::SpecularColor, Role::Metallic, Role::Anisotropy,
+                    Role::Tangent})
+    k.setArg(a++, int(g.has(role)));
+  if (g.has(Role::Metallic) && !g.has(Role::BaseColor))
+    throw std::runtime_error("the G-buffer has a metallic channel but no base color");
   cl::Buffer mbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, materials.size() * sizeof(float), materials.data());
   cl::Buffer mod(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, models.size() * sizeof(cl_int), models.data());
   cl::Buffer lbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, lights.size() * sizeof(float), lights.data());
