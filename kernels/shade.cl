@@ -15,6 +15,14 @@
 #define FACET_LIGHTS_N n_lights
 #endif
 
+/* Channels present and light types, fixed when specialized (FACET_CHANNELS is a bit set in the
+ * order of the has_* arguments; FACET_LIGHT_TYPES: 1 all directional, 2 all point, 3 mixed). */
+#ifdef FACET_CHANNELS
+#define HAS(bit, arg) ((FACET_CHANNELS >> (bit)) & 1)
+#else
+#define HAS(bit, arg) (arg)
+#endif
+
 /* An orthonormal basis around a unit n (Duff et al. 2017, "Building an Orthonormal Basis,
  * Revisited", listing 3): continuous except at n = −z, where it still returns a valid frame. */
 FACET_FN void basis(v3 n, v3* t, v3* b) {
@@ -43,6 +51,12 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
                           uint n, __global float* out, int aov_planes, __global float* aov) {
   const uint i = get_global_id(0);
   if (i >= n) return;
+  has_rough = HAS(0, has_rough);
+  has_diffuse = HAS(1, has_diffuse);
+  has_spec = HAS(2, has_spec);
+  has_metallic = HAS(3, has_metallic);
+  has_aniso = HAS(4, has_aniso);
+  has_tangent = HAS(5, has_tangent);
   const int id = (int)mat[i];
   const real nlen2 = (real)nx[i] * nx[i] + (real)ny[i] * ny[i] + (real)nz[i] * nz[i];
   /* Background (id 0), unknown ids and unusable normals stay transparent black. */
@@ -110,7 +124,13 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
   real sumD = R(0.0), sumG = R(0.0), sumF = R(0.0);
   for (int k = 0; k < FACET_LIGHTS_N; ++k) {
     __constant real* L = lights + 7 * k;
+#if defined(FACET_LIGHT_TYPES) && FACET_LIGHT_TYPES == 1
+    const int point = 0;
+#elif defined(FACET_LIGHT_TYPES) && FACET_LIGHT_TYPES == 2
+    const int point = 1;
+#else
     const int point = L[0] != R(0.0);
+#endif
     v3 lw = v3_make(L[1], L[2], L[3]);
     real falloff = R(1.0);
     if (point) {

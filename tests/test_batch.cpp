@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <functional>
 #include <iterator>
 #include <thread>
@@ -155,6 +156,53 @@ TEST(Batch, NanNormalsAndNegativeRoughnessAreCountedNeverWritten) {
   EXPECT_EQ(j["frames"][0]["bad_roughness"], 100);
   const Image out = read_exr(d / "o.exr");
   for (float v : out.pixels) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(Batch, MultiPartInputAovsAndSceneOutputOptions) {
+  const fs::path d = fresh_dir("multipart");
+  const Image full = read_exr(kData + "material_row.exr");
+  // Two parts: the geometry channels in one, everything else in the other.
+  std::vector<std::string> geo, rest;
+  for (const auto& c : full.channels)
+    (c.find("Normal") != std::string::npos || c.find("Position") != std::string::npos ? geo : rest).push_back(c);
+  auto part = [&](const std::vector<std::string>& names) {
+    std::vector<float> px;
+    for (size_t i = 0; i < size_t(full.width) * full.height; ++i)
+      for (const auto& n : names) px.push_back(full.pixels[i * full.channels.size() + channel(full, n)]);
+    return px;
+  };
+  {
+    const std::string path = (d / "two_parts.exr").string();
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec specs[2] = {OIIO::ImageSpec(full.width, full.height, int(geo.size()), OIIO::TypeDesc::FLOAT),
+                                OIIO::ImageSpec(full.width, full.height, int(rest.size()), OIIO::TypeDesc::FLOAT)};
+    specs[0].channelnames = geo, specs[1].channelnames = rest;
+    specs[0].attribute("oiio:subimagename", "geometry");
+    specs[1].attribute("oiio:subimagename", "passes");
+    ASSERT_TRUE(out->open(path, 2, specs));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, part(geo).data()));
+    ASSERT_TRUE(out->open(path, specs[1], OIIO::ImageOutput::AppendSubimage));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, part(rest).data()));
+    ASSERT_TRUE(out->close());
+  }
+  std::ifstream src(kData + "material_row.scene.json");
+  auto scene = nlohmann::json::parse(src);
+  scene["output"] = {{"float", true}, {"aov", true}, {"compression", "piz"}};
+  std::ofstream(d / "scene.json") << scene.dump(2);
+  CliRun r = facet("shade " + (d / "two_parts.exr").string() + " --scene " + (d / "scene.json").string() + " -o " +
+                   (d / "a.exr").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = facet("shade " + kData + "material_row.exr --scene " + (d / "scene.json").string() + " -o " + (d / "b.exr").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Image a = read_exr(d / "a.exr"), b = read_exr(d / "b.exr");
+  EXPECT_EQ(a.channels.size(), 13u);  // RGBA + diffuse, specular, D, G, F
+  EXPECT_NE(std::find(a.channels.begin(), a.channels.end(), "specular.R"), a.channels.end());
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_EQ(a.pixels, b.pixels) << "a multi-part file shades exactly like the single-part one";
+  auto in = OIIO::ImageInput::open((d / "a.exr").string());
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT);
+  EXPECT_EQ(in->spec().get_string_attribute("compression"), "piz");
 }
 
 TEST(Batch, PerPassFilesMustMatchInSize) {

@@ -14,7 +14,7 @@ namespace facet::cli {
 namespace {
 struct ShadeArgs {
   std::vector<std::string> inputs, channels;
-  std::string scene, output, shard, compression = "zip";
+  std::string scene, output, shard, compression;
   bool aov = false, as_float = false, force = false, json = false, generic = false;
   int jobs = 2;
 };
@@ -31,7 +31,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--channel", a->channels, "Channel override ROLE=NAME[,NAME...], e.g. roughness=ViewLayer.roughness.X");
   cmd->add_flag("--aov", a->aov, "Also write diffuse, specular, D, G and F channels");
   cmd->add_flag("--float", a->as_float, "Write float instead of half");
-  cmd->add_option("--compression", a->compression, "EXR compression: none, zip (default), piz, dwaa, ...");
+  cmd->add_option("--compression", a->compression, "EXR compression: none, zip (default), piz, dwaa, ... (or the scene's)");
   cmd->add_flag("--force", a->force, "Overwrite outputs that are newer than their inputs");
   cmd->add_option("--jobs", a->jobs, "Frames encoding in parallel behind the one shading (default 2)");
   cmd->add_option("--shard", a->shard, "I/N: shade only frames with index % N == I (render-farm array jobs)");
@@ -47,9 +47,10 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     ProgramCache cache(rt);
     Shader shader(rt, cache);
     BatchOptions o;
-    o.shade.aovs = a->aov;
+    // Command-line flags win over the scene file's output options.
+    o.shade.aovs = a->aov || scene.output.aov;
     o.shade.specialized = !a->generic;
-    o.exr = {!a->as_float, a->compression};
+    o.exr = {!(a->as_float || scene.output.as_float), a->compression.empty() ? scene.output.compression : a->compression};
     o.force = a->force;
     o.jobs = a->jobs;
     o.progress = !a->json && isatty(STDERR_FILENO);
@@ -61,11 +62,14 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       nlohmann::json fs = nlohmann::json::array();
       for (const auto& f : r.frames)
         fs.push_back({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", f.message},
+                      {"kernel", f.kernel},
                       {"seconds", f.seconds}, {"bad_normals", f.bad_normals}, {"bad_roughness", f.bad_roughness}});
       fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},
                                         {"failed", r.failed}, {"wall_seconds", r.wall_seconds}, {"frames", fs}}
                              .dump(2));
     } else {
+      for (const auto& f : r.frames)
+        if (global.verbose && !f.kernel.empty()) fmt::print("{}: {}\n", f.name, f.kernel);
       for (const auto& f : r.frames)
         if (f.status != "shaded" || !f.message.empty())
           fmt::print(stderr, "facet: {}: {} {}: {}\n", f.status == "failed" ? "error" : "warning", f.name, f.status,

@@ -209,6 +209,7 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
       try {
         ShadeResult r = shader.shade(scene, cur.g, o.shade);
         fr.seconds = r.seconds, fr.bad_normals = r.bad_normals, fr.bad_roughness = r.bad_roughness;
+        fr.kernel = r.variant;
         if (r.bad_normals || r.bad_roughness)
           fr.message = fmt::format("{} pixels with a zero/NaN/Inf normal and {} with a negative or NaN roughness "
                                    "were left transparent",

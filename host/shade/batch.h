@@ -41,6 +41,7 @@ struct BatchOptions {
 
 struct FrameReport {
   std::string name, output, status, message;  // status: shaded, skipped, failed
+  std::string kernel;                         // the variant that shaded it
   double seconds = 0;                         // device time
   size_t bad_normals = 0, bad_roughness = 0;
 };

@@ -158,6 +158,20 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       c.fail("channels", e.what());
     }
   }
+  if (j.contains("output")) {
+    const json& out = j["output"];
+    if (!out.is_object()) c.fail("output", "expected an object");
+    for (const auto& [k, v] : out.items()) {
+      if (k == "float" || k == "aov") {
+        if (!v.is_boolean()) c.fail("output." + k, "expected true or false");
+        (k == "float" ? s.output.as_float : s.output.aov) = v.get<bool>();
+      } else if (k == "compression") {
+        s.output.compression = c.string(v, "output.compression");
+      } else {
+        c.fail("output." + k, "unknown field; expected float, compression, aov");
+      }
+    }
+  }
   return s;
 }
 

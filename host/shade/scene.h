@@ -6,7 +6,8 @@
 //                   {"type": "point", "position": [x, y, z], "intensity": [r, g, b]}],
 //     "materials": {"1": {"ndf": "ggx", "masking": "smith", "fresnel": "none", "roughness": 0.05,
 //                         "diffuse": [0.6, 0.1, 0.1]}, ...},
-//     "channels":  {"preset": "blender", "overrides": {"roughness": "ViewLayer.roughness.X"}}
+//     "channels":  {"preset": "blender", "overrides": {"roughness": "ViewLayer.roughness.X"}},
+//     "output":    {"float": false, "compression": "zip", "aov": false}
 //   }
 // Directions point from the surface towards the light; irradiance is on a surface facing it.
 // camera.matrix is world-from-camera (row-major; the camera looks along its −Z, up +Y, as in
@@ -40,6 +41,10 @@ struct Scene {
   std::map<int, Material> materials;  // id >= 1
   ChannelMap channels = channel_preset("generic");
   std::string source_hash;            // FNV-1a of the file, for output metadata
+  struct {                            // output defaults; command-line flags override them
+    bool as_float = false, aov = false;
+    std::string compression = "zip";
+  } output;
 };
 
 // Throws std::runtime_error naming the file and the field's path ("materials.3.ndf") for an

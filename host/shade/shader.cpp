@@ -7,27 +7,43 @@
 
 namespace facet {
 
-ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description) {
+ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description, const GBuffer* g) {
   ProgramKey key;
   key.source = "shade.cl";
   bool uniform = !s.materials.empty();
   const Material& first = s.materials.begin()->second;
   for (const auto& [id, m] : s.materials)
     uniform = uniform && m.ndf == first.ndf && m.masking == first.masking && m.fresnel == first.fresnel;
-  if (o.specialized && uniform) {
-    key.defines = {{"FACET_NDF", std::to_string(first.ndf)},
-                   {"FACET_MASKING", std::to_string(first.masking)},
-                   {"FACET_FRESNEL", std::to_string(first.fresnel)},
-                   {"FACET_DIFFUSE", "0"},
-                   {"FACET_COMPENSATE", "0"},
-                   {"FACET_LIGHT_COUNT", std::to_string(s.lights.size())}};
+  if (!o.specialized) {
     if (description)
-      *description = fmt::format("shade.cl specialized: {}/{}/{}, {} light(s)", ndf_name(first.ndf),
-                                 masking_name(first.masking), fresnel_name(first.fresnel), s.lights.size());
-  } else if (description) {
-    *description = fmt::format("shade.cl generic{}: {} materials, {} light(s)",
-                               uniform ? "" : " (materials differ in model)", s.materials.size(), s.lights.size());
+      *description = fmt::format("shade.cl generic: {} materials, {} light(s)", s.materials.size(), s.lights.size());
+    return key;
   }
+  std::string what;
+  if (uniform) {
+    key.defines = {{"FACET_NDF", std::to_string(first.ndf)},       {"FACET_MASKING", std::to_string(first.masking)},
+                   {"FACET_FRESNEL", std::to_string(first.fresnel)}, {"FACET_DIFFUSE", "0"},
+                   {"FACET_COMPENSATE", "0"}};
+    what = fmt::format("{}/{}/{}", ndf_name(first.ndf), masking_name(first.masking), fresnel_name(first.fresnel));
+  } else {
+    what = fmt::format("{} materials of different models (switched per pixel)", s.materials.size());
+  }
+  int types = 0;
+  for (const auto& l : s.lights) types |= l.point ? 2 : 1;
+  key.defines.push_back({"FACET_LIGHT_COUNT", std::to_string(s.lights.size())});
+  key.defines.push_back({"FACET_LIGHT_TYPES", std::to_string(types)});
+  what += fmt::format("; {} light(s), {}", s.lights.size(), types == 1 ? "directional" : types == 2 ? "point" : "directional and point");
+  if (g) {
+    const Role order[] = {Role::Roughness, Role::DiffuseColor, Role::SpecularColor, Role::Metallic, Role::Anisotropy, Role::Tangent};
+    const char* names[] = {"roughness", "diffuse", "specular", "metallic", "anisotropy", "tangent"};
+    int bits = 0;
+    std::string chans;
+    for (int b = 0; b < 6; ++b)
+      if (g->has(order[b])) bits |= 1 << b, chans += std::string(chans.empty() ? "" : ", ") + names[b];
+    key.defines.push_back({"FACET_CHANNELS", std::to_string(bits)});
+    what += "; channels: " + (chans.empty() ? std::string("none beyond normal and position") : chans);
+  }
+  if (description) *description = "shade.cl specialized: " + what;
   return key;
 }
 
@@ -75,7 +91,7 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   ShadeResult r;
   r.width = g.width, r.height = g.height;
   const size_t n = g.pixels();
-  const ProgramKey key = shade_program_key(scene, o, &r.variant);
+  const ProgramKey key = shade_program_key(scene, o, &r.variant, &g);
   const cl::Program& program = cache_.get(key);
   cl::Kernel k(program, "facet_shade");
 

@@ -24,8 +24,11 @@ struct ShadeResult {
   std::string variant;      // what the kernel was specialized to
 };
 
-// The program key for a scene: specialized when every material shares ndf, masking and Fresnel.
-ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description = nullptr);
+// The program key for a scene and the channels a frame has: specialized to the light count, the
+// light types, the channels present, and (when every material shares them) ndf, masking and Fresnel.
+// g may be null (no channels known yet: they stay run-time flags).
+ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description = nullptr,
+                             const GBuffer* g = nullptr);
 
 class Shader {
  public:
