@@ -17,6 +17,7 @@
 #include "lobes/ashikhmin_shirley.h"
 #include "masking/masking.h"
 #include "fresnel/fresnel.h"
+#include "specialize.h"
 
 typedef struct {
   real D;        /* D(h); for Ward, Ward-GMD and Ashikhmin-Shirley, their whole lobe without F */
@@ -38,29 +39,26 @@ FACET_FN real facet_alpha_y(int ndf, __constant const real* p) {
 }
 
 FACET_FN real facet_ndf_D(int ndf, v3 h, real ax, real ay, __constant const real* p) {
-  switch (ndf) {
-  case FACET_NDF_GAUSSIAN: return gaussian_D(h, ax, p[FACET_P_GAUSS_C]);
-  case FACET_NDF_BECKMANN: return beckmann_D(h, ax, ay);
-  case FACET_NDF_GGX: return ggx_D(h, ax, ay);
-  case FACET_NDF_BLINN_PHONG: return blinn_phong_D(h, p[FACET_P_EXPONENT_X]);
-  default: return R(0.0);
-  }
+  /* FACET_USES_NDF (specialize.h) drops the models a program does not use. */
+  if (ndf == FACET_NDF_GAUSSIAN && FACET_USES_NDF(FACET_NDF_GAUSSIAN)) return gaussian_D(h, ax, p[FACET_P_GAUSS_C]);
+  if (ndf == FACET_NDF_BECKMANN && FACET_USES_NDF(FACET_NDF_BECKMANN)) return beckmann_D(h, ax, ay);
+  if (ndf == FACET_NDF_GGX && FACET_USES_NDF(FACET_NDF_GGX)) return ggx_D(h, ax, ay);
+  if (ndf == FACET_NDF_BLINN_PHONG && FACET_USES_NDF(FACET_NDF_BLINN_PHONG)) return blinn_phong_D(h, p[FACET_P_EXPONENT_X]);
+  return R(0.0);
 }
 
 /* The whole lobe of the non-microfacet models; len2 = |l + v|². */
 FACET_FN real facet_lobe(int ndf, v3 h, real len2, real nl, real nv, real vh, real ax, real ay,
                          __constant const real* p) {
-  switch (ndf) {
-  case FACET_NDF_WARD: return ward_lobe(h, nl, nv, ax, ay);
-  case FACET_NDF_WARD_GMD: return ward_gmd_lobe(h, len2, ax, ay);
-  case FACET_NDF_ASHIKHMIN_SHIRLEY:
+  if (ndf == FACET_NDF_WARD && FACET_USES_NDF(FACET_NDF_WARD)) return ward_lobe(h, nl, nv, ax, ay);
+  if (ndf == FACET_NDF_WARD_GMD && FACET_USES_NDF(FACET_NDF_WARD_GMD)) return ward_gmd_lobe(h, len2, ax, ay);
+  if (ndf == FACET_NDF_ASHIKHMIN_SHIRLEY && FACET_USES_NDF(FACET_NDF_ASHIKHMIN_SHIRLEY))
     return ashikhmin_shirley_lobe(h, vh, nl, nv, p[FACET_P_EXPONENT_X], p[FACET_P_EXPONENT_Y]);
-  default: return R(0.0);
-  }
+  return R(0.0);
 }
 
 FACET_FN rgb facet_fresnel(int fresnel, real c, __constant const real* p) {
-  switch (fresnel) {
+  switch (FACET_USES_FRESNEL(fresnel) ? fresnel : FACET_FRESNEL_NONE) {
   case FACET_FRESNEL_SCHLICK:
     return rgb_make(fresnel_schlick(c, p[FACET_P_F0_R]), fresnel_schlick(c, p[FACET_P_F0_G]),
                     fresnel_schlick(c, p[FACET_P_F0_B]));

@@ -20,4 +20,16 @@
 #define FACET_COMPENSATE_ID (params[FACET_P_COMPENSATE] != R(0.0))
 #endif
 
+/* Model sets: a program for a scene that mixes models keeps the run-time switch but only the
+ * models it uses, as bit sets FACET_NDF_SET, FACET_MASKING_SET, FACET_FRESNEL_SET (1 << id). */
+#ifdef FACET_NDF_SET
+#define FACET_USES_NDF(x) ((FACET_NDF_SET >> (x)) & 1)
+#define FACET_USES_MASKING(x) ((FACET_MASKING_SET >> (x)) & 1)
+#define FACET_USES_FRESNEL(x) ((FACET_FRESNEL_SET >> (x)) & 1)
+#else
+#define FACET_USES_NDF(x) 1
+#define FACET_USES_MASKING(x) 1
+#define FACET_USES_FRESNEL(x) 1
+#endif
+
 #endif

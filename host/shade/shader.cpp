@@ -26,7 +26,15 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
                    {"FACET_COMPENSATE", "0"}};
     what = fmt::format("{}/{}/{}", ndf_name(first.ndf), masking_name(first.masking), fresnel_name(first.fresnel));
   } else {
-    what = fmt::format("{} materials of different models (switched per pixel)", s.materials.size());
+    int ndfs = 0, maskings = 0, fresnels = 0;
+    std::string models;
+    for (const auto& [id, m] : s.materials) {
+      ndfs |= 1 << m.ndf, maskings |= 1 << m.masking, fresnels |= 1 << m.fresnel;
+      models += fmt::format("{}{}: {}", models.empty() ? "" : ", ", id, model_label(m));
+    }
+    key.defines = {{"FACET_NDF_SET", std::to_string(ndfs)}, {"FACET_MASKING_SET", std::to_string(maskings)},
+                   {"FACET_FRESNEL_SET", std::to_string(fresnels)}};
+    what = fmt::format("materials {} (only these models compiled in, chosen per pixel)", models);
   }
   int types = 0;
   for (const auto& l : s.lights) types |= l.point ? 2 : 1;

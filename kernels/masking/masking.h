@@ -8,6 +8,7 @@
 #include "../shared/model.h"
 #include "../ndf/beckmann.h"
 #include "../ndf/ggx.h"
+#include "../specialize.h"
 
 typedef struct { real g1v, g1l, g; } facet_masking_terms;
 
@@ -35,7 +36,7 @@ FACET_FN real smith_G1(int ndf, v3 w, real ax, real ay) {
 /* len2 = |l + v|². */
 FACET_FN facet_masking_terms facet_masking(int masking, int ndf, v3 l, v3 v, real nh, real nl,
                                            real nv, real vh, real len2, real ax, real ay) {
-  switch (masking) {
+  switch (FACET_USES_MASKING(masking) ? masking : FACET_MASKING_NONE) {
   case FACET_MASKING_COOK_TORRANCE: {
     const real g1v = vcavity_G1(nh, nv, vh), g1l = vcavity_G1(nh, nl, vh);
     return masking_make(g1v, g1l, fmin(g1v, g1l));
