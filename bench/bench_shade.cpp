@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   const double spec = kernel_rate(uniform, true), gen = kernel_rate(uniform, false), mixed = kernel_rate(scene, true);
   fmt::print("kernel, 1920x1080, 2 lights (best of 5, device time):\n  specialized (all GGX): {:.1f} Mpixel/s\n"
              "  generic (same scene):  {:.1f} Mpixel/s   specialized/generic {:.2f}x\n"
-             "  demo scene (3 models, generic by necessity): {:.1f} Mpixel/s\n",
+             "  demo scene (3 models, only those compiled in): {:.1f} Mpixel/s\n",
              spec, gen, spec / gen, mixed);
 
   // End to end.
