@@ -21,6 +21,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Boost REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
@@ -56,13 +58,15 @@ add_library(facet_core STATIC
   host/shade/shader.cpp
   host/shade/batch.cpp
   host/shade/demo.cpp
+  host/oracle/oracle.cpp
+  host/check/stability.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp
   ${FACET_EMBEDDED})
 target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
 target_link_libraries(facet_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm::glm fmt::fmt
-  nlohmann_json::nlohmann_json Boost::headers)
+  nlohmann_json::nlohmann_json Boost::headers ${MPFR_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(facet_core PUBLIC FACET_VERSION="${PROJECT_VERSION}")
 target_compile_options(facet_core PRIVATE -Wall -Wextra)
 
@@ -74,7 +78,8 @@ add_executable(facet
   host/cli/cmd_eval.cpp
   host/cli/cmd_integrate.cpp
   host/cli/cmd_shade.cpp
-  host/cli/cmd_demo.cpp)
+  host/cli/cmd_demo.cpp
+  host/cli/cmd_check.cpp)
 target_link_libraries(facet PRIVATE facet_core CLI11::CLI11)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

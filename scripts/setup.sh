@@ -10,6 +10,7 @@ packages=(
   libglm-dev                                                                      # reference vectors
   libcli11-dev libfmt-dev nlohmann-json3-dev                                      # CLI, text, JSON
   libboost-math-dev                                                               # quadrature (Gaussian NDF constant)
+  libmpfr-dev libgmp-dev                                                          # the 100-bit oracle of facet check
   libgtest-dev libbenchmark-dev                                                   # tests, benchmarks
 )
 

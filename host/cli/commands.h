@@ -10,4 +10,5 @@ void register_eval(CLI::App& app, GlobalOptions& global);
 void register_integrate(CLI::App& app, GlobalOptions& global);
 void register_shade(CLI::App& app, GlobalOptions& global);
 void register_demo(CLI::App& app, GlobalOptions& global);
+void register_check(CLI::App& app, GlobalOptions& global);
 }  // namespace facet::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   facet::cli::register_integrate(app, global);
   facet::cli::register_shade(app, global);
   facet::cli::register_demo(app, global);
+  facet::cli::register_check(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

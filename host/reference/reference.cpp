@@ -126,7 +126,9 @@ Terms eval(const Material& m, const glm::dvec3& l, const glm::dvec3& v) {
   if (!t.valid) return t;
   const glm::dvec3 H = l + v;
   const glm::dvec3 h = glm::normalize(H);
-  const double nh = h.z, vh = glm::dot(v, h);
+  // v·h = l·h = |l + v|/2 for unit vectors: facet defines it so (kernels/brdf.h), which keeps it
+  // symmetric and well conditioned for inputs that are unit only to float precision.
+  const double nh = h.z, vh = std::min(1.0, glm::length(H) / 2);
 
   for (int c = 0; c < 3; ++c) {
     switch (m.fresnel) {

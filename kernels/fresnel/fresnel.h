@@ -28,25 +28,36 @@ FACET_FN real fresnel_dielectric(real c, real eta) {
   return g2 < R(0.0) ? R(1.0) : fmin(f, R(1.0));
 }
 
-/* Exact conductor Fresnel for complex IOR η + ik (relative to the outside medium), in the real
- * form of pbrt-v3 (FrConductor, after Lazányi & Szirmay-Kalos 2005):
- *   t0 = η² − k² − sin²,  a² + b² = sqrt(t0² + 4η²k²),  a = sqrt((a² + b² + t0)/2)
- *   Rs = (a² + b² + cos² − 2a cos) / (a² + b² + cos² + 2a cos)
- *   Rp = Rs (cos²(a² + b²) + sin⁴ − 2a cos sin²) / (cos²(a² + b²) + sin⁴ + 2a cos sin²)
- *   F = (Rs + Rp)/2 */
+/* Exact conductor Fresnel for complex IOR n = η + ik (relative to the outside medium), from the
+ * amplitude coefficients (Born & Wolf; pbrt-v4 FrComplex) rearranged so that nothing cancels as
+ * n → 1 (the real form of pbrt-v3 went negative there: facet check, issue 5). With e = n² − 1,
+ * formed as (η − 1)(η + 1) − k² + 2iηk, and g = sqrt(e + c²) (= n cos θt):
+ *   r⊥ = (c − g)/(c + g) = −e/(c + g)²
+ *   r∥ = (n²c − g)/(n²c + g) = e (c²(n² + 1) − 1)/(n²c + g)²
+ *   F = (|r⊥|² + |r∥|²)/2,  non-negative by construction. */
+typedef struct { real re, im; } cplx;
+FACET_FN cplx cx_make(real re, real im) { cplx z; z.re = re; z.im = im; return z; }
+FACET_FN real cx_norm2(cplx z) { return z.re * z.re + z.im * z.im; }
+/* Principal square root without cancellation (the smaller part from the larger). */
+FACET_FN cplx cx_sqrt(cplx z) {
+  const real r = sqrt(cx_norm2(z));
+  const real big = sqrt(R(0.5) * (r + fabs(z.re)));
+  const real small = big > R(0.0) ? R(0.5) * fabs(z.im) / big : R(0.0);
+  const real im_sign = z.im < R(0.0) ? R(-1.0) : R(1.0);
+  return z.re >= R(0.0) ? cx_make(big, im_sign * small) : cx_make(small, im_sign * big);
+}
+
 FACET_FN real fresnel_conductor(real c, real eta, real k) {
-  const real c2 = c * c;
-  const real s2 = fmax(R(1.0) - c2, R(0.0));
-  const real t0 = eta * eta - k * k - s2;
-  const real a2pb2 = sqrt(t0 * t0 + R(4.0) * eta * eta * k * k);
-  const real a = sqrt(fmax(R(0.5) * (a2pb2 + t0), R(0.0)));
-  const real t1 = a2pb2 + c2;
-  const real t2 = R(2.0) * c * a;
-  const real rs = (t1 - t2) / fmax(t1 + t2, (real)FACET_TINY);
-  const real t3 = c2 * a2pb2 + s2 * s2;
-  const real t4 = t2 * s2;
-  const real rp = rs * (t3 - t4) / fmax(t3 + t4, (real)FACET_TINY);
-  return fmin(R(0.5) * (rp + rs), R(1.0));
+  const cplx e = cx_make((eta - R(1.0)) * (eta + R(1.0)) - k * k, R(2.0) * eta * k);
+  const cplx g = cx_sqrt(cx_make(e.re + c * c, e.im));
+  const real e2 = cx_norm2(e);
+  const real cg = cx_norm2(cx_make(c + g.re, g.im));                      /* |c + g|² */
+  const cplx n2 = cx_make(e.re + R(1.0), e.im);                           /* n² */
+  const real pg = cx_norm2(cx_make(n2.re * c + g.re, n2.im * c + g.im));  /* |n²c + g|² */
+  const real q = cx_norm2(cx_make(c * c * (n2.re + R(1.0)) - R(1.0), c * c * n2.im));
+  const real rs = e2 / fmax(cg * cg, (real)FACET_TINY);
+  const real rp = e2 * q / fmax(pg * pg, (real)FACET_TINY);
+  return fmin(R(0.5) * (rs + rp), R(1.0));
 }
 
 #endif

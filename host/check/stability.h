@@ -1,0 +1,48 @@
+#pragma once
+// The adversarial sweep of `facet check`: every model's terms from the float and double kernels
+// against the MPFR oracle, with error statistics, NaN/Inf/negative counts and the worst input.
+//
+// Bound: a term's error must be within 64 ulp of the kernel's precision plus 4 × its sensitivity
+// (the relative change of the term when l and v move by 2ε per axis: what rounding the inputs
+// alone causes; large for exp(−t) lobes at α ~ 1e-4, for instance). Values the oracle puts below
+// the smallest normal float/double are not compared (OpenCL may flush subnormals). NaN, Inf or a
+// negative value anywhere fails.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "eval/evaluator.h"
+
+namespace facet {
+
+struct CheckOptions {
+  bool full = false;           // every combination and the whole parameter grid
+  std::string model_filter;    // keep models whose label contains this
+  bool float_kernel = true, double_kernel = true;
+};
+
+struct TermStats {
+  std::string model, term, precision;
+  size_t count = 0, compared = 0, nan = 0, inf = 0, negative = 0, over_bound = 0, ill_conditioned = 0;
+  double max_rel = 0, p99_rel = 0, max_ulp = 0, p99_ulp = 0;
+  std::string worst;  // the input of max_ulp, to reproduce it
+  bool pass() const { return nan == 0 && inf == 0 && negative == 0 && over_bound == 0; }
+};
+
+struct CheckReport {
+  std::vector<TermStats> rows;
+  size_t evaluations = 0;
+  double seconds = 0;
+  bool pass() const {
+    for (const auto& r : rows)
+      if (!r.pass()) return false;
+    return true;
+  }
+};
+
+CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o);
+nlohmann::json check_json(const CheckReport& r);
+std::string check_table(const CheckReport& r);  // fixed-width text, one row per model × term × precision
+
+}  // namespace facet

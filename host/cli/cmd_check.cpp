@@ -1,0 +1,64 @@
+// facet check: the adversarial stability sweep against the MPFR oracle, with bounds.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "check/stability.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+
+namespace facet::cli {
+
+void register_check(CLI::App& app, GlobalOptions& global) {
+  struct Args {
+    bool full = false, json = false;
+    std::string model, report, precision = "both";
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "check", "Stability sweep: float and double kernels against a 106-bit MPFR oracle over extreme inputs; exits 1 "
+               "where a bound fails");
+  cmd->add_flag("--full", a->full, "The whole sweep (default: the reduced one that CI runs)");
+  cmd->add_option("--model", a->model, "Only models whose label contains this, e.g. ggx/smith-correlated");
+  cmd->add_option("--precision", a->precision, "float, double or both (default)");
+  cmd->add_option("--report", a->report, "Write check.json and check.md to this folder");
+  cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->callback([a, &global] {
+    if (a->precision != "float" && a->precision != "double" && a->precision != "both")
+      throw std::invalid_argument(fmt::format("--precision '{}' is unknown; expected float, double or both", a->precision));
+    Runtime rt(global.device);
+    ProgramCache cache(rt);
+    Evaluator ev(rt, cache);
+    CheckOptions o;
+    o.full = a->full;
+    o.model_filter = a->model;
+    o.float_kernel = a->precision != "double";
+    o.double_kernel = a->precision != "float";
+    const CheckReport r = run_check(ev, rt.info.has_fp64, o);
+    if (r.rows.empty()) throw std::invalid_argument(fmt::format("--model '{}' matches no model", a->model));
+    const auto j = check_json(r);
+    const std::string table = check_table(r);
+    if (!a->report.empty()) {
+      namespace fs = std::filesystem;
+      fs::create_directories(a->report);
+      write_atomically(fs::path(a->report) / "check.json", [&](const fs::path& t) { std::ofstream(t) << j.dump(2); });
+      write_atomically(fs::path(a->report) / "check.md", [&](const fs::path& t) {
+        std::ofstream md(t);
+        md << "# facet check\n\n" << (r.pass() ? "All bounds hold." : "**Some bounds fail.**") << " "
+           << r.evaluations << " kernel evaluations in " << fmt::format("{:.1f}", r.seconds) << " s.\n\n"
+           << "Bound: " << j["bound"].get<std::string>() << ".\n\n```\n" << table << "```\n\n## Worst inputs\n\n";
+        for (const auto& row : r.rows)
+          if (!row.worst.empty()) md << "- " << row.model << " " << row.term << " " << row.precision << ": " << row.worst << "\n";
+      });
+    }
+    if (a->json) fmt::print("{}\n", j.dump(2));
+    else fmt::print("{}{} kernel evaluations in {:.1f} s: {}\n", table, r.evaluations, r.seconds,
+                    r.pass() ? "all bounds hold" : "SOME BOUNDS FAIL");
+    std::fflush(stdout);
+    if (!r.pass()) throw std::runtime_error("facet check: bounds failed (see the rows marked FAIL)");
+  });
+}
+
+}  // namespace facet::cli
