@@ -33,7 +33,8 @@ TEST(Stability, ConductorFresnelNearOne) {
     const glm::dvec3 l(std::sin(t), 0, std::cos(t));
     d.push(glm::dvec3(float(l.x), 0.0, float(l.z)), glm::dvec3(-float(l.x), 0.0, float(l.z)));  // h = n, v·h = cos t
   }
-  for (auto [eta, k] : {std::pair{1.0, 0.0}, {1 + 1e-6, 0.0}, {1 - 1e-6, 0.0}, {1.0, 1e-3}, {0.05, 10.0}, {3.0, 0.5}}) {
+  // (0.2, 0): total internal reflection below cos θ = 0.98, where F must be exactly 1.
+  for (auto [eta, k] : {std::pair{1.0, 0.0}, {1 + 1e-6, 0.0}, {1 - 1e-6, 0.0}, {1.0, 1e-3}, {0.05, 10.0}, {3.0, 0.5}, {0.2, 0.0}}) {
     Material m;
     m.fresnel = FACET_FRESNEL_CONDUCTOR;
     m.eta = {double(float(eta)), double(float(eta)), double(float(eta))};

@@ -186,12 +186,21 @@ CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
             ++a.s.compared;
             if (4 * sens[i][sk] > 64 * eps) ++a.s.ill_conditioned;
             if (rel > allowed) ++a.s.over_bound;
+            if (rel / allowed > a.s.worst_ratio) {
+              a.s.worst_ratio = rel / allowed;
+              a.s.worst_bound = fmt::format(
+                  "{:.3g}x its bound: alpha {}x{} exp {}x{} ior {} f0 {:.9g} eta {:.9g} k {:.9g} wi ({:.9g},{:.9g},{:.9g}) "
+                  "wo ({:.9g},{:.9g},{:.9g}) channel {}: got {:.9g} want {:.12g}, sensitivity {:.3g}",
+                  rel / allowed, m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.f0[c], m.eta[c], m.k[c],
+                  pairs[i].l.x, pairs[i].l.y, pairs[i].l.z, pairs[i].v.x, pairs[i].v.y, pairs[i].v.z, c, got, wd, sens[i][sk]);
+            }
             a.rels.push_back(rel), a.ulps.push_back(ulp);
             if (ulp > a.s.max_ulp) {
               a.s.max_ulp = ulp;
-              a.s.worst = fmt::format("alpha {}x{} exp {}x{} ior {} wi ({:.9g},{:.9g},{:.9g}) wo ({:.9g},{:.9g},{:.9g}) "
-                                      "channel {}: got {:.9g} want {:.12g}",
-                                      m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, pairs[i].l.x, pairs[i].l.y,
+              a.s.worst = fmt::format("alpha {}x{} exp {}x{} ior {} f0 {:.9g} eta {:.9g} k {:.9g} wi ({:.9g},{:.9g},{:.9g}) "
+                                      "wo ({:.9g},{:.9g},{:.9g}) channel {}: got {:.9g} want {:.12g}",
+                                      m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.f0[c], m.eta[c], m.k[c],
+                                      pairs[i].l.x, pairs[i].l.y,
                                       pairs[i].l.z, pairs[i].v.x, pairs[i].v.y, pairs[i].v.z, c, got, wd);
             }
             a.s.max_rel = std::max(a.s.max_rel, rel);
@@ -216,7 +225,7 @@ nlohmann::json check_json(const CheckReport& r) {
                     {"compared", s.compared}, {"nan", s.nan}, {"inf", s.inf}, {"negative", s.negative},
                     {"max_rel", s.max_rel}, {"p99_rel", s.p99_rel}, {"max_ulp", s.max_ulp}, {"p99_ulp", s.p99_ulp},
                     {"ill_conditioned", s.ill_conditioned}, {"over_bound", s.over_bound}, {"pass", s.pass()},
-                    {"worst", s.worst}});
+                    {"worst", s.worst}, {"worst_ratio_to_bound", s.worst_ratio}, {"worst_against_bound", s.worst_bound}});
   return {{"pass", r.pass()}, {"evaluations", r.evaluations}, {"seconds", r.seconds},
           {"bound", "64 ulp + 4 × sensitivity to 2ε moves of the inputs; no NaN, Inf or negative value"},
           {"rows", rows}};

@@ -26,7 +26,9 @@ struct TermStats {
   std::string model, term, precision;
   size_t count = 0, compared = 0, nan = 0, inf = 0, negative = 0, over_bound = 0, ill_conditioned = 0;
   double max_rel = 0, p99_rel = 0, max_ulp = 0, p99_ulp = 0;
-  std::string worst;  // the input of max_ulp, to reproduce it
+  std::string worst;        // the input of max_ulp, to reproduce it
+  double worst_ratio = 0;   // the largest error / bound
+  std::string worst_bound;  // the input of worst_ratio (the one to fix when the row fails)
   bool pass() const { return nan == 0 && inf == 0 && negative == 0 && over_bound == 0; }
 };
 

@@ -51,6 +51,11 @@ void register_check(CLI::App& app, GlobalOptions& global) {
            << "Bound: " << j["bound"].get<std::string>() << ".\n\n```\n" << table << "```\n\n## Worst inputs\n\n";
         for (const auto& row : r.rows)
           if (!row.worst.empty()) md << "- " << row.model << " " << row.term << " " << row.precision << ": " << row.worst << "\n";
+        md << "\n## Closest to (or past) the bound\n\n";
+        for (const auto& row : r.rows)
+          if (!row.worst_bound.empty())
+            md << "- " << (row.pass() ? "" : "**FAIL** ") << row.model << " " << row.term << " " << row.precision << ": "
+               << row.worst_bound << "\n";
       });
     }
     if (a->json) fmt::print("{}\n", j.dump(2));

@@ -57,7 +57,10 @@ FACET_FN real fresnel_conductor(real c, real eta, real k) {
   const real q = cx_norm2(cx_make(c * c * (n2.re + R(1.0)) - R(1.0), c * c * n2.im));
   const real rs = e2 / fmax(cg * cg, (real)FACET_TINY);
   const real rp = e2 * q / fmax(pg * pg, (real)FACET_TINY);
-  return fmin(R(0.5) * (rs + rp), R(1.0));
+  /* k = 0 past the critical angle (η < 1): total internal reflection, F = 1 exactly; the
+   * expression above reaches it only to ~100 ulp (facet check --full). */
+  const int tir = k == R(0.0) && e.re + c * c <= R(0.0);
+  return tir ? R(1.0) : fmin(R(0.5) * (rs + rp), R(1.0));
 }
 
 #endif
