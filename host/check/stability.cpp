@@ -182,7 +182,12 @@ CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
             const double rel = (diff / abs(w)).convert_to<double>();
             const double ulp = diff.convert_to<double>() / ulp_of(wd, dbl);
             const int sk = term < 4 ? term : term == 4 ? 4 + c : 7 + c;
-            const double allowed = 64 * eps + 4 * sens[i][sk];
+            // Exception, for the exp/pow lobes (Beckmann, Gaussian, Blinn-Phong, Ward, Ward-GMD,
+            // Ashikhmin-Shirley) and the f built on them: exp(y) carries the rounding of y times |y|,
+            // and |y| = |ln value|; so values below 1 get 2 |ln value| ε more (D = 1e-82: 378 ε).
+            const bool exp_lobe = m.ndf != FACET_NDF_GGX && (term == 0 || term == 5);
+            const double exp_allow = exp_lobe && std::abs(wd) < 1 ? 2 * std::abs(std::log(std::abs(wd))) * eps : 0.0;
+            const double allowed = 64 * eps + 4 * sens[i][sk] + exp_allow;
             ++a.s.compared;
             if (4 * sens[i][sk] > 64 * eps) ++a.s.ill_conditioned;
             if (rel > allowed) ++a.s.over_bound;
@@ -227,7 +232,8 @@ nlohmann::json check_json(const CheckReport& r) {
                     {"ill_conditioned", s.ill_conditioned}, {"over_bound", s.over_bound}, {"pass", s.pass()},
                     {"worst", s.worst}, {"worst_ratio_to_bound", s.worst_ratio}, {"worst_against_bound", s.worst_bound}});
   return {{"pass", r.pass()}, {"evaluations", r.evaluations}, {"seconds", r.seconds},
-          {"bound", "64 ulp + 4 × sensitivity to 2ε moves of the inputs; no NaN, Inf or negative value"},
+          {"bound", "64 ulp + 4 × sensitivity to 2ε moves of the inputs (+ 2 |ln value| ulp for D and f of the "
+                    "exp/pow lobes below 1); no NaN, Inf or negative value"},
           {"rows", rows}};
 }
 

@@ -5,8 +5,9 @@
 // Bound: a term's error must be within 64 ulp of the kernel's precision plus 4 × its sensitivity
 // (the relative change of the term when l and v move by 2ε per axis: what rounding the inputs
 // alone causes; large for exp(−t) lobes at α ~ 1e-4, for instance). Values the oracle puts below
-// the smallest normal float/double are not compared (OpenCL may flush subnormals). NaN, Inf or a
-// negative value anywhere fails.
+// the smallest normal float/double are not compared (OpenCL may flush subnormals). Exception: D
+// and f of the exp/pow lobes (all but GGX) below 1 get 2 |ln value| ulp more, the condition number
+// of exp (D = exp(y) carries y's rounding times |y| = |ln D|). NaN, Inf or a negative value fails.
 #include <string>
 #include <vector>
 
