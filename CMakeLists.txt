@@ -63,6 +63,7 @@ add_library(facet_core STATIC
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp
+  host/io/text_file.cpp
   ${FACET_EMBEDDED})
 target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
 target_link_libraries(facet_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm::glm fmt::fmt

@@ -7,17 +7,13 @@
 
 #include <fmt/format.h>
 
+#include "model/float_round.h"
 #include "oracle/oracle.h"
 #include "reference/reference.h"
 
 namespace facet {
 
 namespace {
-
-double round_to_float(double x) {
-  volatile float f = static_cast<float>(x);  // GCC 12 -O3 can fold double(float(x)) (see tests/support/grids.cpp)
-  return f;
-}
 
 struct Pair {
   glm::dvec3 l, v;

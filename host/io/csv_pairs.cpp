@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "io/atomic_file.h"
+#include "io/text_file.h"
 
 namespace facet {
 
@@ -96,11 +97,7 @@ Directions parse_pairs_csv(const std::string& text, const std::string& name) {
 }
 
 Directions read_pairs_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open for reading", path.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_pairs_csv(s.str(), path.string());
+  return parse_pairs_csv(read_text_file(path), path.string());
 }
 
 void write_pairs_csv(const std::filesystem::path& path, const Directions& d, const EvalResult& r) {

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "io/text_file.h"
+
 namespace facet {
 
 namespace {
@@ -175,12 +177,6 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   return s;
 }
 
-Scene read_scene(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open for reading", path.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_scene(s.str(), path.string());
-}
+Scene read_scene(const std::filesystem::path& path) { return parse_scene(read_text_file(path), path.string()); }
 
 }  // namespace facet

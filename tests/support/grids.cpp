@@ -8,13 +8,6 @@
 
 namespace facet::test {
 
-double round_to_float(double x) {
-  // Through a volatile: GCC 12 at -O3 folds double(float(x)) back to x in SLP-vectorized code
-  // (seen here in to_float; correct at -O0 or with -fno-tree-vectorize).
-  volatile float f = static_cast<float>(x);
-  return f;
-}
-
 namespace {
 glm::dvec3 dir(double theta, double phi) {
   return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "eval/directions.h"
+#include "model/float_round.h"
 #include "model/material.h"
 
 namespace facet::test {
@@ -23,7 +24,6 @@ std::vector<Material> parameter_sets(facet_ndf ndf, facet_masking masking, facet
 // Every valid (masking, fresnel) pair for an NDF.
 std::vector<std::pair<facet_masking, facet_fresnel>> combinations(facet_ndf ndf);
 
-double round_to_float(double x);
 
 // The material with every parameter rounded to float, as the float kernel receives it.
 Material float_rounded(Material m);

@@ -1,0 +1,17 @@
+#include "io/text_file.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace facet {
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open for reading", path.string()));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace facet
