@@ -38,13 +38,19 @@ FACET_FN real facet_alpha_y(int ndf, __constant const real* p) {
                                       : fmax(p[FACET_P_ALPHA_Y], (real)FACET_ALPHA_MIN);
 }
 
-FACET_FN real facet_ndf_D(int ndf, v3 h, real ax, real ay, __constant const real* p) {
+/* 2^64 D (real.h: FACET_SCALE), so that f = F D V keeps full precision where D alone is subnormal. */
+FACET_FN real facet_ndf_D_scaled(int ndf, v3 h, real ax, real ay, __constant const real* p) {
   /* FACET_USES_NDF (specialize.h) drops the models a program does not use. */
-  if (ndf == FACET_NDF_GAUSSIAN && FACET_USES_NDF(FACET_NDF_GAUSSIAN)) return gaussian_D(h, ax, p[FACET_P_GAUSS_C]);
-  if (ndf == FACET_NDF_BECKMANN && FACET_USES_NDF(FACET_NDF_BECKMANN)) return beckmann_D(h, ax, ay);
-  if (ndf == FACET_NDF_GGX && FACET_USES_NDF(FACET_NDF_GGX)) return ggx_D(h, ax, ay);
-  if (ndf == FACET_NDF_BLINN_PHONG && FACET_USES_NDF(FACET_NDF_BLINN_PHONG)) return blinn_phong_D(h, p[FACET_P_EXPONENT_X]);
+  if (ndf == FACET_NDF_GAUSSIAN && FACET_USES_NDF(FACET_NDF_GAUSSIAN)) return gaussian_D_scaled(h, ax, p[FACET_P_GAUSS_C]);
+  if (ndf == FACET_NDF_BECKMANN && FACET_USES_NDF(FACET_NDF_BECKMANN)) return beckmann_D_scaled(h, ax, ay);
+  if (ndf == FACET_NDF_GGX && FACET_USES_NDF(FACET_NDF_GGX)) return ggx_D(h, ax, ay) * FACET_SCALE;
+  if (ndf == FACET_NDF_BLINN_PHONG && FACET_USES_NDF(FACET_NDF_BLINN_PHONG))
+    return blinn_phong_D_scaled(h, p[FACET_P_EXPONENT_X]);
   return R(0.0);
+}
+
+FACET_FN real facet_ndf_D(int ndf, v3 h, real ax, real ay, __constant const real* p) {
+  return facet_ndf_D_scaled(ndf, h, ax, ay, p) * FACET_INV_SCALE;
 }
 
 /* The whole lobe of the non-microfacet models; len2 = |l + v|². */
@@ -117,7 +123,8 @@ FACET_FN facet_terms facet_brdf_half(int ndf, int masking, int fresnel, int diff
     t.g1v = t.g1l = t.G = R(1.0);
     spec = rgb_scale(t.F, t.D);
   } else {
-    t.D = facet_ndf_D(ndf, h, ax, ay, p);
+    const real d_scaled = facet_ndf_D_scaled(ndf, h, ax, ay, p);
+    t.D = d_scaled * FACET_INV_SCALE;
     /* The clamped cosines keep Λ finite for lanes below the horizon (zeroed below). */
     const facet_masking_terms m = facet_masking(masking, ndf, v3_make(l.x, l.y, nl), v3_make(v.x, v.y, nv),
                                                 nh, nl, nv, vh, len2, ax, ay);
@@ -125,8 +132,10 @@ FACET_FN facet_terms facet_brdf_half(int ndf, int masking, int fresnel, int diff
     t.g1l = m.g1l;
     t.G = m.g;
     /* Visibility V = G / (4 n·l n·v) first: D·G alone underflows to subnormals at grazing,
-     * where G ~ n·l n·v. V <= 2.5e17 and D <= 3.2e7, so D·V stays finite. */
-    spec = rgb_scale(t.F, t.D * (t.G / (R(4.0) * nl * nv)));
+     * where G ~ n·l n·v. 2^-64 V <= 2^-6 (V <= 2.5e17) and stays normal unless G = 0 (Smith's V
+     * falls to ~1/α² at grazing), 2^64 D <= 2^89 (α >= FACET_ALPHA_MIN): the product is finite,
+     * never subnormal on the way, and equals D V. */
+    spec = rgb_scale(t.F, d_scaled * (t.G / (R(4.0) * nl * nv) * FACET_INV_SCALE));
   }
   const rgb f = rgb_add(spec, facet_broad(diffuse, compensate, p, nl, nv));
   t.f = rgb_make(valid ? f.r : R(0.0), valid ? f.g : R(0.0), valid ? f.b : R(0.0));

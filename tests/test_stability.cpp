@@ -52,5 +52,48 @@ TEST(Stability, ConductorFresnelNearOne) {
   }
 }
 
+// Regression (facet check --full): at grazing v, V = 1/(4 n·l n·v) reaches 2.5e6 here, so f = D V is a
+// normal number while an exponential D is subnormal; f computed from the rounded D kept only D's few
+// significant digits (7.8e-7 relative in double, ~1e-3 in float). D is now carried times 2^64.
+TEST(Stability, ExponentialLobesKeepFWhereDIsSubnormal) {
+  Directions d;
+  for (double a : {0.0, 0.2, 0.5, 0.8}) {
+    const glm::dvec3 l(std::sin(a), 0, std::cos(a));
+    d.push(glm::dvec3(float(l.x), 0.0, float(l.z)), glm::dvec3(-1.0, 0.0, double(1e-7f)));
+  }
+  const std::vector<Precision> precs =
+      runtime().info.has_fp64 ? std::vector<Precision>{Precision::Float, Precision::Double} : std::vector<Precision>{Precision::Float};
+  for (Precision p : precs) {
+    const bool dbl = p == Precision::Double;
+    const double eps = dbl ? DBL_EPSILON : FLT_EPSILON, tiny = dbl ? DBL_MIN : FLT_MIN;
+    std::vector<Material> mats;
+    for (double g = 1; g < 4000; g *= 1.005) {  // Blinn-Phong e and Beckmann/Gaussian 1/α on one scale
+      Material m;
+      m.masking = FACET_MASKING_NONE, m.fresnel = FACET_FRESNEL_NONE;
+      m.ndf = FACET_NDF_BLINN_PHONG, m.exponent_x = m.exponent_y = double(float(g));
+      mats.push_back(m);
+      m.alpha_x = m.alpha_y = double(float(1 / g));
+      for (facet_ndf n : {FACET_NDF_BECKMANN, FACET_NDF_GAUSSIAN}) m.ndf = n, mats.push_back(m);
+    }
+    int in_window = 0;
+    for (const Material& m : mats) {
+      EvalOptions o;
+      o.precision = p, o.terms = true, o.specialized = false;
+      const EvalResult r = evaluator().run(m, d, o);
+      for (size_t i = 0; i < d.size(); ++i) {
+        const oracle::Terms want = oracle::eval(m, {d.lx[i], d.ly[i], d.lz[i]}, {d.vx[i], d.vy[i], d.vz[i]});
+        const double D = want.D.convert_to<double>(), f = want.f[0].convert_to<double>();
+        if (!(D < tiny && f >= tiny)) continue;
+        ++in_window;
+        // 64 ulp and the exponential's condition number, facet check's bound for these lobes.
+        const double bound = (64 + 2 * std::abs(std::log(f))) * eps;
+        EXPECT_LE(std::abs(r.f(i, 0) - f) / f, bound)
+            << ndf_name(m.ndf) << " alpha " << m.alpha_x << " e " << m.exponent_x << " pair " << i << (dbl ? " double" : " float");
+      }
+    }
+    EXPECT_GE(in_window, 20) << "the sweep must reach f normal with D subnormal" << (dbl ? " (double)" : " (float)");
+  }
+}
+
 }  // namespace
 }  // namespace facet::test

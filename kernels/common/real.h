@@ -16,6 +16,11 @@ typedef float real;
 
 #define FACET_PI R(3.14159265358979323846)
 #define FACET_INV_PI R(0.318309886183790671538)
+#if defined(FACET_DOUBLE) && FACET_DOUBLE
+#define FACET_REAL_MIN DBL_MIN
+#else
+#define FACET_REAL_MIN FLT_MIN
+#endif
 #define FACET_INV_SQRT_PI R(0.564189583547756286948)
 
 /* A 3-vector of scalars. PoCL vectorizes across work-items; OpenCL's float3 type blocks that
@@ -32,18 +37,32 @@ FACET_FN rgb rgb_add(rgb a, rgb b) { return rgb_make(a.r + b.r, a.g + b.g, a.b +
 
 FACET_FN real sqr(real x) { return x * x; }
 
-/* cos^e θ for a unit vector with sin²θ = s2 and cos θ = z. Near the normal, z rounds to within
+/* Terms that can leave the normal range before the BRDF does are computed times 2^64 ("scaled"):
+ * an exponential lobe at grazing can be subnormal while D · G/(4 n·l n·v) is not (V <= 2.5e17).
+ * Scaling by a power of two is exact, so the scale costs no accuracy and D = scaled · 2^-64. */
+#define FACET_SCALE R(18446744073709551616.0)
+#define FACET_INV_SCALE R(5.42101086242752217004e-20)
+#define FACET_LN_SCALE R(44.3614195558364998)
+
+/* 2^64 cos^e θ for a unit vector with sin²θ = s2 and cos θ = z. Near the normal, z rounds to within
  * an ulp of 1 and pow(z, e) inherits that error times e (6e-4 at e = 1e4); exp(e/2 · log1p(−s2))
- * keeps the accuracy of s2. Away from the normal (s2 > 1/2) pow(z, e) is accurate. */
-FACET_FN real cos_pow(real s2, real z, real e) {
-  const real near_normal = exp(R(0.5) * e * log1p(-fmin(s2, R(0.5))));
-  return s2 <= R(0.5) ? near_normal : pow(z, e);
+ * keeps the accuracy of s2. Away from the normal (s2 > 1/2) pow(z, e) is accurate until it leaves
+ * the normal range; below that exp(ln 2^64 + e ln z) carries its |e ln z| ε condition error (the
+ * exponential's own, and a documented exception of `facet check`) but no subnormal rounding. */
+FACET_FN real cos_pow_scaled(real s2, real z, real e) {
+  const int near_normal = s2 <= R(0.5);
+  const real y = near_normal ? R(0.5) * e * log1p(-fmin(s2, R(0.5))) : e * log(fmax(z, (real)FACET_REAL_MIN));
+  const real by_exp = exp(FACET_LN_SCALE + y);
+  const real by_pow = pow(z, e);
+  return (near_normal | (by_pow < (real)FACET_REAL_MIN)) ? by_exp : by_pow * FACET_SCALE;
 }
 
-/* exp(−t) / den without a detour through subnormals: when den < 1, exp(−t) leaves the normal
- * range (t > 87 in float) before the quotient does. Both are scaled by 2^64 = exp(44.36...). */
-FACET_FN real exp_neg_over(real t, real den) {
-  return exp(R(44.3614195558364998) - t) / (den * R(18446744073709551616.0));
-}
+FACET_FN real cos_pow(real s2, real z, real e) { return cos_pow_scaled(s2, z, e) * FACET_INV_SCALE; }
+
+/* 2^64 exp(−t), and exp(−t) / den without a detour through subnormals: when den < 1, exp(−t)
+ * leaves the normal range (t > 87 in float) before the quotient does. */
+FACET_FN real exp_neg_scaled(real t) { return exp(FACET_LN_SCALE - t); }
+
+FACET_FN real exp_neg_over(real t, real den) { return exp_neg_scaled(t) / (den * FACET_SCALE); }
 
 #endif

@@ -6,11 +6,14 @@
 #include "../common/real.h"
 #include "../shared/model.h"
 
-FACET_FN real beckmann_D(v3 h, real ax, real ay) {
+/* 2^64 D (real.h: FACET_SCALE); <= 2^64 / (π αx αy), finite in float for α >= FACET_ALPHA_MIN. */
+FACET_FN real beckmann_D_scaled(v3 h, real ax, real ay) {
   const real z2 = h.z * h.z;
   const real t = (sqr(h.x / ax) + sqr(h.y / ay)) / z2;
-  return exp_neg_over(t, fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY));
+  return exp_neg_scaled(t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY);
 }
+
+FACET_FN real beckmann_D(v3 h, real ax, real ay) { return beckmann_D_scaled(h, ax, ay) * FACET_INV_SCALE; }
 
 /* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²).
  * Capped at 1e15 (w on the normal): there Λ is exactly 0 in any precision. */

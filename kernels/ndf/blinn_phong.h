@@ -5,9 +5,12 @@
 #define FACET_NDF_BLINN_PHONG_H
 #include "../common/real.h"
 
-FACET_FN real blinn_phong_D(v3 h, real e) {
-  return (e + R(2.0)) * (R(0.5) * FACET_INV_PI) * cos_pow(h.x * h.x + h.y * h.y, h.z, e);
+/* 2^64 D (real.h: FACET_SCALE). */
+FACET_FN real blinn_phong_D_scaled(v3 h, real e) {
+  return (e + R(2.0)) * (R(0.5) * FACET_INV_PI) * cos_pow_scaled(h.x * h.x + h.y * h.y, h.z, e);
 }
+
+FACET_FN real blinn_phong_D(v3 h, real e) { return blinn_phong_D_scaled(h, e) * FACET_INV_SCALE; }
 
 FACET_FN real blinn_phong_alpha(real e) { return sqrt(R(2.0) / (e + R(2.0))); }
 

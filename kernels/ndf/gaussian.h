@@ -6,9 +6,10 @@
 #define FACET_NDF_GAUSSIAN_H
 #include "../common/real.h"
 
-FACET_FN real gaussian_D(v3 h, real m, real c) {
+/* 2^64 D (real.h: FACET_SCALE). */
+FACET_FN real gaussian_D_scaled(v3 h, real m, real c) {
   const real theta = atan2(sqrt(h.x * h.x + h.y * h.y), h.z);
-  return c * exp(-sqr(theta / m));
+  return c * exp_neg_scaled(sqr(theta / m));
 }
 
 #endif
