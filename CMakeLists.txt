@@ -60,6 +60,7 @@ add_library(facet_core STATIC
   host/shade/demo.cpp
   host/oracle/oracle.cpp
   host/check/stability.cpp
+  host/check/stiff_integrals.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp

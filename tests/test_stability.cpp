@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "check/stability.h"
+#include "check/stiff_integrals.h"
 #include "oracle/oracle.h"
 #include "support/device.h"
 
@@ -93,6 +94,29 @@ TEST(Stability, ExponentialLobesKeepFWhereDIsSubnormal) {
     }
     EXPECT_GE(in_window, 20) << "the sweep must reach f normal with D subnormal" << (dbl ? " (double)" : " (float)");
   }
+}
+
+// Stiff lobes: quadrature and adaptive quadrature reach the error they state (the reduced grid
+// includes GGX α = 1e-3 at θo = 0, where the t-linear slope map missed 1.3e-9 of the albedo in
+// double with |Q_n − Q_{n/2}| = 5e-11); uniform sampling of an α = 1e-4 lobe must be reported as
+// stating too small an error, or the verdicts mean nothing.
+TEST(Stability, StiffIntegralsReachTheirStatedError) {
+  Integrator in(runtime(), programs());
+  const auto rows = run_stiff_integrals(in, runtime().info.has_fp64, {});
+  size_t binding = 0, flagged_uniform = 0;
+  for (const auto& r : rows) {
+    EXPECT_TRUE(std::isfinite(r.value)) << r.case_label << " " << r.estimator;
+    if (r.binding) {
+      ++binding;
+      EXPECT_TRUE(r.ok) << r.case_label << " " << r.estimator << " " << r.precision << ": error " << r.error
+                        << ", stated " << r.error_estimate << ", truth ± " << r.truth_error;
+    }
+    if (r.estimator == "mc-uniform" && r.case_label.find("α 0.0001 ") != std::string::npos &&
+        r.case_label.find("albedo") != std::string::npos && r.verdict == "error estimate too small")
+      ++flagged_uniform;
+  }
+  EXPECT_GE(binding, 40u);
+  EXPECT_GE(flagged_uniform, 2u);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "check/stability.h"
+#include "check/stiff_integrals.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 
@@ -13,7 +14,7 @@ namespace facet::cli {
 
 void register_check(CLI::App& app, GlobalOptions& global) {
   struct Args {
-    bool full = false, json = false;
+    bool full = false, json = false, no_integrals = false;
     std::string model, report, precision = "both";
   };
   auto a = std::make_shared<Args>();
@@ -23,6 +24,7 @@ void register_check(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--full", a->full, "The whole sweep (default: the reduced one that CI runs)");
   cmd->add_option("--model", a->model, "Only models whose label contains this, e.g. ggx/smith-correlated");
   cmd->add_option("--precision", a->precision, "float, double or both (default)");
+  cmd->add_flag("--no-integrals", a->no_integrals, "Skip the stiff-lobe integrals (terms only)");
   cmd->add_option("--report", a->report, "Write check.json and check.md to this folder");
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a, &global] {
@@ -38,15 +40,29 @@ void register_check(CLI::App& app, GlobalOptions& global) {
     o.double_kernel = a->precision != "float";
     const CheckReport r = run_check(ev, rt.info.has_fp64, o);
     if (r.rows.empty()) throw std::invalid_argument(fmt::format("--model '{}' matches no model", a->model));
-    const auto j = check_json(r);
+    std::vector<StiffIntegralRow> integrals;
+    if (!a->no_integrals) {
+      Integrator in(rt, cache);
+      integrals = run_stiff_integrals(in, rt.info.has_fp64,
+                                      {a->full, a->model, o.float_kernel, o.double_kernel});
+    }
+    bool integrals_pass = true;
+    for (const auto& row : integrals) integrals_pass = integrals_pass && row.pass();
+    const bool pass = r.pass() && integrals_pass;
+    auto j = check_json(r);
+    j["integrals"] = stiff_integrals_json(integrals);
+    j["integrals_rule"] = "binding (quadrature, adaptive quadrature): |error| <= 4 x error estimate + rounding floor "
+                          "(2e-6 float, 1e-9 double) + the truth's error, and estimate <= 1e-2; MC and RQMC reported";
+    j["pass"] = pass;
     const std::string table = check_table(r);
+    const std::string itable = integrals.empty() ? "" : stiff_integrals_table(integrals);
     if (!a->report.empty()) {
       namespace fs = std::filesystem;
       fs::create_directories(a->report);
       write_atomically(fs::path(a->report) / "check.json", [&](const fs::path& t) { std::ofstream(t) << j.dump(2); });
       write_atomically(fs::path(a->report) / "check.md", [&](const fs::path& t) {
         std::ofstream md(t);
-        md << "# facet check\n\n" << (r.pass() ? "All bounds hold." : "**Some bounds fail.**") << " "
+        md << "# facet check\n\n" << (pass ? "All bounds hold." : "**Some bounds fail.**") << " "
            << r.evaluations << " kernel evaluations in " << fmt::format("{:.1f}", r.seconds) << " s.\n\n"
            << "Bound: " << j["bound"].get<std::string>() << ".\n\n```\n" << table << "```\n\n## Worst inputs\n\n";
         for (const auto& row : r.rows)
@@ -56,13 +72,22 @@ void register_check(CLI::App& app, GlobalOptions& global) {
           if (!row.worst_bound.empty())
             md << "- " << (row.pass() ? "" : "**FAIL** ") << row.model << " " << row.term << " " << row.precision << ": "
                << row.worst_bound << "\n";
+        if (!integrals.empty())
+          md << "\n## Integrals on stiff lobes\n\nRule: " << j["integrals_rule"].get<std::string>()
+             << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference.\n\n```\n" << itable
+             << "```\n";
       });
     }
     if (a->json) fmt::print("{}\n", j.dump(2));
-    else fmt::print("{}{} kernel evaluations in {:.1f} s: {}\n", table, r.evaluations, r.seconds,
-                    r.pass() ? "all bounds hold" : "SOME BOUNDS FAIL");
+    else {
+      fmt::print("{}{} kernel evaluations in {:.1f} s: {}\n", table, r.evaluations, r.seconds,
+                 r.pass() ? "all bounds hold" : "SOME BOUNDS FAIL");
+      if (!integrals.empty())
+        fmt::print("\n{}{} stiff integrals: {}\n", itable, integrals.size(),
+                   integrals_pass ? "every binding estimator reaches its stated error" : "SOME BINDING ESTIMATORS FAIL");
+    }
     std::fflush(stdout);
-    if (!r.pass()) throw std::runtime_error("facet check: bounds failed (see the rows marked FAIL)");
+    if (!pass) throw std::runtime_error("facet check: bounds failed (see the rows marked FAIL)");
   });
 }
 

@@ -11,7 +11,10 @@ namespace facet::ref {
 
 namespace {
 
-constexpr double kTol = 1e-11;  // relative, per level; kinks (the V-cavity min) stop short of it
+// Relative, per level. The integrands carry ~1e-12 of rounding noise at grazing o (l = reflect(o, m)
+// cancels), and Gauss-Kronrod recurses on noise below ~1e-10: at α = 1e-4, θo = 89.99° a tolerance
+// of 1e-11 took 2 minutes and raised the error estimate to 5e-6 for a value that agrees to 1e-10.
+constexpr double kTol = 1e-10;
 using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
 
 // The lobe widths the slope map uses (as kernels/integrate.cl's map_alpha).
@@ -29,10 +32,13 @@ void map_alphas(const Material& m, double& ax, double& ay) {
 
 enum class Clip { None, Facing, Reflect };
 
-// ∫₀¹ du ∫₀^{2π} dφ  g(m(u, φ)) · dω_m/(du dφ), with dω = cos³θ αx αy ρ dρ dφ, ρ = t/(1 − t),
-// t = u·t_max(φ): the slope radius is cut where o·m ≤ 0 (Facing) or where reflect(o, m) falls
-// below the horizon (Reflect), as kernels/sampling/microfacet.h derives, so that the
-// integrand has no discontinuity inside the domain.
+// ∫₀^{2π} dφ ∫ dρ  g(m(ρ, φ)) · dω_m/(dρ dφ), with dω = cos³θ αx αy ρ dρ dφ. The slope radius is
+// cut at ρ_max(φ) where o·m <= 0 (Facing) or where reflect(o, m) falls below the horizon (Reflect),
+// as kernels/sampling/microfacet.h derives, so that the integrand has no discontinuity inside the
+// domain. A finite cut is integrated in w = ln(1 + ρ): at grazing o, ρ_max reaches 1e6 lobe widths
+// for m tilted towards o, and in w the tail's decades are evenly spaced (a map linear in t = ρ/(1+ρ)
+// leaves it inside the last 1e-6 of the interval, beyond Gauss-Kronrod's recursion depth). An
+// uncut radius is integrated in t ∈ [0, 1).
 template <typename G>
 Integral over_m(const Material& mat, const glm::dvec3& o, Clip clip, G g) {
   double ax, ay;
@@ -40,24 +46,24 @@ Integral over_m(const Material& mat, const glm::dvec3& o, Clip clip, G g) {
   double err_outer = 0, err_inner_max = 0;
   auto outer = [&](double phi) {
     const double A = -ax * std::cos(phi), B = -ay * std::sin(phi);
-    const double P = o.x * A + o.y * B, Q = A * A + B * B, S = std::sqrt(P * P + o.z * o.z * Q);
-    double t_max = 1;
+    const double P = o.x * A + o.y * B, Q = A * A + B * B;
+    double rho_max = INFINITY;
     if (clip == Clip::Reflect) {
-      const double rho = P >= 0 ? (P + S) / (o.z * Q) : o.z / (S - P);
-      t_max = rho / (1 + rho);
-    } else if (clip == Clip::Facing && P < 0) {
-      const double rho = o.z / -P;
-      t_max = rho / (1 + rho);
-    }
-    auto inner = [&](double u) {
-      const double t = u * t_max;
-      if (t >= 1) return 0.0;
-      const double rho = t / (1 - t), drho = t_max / ((1 - t) * (1 - t));
+      const double S = std::sqrt(P * P + o.z * o.z * Q);
+      rho_max = P >= 0 ? (P + S) / (o.z * Q) : o.z / (S - P);
+    } else if (clip == Clip::Facing && P < 0) rho_max = o.z / -P;
+    auto at = [&](double rho) {
       const glm::dvec3 m = glm::normalize(glm::dvec3(-ax * rho * std::cos(phi), -ay * rho * std::sin(phi), 1));
-      return g(m) * m.z * m.z * m.z * ax * ay * rho * drho;
+      return g(m) * m.z * m.z * m.z * ax * ay * rho;
     };
-    double e = 0;
-    const double v = GK::integrate(inner, 0.0, 1.0, 10, kTol, &e);
+    double e = 0, v = 0;
+    if (std::isfinite(rho_max)) {
+      v = GK::integrate([&](double w) { const double rho = std::expm1(w); return at(rho) * (rho + 1); }, 0.0,
+                        std::log1p(rho_max), 10, kTol, &e);
+    } else {
+      v = GK::integrate([&](double t) { return t >= 1 ? 0.0 : at(t / (1 - t)) / ((1 - t) * (1 - t)); }, 0.0, 1.0, 10,
+                        kTol, &e);
+    }
     err_inner_max = std::max(err_inner_max, e);
     return v;
   };

@@ -1,7 +1,8 @@
 #pragma once
 // Reference hemisphere integrals in double: nested adaptive Gauss-Kronrod (Boost.Math) over
-// the same slope map as the kernels' quadrature (ρ = u/(1 − u) in units of the lobe width,
-// φ), on the reference BRDF. Target accuracy 1e-10; the error estimate is Boost's.
+// the same slope map as the kernels' quadrature (slope radius ρ in units of the lobe width,
+// φ), on the reference BRDF. Target accuracy 1e-10; the error estimate is Boost's
+// (outer error + 2π × the largest inner error: conservative).
 #include <glm/vec3.hpp>
 
 #include "model/material.h"

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "integrate/quantities.h"
+#include "integrate/verdict.h"
 #include "io/atomic_file.h"
 #include "reference/integrate_ref.h"
 #include "report/svg_plot.h"
@@ -210,11 +211,7 @@ Section stiff(Integrator& in, const IntegrateOptions& o, size_t budget) {
     for (const auto& e : all_estimators()) {
       const Estimate r = in.run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, e, budget, o);
       const double err = std::abs(r.value[0] - ref), est = r.error_estimate[0];
-      // Float kernels round each sum to ~1e-7 relative; an estimator with (near) zero variance
-      // is still only that accurate.
-      const double floor = o.precision == Precision::Float ? 2e-6 : 1e-9;
-      const bool honest = err <= 4 * est + floor, precise = est <= 1e-2;
-      const std::string verdict = honest && precise ? "ok" : !honest ? "error estimate too small" : "too noisy";
+      const std::string verdict = facet::verdict(err, est, o.precision).text();
       row["estimators"].push_back({{"estimator", e.name()}, {"value", r.value[0]}, {"error_estimate", est},
                                    {"error", err}, {"verdict", verdict}});
       s.html += fmt::format("<td title=\"value {:.8f}, estimate {:.1e}\">{:.1e}<br><small>{}</small></td>", r.value[0],
