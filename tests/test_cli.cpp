@@ -191,6 +191,27 @@ TEST(Cli, IntegrateBadInput) {
   expect_error("integrate albedo --tol -1", "--tol -1 is invalid");
 }
 
+TEST(Cli, CheckWritesItsReports) {
+  const fs::path dir = temp_dir() / "check";
+  const CliRun r = facet("check --model ggx/smith-correlated/schlick --report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("all bounds hold"), std::string::npos) << r.out;
+  std::ifstream in(dir / "check.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["pass"].get<bool>());
+  ASSERT_FALSE(j["rows"].empty());
+  for (const auto& row : j["rows"]) {
+    EXPECT_NE(row["model"].get<std::string>().find("ggx/smith-correlated/schlick"), std::string::npos);
+    for (const char* k : {"max_rel", "p99_rel", "max_ulp", "p99_ulp", "nan", "inf", "negative", "worst"})
+      EXPECT_TRUE(row.contains(k)) << k;
+  }
+  // The stiff integrals run on the models they have (GGX and Beckmann, F = 1): none match here.
+  EXPECT_TRUE(j["integrals"].empty());
+  EXPECT_TRUE(fs::exists(dir / "check.md"));
+  expect_error("check --precision half", "--precision 'half' is unknown");
+  expect_error("check --model nosuchmodel", "--model 'nosuchmodel' matches no model");
+}
+
 TEST(Cli, NoPlatformNamesThePackage) {
   // The ICD loader (ocl-icd) reads vendor files from OCL_ICD_VENDORS: an empty folder hides PoCL.
   const fs::path empty = temp_dir() / "no-icd";

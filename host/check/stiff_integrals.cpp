@@ -111,4 +111,26 @@ std::string stiff_integrals_table(const std::vector<StiffIntegralRow>& rows) {
   return s;
 }
 
+std::string stiff_integrals_summary(const std::vector<StiffIntegralRow>& rows) {
+  std::string s = fmt::format("{:<58} {:<6} {:>19} {:>19} {}\n", "integral", "prec", "quadrature err/est",
+                              "adaptive err/est", "Monte Carlo and RQMC not ok");
+  for (size_t i = 0; i < rows.size();) {
+    size_t j = i;
+    std::string quad = "-", adaptive = "-", others;
+    bool pass = true;
+    for (; j < rows.size() && rows[j].case_label == rows[i].case_label && rows[j].precision == rows[i].precision; ++j) {
+      const auto& r = rows[j];
+      const std::string cell = fmt::format("{:.1e}/{:.1e}{}", r.error, r.error_estimate, r.ok ? "" : "!");
+      if (r.estimator == "quadrature") quad = cell;
+      else if (r.binding) adaptive = cell;
+      else if (!r.ok) others += (others.empty() ? "" : " ") + r.estimator;
+      pass = pass && r.pass();
+    }
+    s += fmt::format("{:<58} {:<6} {:>19} {:>19} {}{}\n", rows[i].case_label, rows[i].precision, quad, adaptive,
+                     others.empty() ? "none" : others, pass ? "" : "  FAIL");
+    i = j;
+  }
+  return s;
+}
+
 }  // namespace facet

@@ -34,6 +34,7 @@ struct StiffIntegralOptions {
 
 std::vector<StiffIntegralRow> run_stiff_integrals(Integrator& in, bool has_fp64, const StiffIntegralOptions& o);
 nlohmann::json stiff_integrals_json(const std::vector<StiffIntegralRow>& rows);
-std::string stiff_integrals_table(const std::vector<StiffIntegralRow>& rows);
+std::string stiff_integrals_table(const std::vector<StiffIntegralRow>& rows);    // every estimator, one per line
+std::string stiff_integrals_summary(const std::vector<StiffIntegralRow>& rows);  // one line per integral
 
 }  // namespace facet

@@ -15,7 +15,7 @@ namespace facet::cli {
 void register_check(CLI::App& app, GlobalOptions& global) {
   struct Args {
     bool full = false, json = false, no_integrals = false;
-    std::string model, report, precision = "both";
+    std::string model, report = "facet-check", precision = "both";
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -25,7 +25,7 @@ void register_check(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--model", a->model, "Only models whose label contains this, e.g. ggx/smith-correlated");
   cmd->add_option("--precision", a->precision, "float, double or both (default)");
   cmd->add_flag("--no-integrals", a->no_integrals, "Skip the stiff-lobe integrals (terms only)");
-  cmd->add_option("--report", a->report, "Write check.json and check.md to this folder");
+  cmd->add_option("--report", a->report, "Folder for check.json and check.md (default facet-check; '' for none)");
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a, &global] {
     if (a->precision != "float" && a->precision != "double" && a->precision != "both")
@@ -74,8 +74,9 @@ void register_check(CLI::App& app, GlobalOptions& global) {
                << row.worst_bound << "\n";
         if (!integrals.empty())
           md << "\n## Integrals on stiff lobes\n\nRule: " << j["integrals_rule"].get<std::string>()
-             << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference.\n\n```\n" << itable
-             << "```\n";
+             << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference. '!' marks an "
+             << "estimate that misses its stated error.\n\n```\n" << stiff_integrals_summary(integrals)
+             << "```\n\nEvery estimate:\n\n```\n" << itable << "```\n";
       });
     }
     if (a->json) fmt::print("{}\n", j.dump(2));
@@ -83,9 +84,11 @@ void register_check(CLI::App& app, GlobalOptions& global) {
       fmt::print("{}{} kernel evaluations in {:.1f} s: {}\n", table, r.evaluations, r.seconds,
                  r.pass() ? "all bounds hold" : "SOME BOUNDS FAIL");
       if (!integrals.empty())
-        fmt::print("\n{}{} stiff integrals: {}\n", itable, integrals.size(),
+        fmt::print("\n{}{} estimates of stiff integrals: {}\n", stiff_integrals_summary(integrals), integrals.size(),
                    integrals_pass ? "every binding estimator reaches its stated error" : "SOME BINDING ESTIMATORS FAIL");
     }
+    if (!a->report.empty() && !a->json)
+      fmt::print("report: {0}/check.md, {0}/check.json\n", a->report);
     std::fflush(stdout);
     if (!pass) throw std::runtime_error("facet check: bounds failed (see the rows marked FAIL)");
   });
