@@ -35,6 +35,9 @@ FACET_FN void basis(v3 n, v3* t, v3* b) {
 
 FACET_FN v3 to_local(v3 w, v3 t, v3 b, v3 n) { return v3_make(v3_dot(w, t), v3_dot(w, b), v3_dot(w, n)); }
 
+/* A colour from a G-buffer: non-negative and finite (false for NaN). */
+FACET_FN int rgb_ok(float r, float g, float b) { return r >= 0.0f && g >= 0.0f && b >= 0.0f && isfinite(r + g + b); }
+
 /* out: 4 planes (R, G, B, A); aov (if aov_planes > 0): diffuse RGB, specular RGB, D, G, F (mean). */
 __kernel void facet_shade(__global const float* nx, __global const float* ny, __global const float* nz,
                           __global const float* px, __global const float* py, __global const float* pz,
@@ -62,9 +65,17 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
   /* Background (id 0), unknown ids and unusable normals stay transparent black. */
   /* material_models[4·id] < 0 marks an id the scene does not define. */
   const int known = id > 0 && id < n_materials && material_models[4 * (id > 0 && id < n_materials ? id : 0)] >= 0;
-  /* A negative or non-finite roughness is bad input: the pixel stays transparent (and counted). */
+  /* Bad material values leave the pixel transparent (the host counts them, shader.cpp): a roughness
+   * outside [0, FACET_ROUGHNESS_MAX], a negative or non-finite colour, a non-finite metallic or
+   * anisotropy. Comparisons are false for NaN, so each test is written to fail on it. */
   const real r_in = has_rough ? (real)rough[i] : R(0.0);
-  const int lit = known && nlen2 > R(1e-12) && isfinite(nlen2) && r_in >= R(0.0) && isfinite(r_in);
+  const int rough_ok = r_in >= R(0.0) && r_in <= (real)FACET_ROUGHNESS_MAX;
+  /* An absent channel is a one-element buffer: read element 0 of it. */
+  const int iD = has_diffuse ? i : 0, iS = has_spec ? i : 0, iB = has_metallic ? i : 0, iA = has_aniso ? i : 0;
+  const int colours_ok = (!has_diffuse | rgb_ok(dr[iD], dg[iD], db[iD])) & (!has_spec | rgb_ok(sr[iS], sg[iS], sb[iS])) &
+                         (!has_metallic | (rgb_ok(br[iB], bg[iB], bb[iB]) & isfinite(metal[iB]))) &
+                         (!has_aniso | isfinite(aniso[iA]));
+  const int lit = known && nlen2 > R(1e-12) && isfinite(nlen2) && rough_ok && colours_ok;
   const int mid = lit ? id : 0;
   const real inv_n = rsqrt(lit ? nlen2 : R(1.0));
   const v3 N = v3_make(nx[i] * inv_n, ny[i] * inv_n, nz[i] * inv_n);
@@ -99,19 +110,19 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
   real ax = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_x(ndf, p);
   real ay = has_rough ? fmax(r * r, (real)FACET_ALPHA_MIN) : facet_alpha_y(ndf, p);
   if (has_aniso) {  /* Kulla & Conty 2017: αt = α(1 + a), αb = α(1 − a), a in [−1, 1] */
-    const real an = clamp((real)aniso[i], R(-1.0), R(1.0));
+    const real an = clamp((real)aniso[iA], R(-1.0), R(1.0));
     const real a0 = sqrt(ax * ay);
     ax = fmax(a0 * (R(1.0) + an), (real)FACET_ALPHA_MIN);
     ay = fmax(a0 * (R(1.0) - an), (real)FACET_ALPHA_MIN);
   }
-  rgb tint = has_spec ? rgb_make(sr[i], sg[i], sb[i]) : rgb_splat(R(1.0));
-  rgb kd = has_diffuse ? rgb_make(dr[i], dg[i], db[i])
+  rgb tint = has_spec ? rgb_make(sr[iS], sg[iS], sb[iS]) : rgb_splat(R(1.0));
+  rgb kd = has_diffuse ? rgb_make(dr[iD], dg[iD], db[iD])
                        : rgb_make(p[FACET_P_DIFFUSE_R], p[FACET_P_DIFFUSE_G], p[FACET_P_DIFFUSE_B]);
   int use_diffuse = has_diffuse || diffuse == FACET_DIFFUSE_LAMBERT;
   /* Metallic workflow (glTF 2.0, Filament): diffuse = base (1 − m), F0 = 0.04 (1 − m) + base m,
    * Schlick's Fresnel with that F0 in place of the material's. */
-  const real mt = has_metallic ? clamp((real)metal[i], R(0.0), R(1.0)) : R(0.0);
-  const rgb base = has_metallic ? rgb_make(br[i], bg[i], bb[i]) : rgb_splat(R(0.0));
+  const real mt = has_metallic ? clamp((real)metal[iB], R(0.0), R(1.0)) : R(0.0);
+  const rgb base = has_metallic ? rgb_make(br[iB], bg[iB], bb[iB]) : rgb_splat(R(0.0));
   const rgb f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
                           R(0.04) * (R(1.0) - mt) + base.b * mt);
   if (has_metallic) {
@@ -157,13 +168,14 @@ __kernel void facet_shade(__global const float* nx, __global const float* ny, __
     sumD += t.D, sumG += t.G, sumF += (t.F.r + t.F.g + t.F.b) * R(0.333333333333333333);
   }
   const real a = lit ? R(1.0) : R(0.0);
-  out[i] = (float)(a * (Ld.r + Ls.r));
-  out[n + i] = (float)(a * (Ld.g + Ls.g));
-  out[2 * n + i] = (float)(a * (Ld.b + Ls.b));
+  /* Selected, not multiplied: a rejected pixel's NaN colour must not reach the output as 0 · NaN. */
+  out[i] = lit ? (float)(Ld.r + Ls.r) : 0.0f;
+  out[n + i] = lit ? (float)(Ld.g + Ls.g) : 0.0f;
+  out[2 * n + i] = lit ? (float)(Ld.b + Ls.b) : 0.0f;
   out[3 * n + i] = (float)a;
   if (aov_planes > 0) {
-    const float vals[9] = {(float)(a * Ld.r), (float)(a * Ld.g), (float)(a * Ld.b), (float)(a * Ls.r),
-                           (float)(a * Ls.g), (float)(a * Ls.b), (float)(a * sumD), (float)(a * sumG), (float)(a * sumF)};
-    for (int k = 0; k < 9; ++k) aov[k * n + i] = vals[k];
+    const float vals[9] = {(float)Ld.r, (float)Ld.g, (float)Ld.b, (float)Ls.r, (float)Ls.g, (float)Ls.b,
+                           (float)sumD, (float)sumG, (float)sumF};
+    for (int k = 0; k < 9; ++k) aov[k * n + i] = lit ? vals[k] : 0.0f;
   }
 }

@@ -134,18 +134,21 @@ TEST(Batch, BadFramesAreReportedAndTheRestGoesOn) {
     EXPECT_EQ(e.path().filename().string().find(".facet-tmp"), std::string::npos) << "no half-written file";
 }
 
-TEST(Batch, NanNormalsAndNegativeRoughnessAreCountedNeverWritten) {
+TEST(Batch, BadPixelValuesAreCountedNeverWritten) {
   const fs::path d = fresh_dir("nan");
   write_modified(d / "g.exr", [](Image& img) {
     const int nx = channel(img, "ViewLayer.Normal.X"), r = channel(img, "ViewLayer.roughness.X");
-    const int m = channel(img, "ViewLayer.IndexMA.X");
+    const int m = channel(img, "ViewLayer.IndexMA.X"), dc = channel(img, "ViewLayer.DiffCol.G");
     size_t edited = 0;
-    for (size_t i = 0; i < size_t(img.width) * img.height && edited < 200; ++i)
+    for (size_t i = 0; i < size_t(img.width) * img.height && edited < 400; ++i)
       if (img.pixels[i * img.channels.size() + m] > 0.5f) {
         float* px = &img.pixels[i * img.channels.size()];
-        if (edited % 2) px[nx] = NAN;
-        else px[r] = -0.5f;
-        ++edited;
+        switch (edited++ % 4) {
+        case 0: px[nx] = NAN; break;
+        case 1: px[r] = -0.5f; break;
+        case 2: px[r] = 1e30f; break;  // α = r² would overflow float
+        default: px[dc] = NAN;
+        }
       }
   });
   const CliRun r = facet("shade " + (d / "g.exr").string() + " --scene " + kData + "material_row.scene.json -o " +
@@ -153,7 +156,7 @@ TEST(Batch, NanNormalsAndNegativeRoughnessAreCountedNeverWritten) {
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frames"][0]["bad_normals"], 100);
-  EXPECT_EQ(j["frames"][0]["bad_roughness"], 100);
+  EXPECT_EQ(j["frames"][0]["bad_values"], 300);
   const Image out = read_exr(d / "o.exr");
   for (float v : out.pixels) ASSERT_TRUE(std::isfinite(v));
 }

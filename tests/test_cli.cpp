@@ -71,16 +71,36 @@ TEST(Cli, BadInput) {
   expect_error("eval --ndf ggxx --wi 0,0,1 --wo 0,0,1", "--ndf 'ggxx' is unknown");
   expect_error("eval --masking smit --wi 0,0,1 --wo 0,0,1", "--masking 'smit'");
   expect_error("eval --fresnel schlik --wi 0,0,1 --wo 0,0,1", "--fresnel 'schlik'");
-  expect_error("eval --alpha 0 --wi 0,0,1 --wo 0,0,1", "--alpha 0 is invalid");
-  expect_error("eval --alpha -0.1 --wi 0,0,1 --wo 0,0,1", "--alpha -0.1 is invalid");
-  expect_error("eval --alpha nan --wi 0,0,1 --wo 0,0,1", "--alpha");
+  expect_error("eval --alpha -0.1 --wi 0,0,1 --wo 0,0,1", "--alpha -0.1 is out of range: expected a value in [0, 10]");
+  expect_error("eval --alpha nan --wi 0,0,1 --wo 0,0,1", "--alpha nan is out of range");
+  expect_error("eval --alpha 1e20 --wi 0,0,1 --wo 0,0,1", "--alpha 1e+20 is out of range");
+  expect_error("eval --roughness 5 --wi 0,0,1 --wo 0,0,1", "--roughness 5 is out of range: expected a value in [0, 3.16]");
+  expect_error("eval --ndf blinn-phong --alpha 1e-5 --wi 0,0,1 --wo 0,0,1", "--alpha 1e-05 is out of range: expected a value in [0.0015, 10]");
+  expect_error("eval --exponent 1e39 --ndf blinn-phong --wi 0,0,1 --wo 0,0,1", "--exponent 1e+39 is out of range");
+  // Parameters the model does not read are checked too: a typo must not pass silently.
+  expect_error("eval --ior -1 --wi 0,0,1 --wo 0,0,1", "--ior -1 is out of range: expected a value in [0.1, 10]");
+  expect_error("eval --f0 0.1,1.5,0 --wi 0,0,1 --wo 0,0,1", "--f0 1.5 (channel g) is out of range: expected a value in [0, 1]");
+  expect_error("eval --eta 1e39 --wi 0,0,1 --wo 0,0,1", "--eta 1e+39 (channel r) is out of range");
+  expect_error("eval --k -1 --wi 0,0,1 --wo 0,0,1", "--k -1 (channel r) is out of range");
+  expect_error("eval --diffuse 1.5 --wi 0,0,1 --wo 0,0,1", "--diffuse 1.5 (channel r) is out of range");
   expect_error("eval --wi 0,0,0 --wo 0,0,1", "--wi (0, 0, 0) is invalid");
   expect_error("eval --wi 0,nan,1 --wo 0,0,1", "--wi");
   expect_error("eval --wi 0,0,1 --wo 1,2", "--wo '1,2'");
-  expect_error("eval --ndf ward --masking smith --wi 0,0,1 --wo 0,0,1", "--masking smith does not apply");
+  expect_error("eval --ndf ward --masking smith --wi 0,0,1 --wo 0,0,1", "masking 'smith' does not apply to ndf 'ward'");
   expect_error("eval --wi 0,0,1", "--wi and --wo");
   expect_error("eval --ior -1 --fresnel dielectric --wi 0,0,1 --wo 0,0,1", "--ior");
   expect_error("eval --precision half --wi 0,0,1 --wo 0,0,1", "--precision 'half'");
+}
+
+// α = 0 is valid: widths below 1e-4 evaluate as 1e-4 (the documented policy), here and per pixel.
+TEST(Cli, AlphaZeroIsTheNarrowestLobe) {
+  const std::string pair = " --wi 0.3,0,0.95 --wo -0.3,0,0.95 --json";
+  const CliRun zero = facet("eval --alpha 0" + pair), narrow = facet("eval --alpha 1e-4" + pair);
+  ASSERT_EQ(zero.status, 0) << zero.out;
+  ASSERT_EQ(narrow.status, 0) << narrow.out;
+  const double fz = nlohmann::json::parse(zero.out)["f"][0].get<double>();
+  EXPECT_GT(fz, 1e5);  // the mirror pair at the narrowest lobe
+  EXPECT_EQ(fz, nlohmann::json::parse(narrow.out)["f"][0].get<double>());
 }
 
 TEST(Cli, BadCsvLineLeavesNoOutput) {

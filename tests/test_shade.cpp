@@ -221,6 +221,20 @@ TEST(ShadePixels, PerPixelParametersMatchTheReference) {
   }
 }
 
+// A huge or tiny light direction is still a direction (scaled before its length is taken), and a
+// Blinn-Phong material given by its width gets the equivalent exponent, as on the command line.
+TEST(ShadeScene, DirectionsAndDerivedExponent) {
+  const Scene s = parse_scene(R"({"camera": {"position": [0, 0, 5]},
+      "lights": [{"type": "directional", "direction": [1e200, 0, 1e200], "irradiance": 1},
+                 {"type": "directional", "direction": [1e-200, 0, 1e-200], "irradiance": 1}],
+      "materials": {"1": {"ndf": "blinn-phong", "roughness": 0.5}}})", "s.json");
+  for (const Light& l : s.lights) {
+    EXPECT_NEAR(l.vec[0], std::sqrt(0.5), 1e-15);
+    EXPECT_NEAR(l.vec[2], std::sqrt(0.5), 1e-15);
+  }
+  EXPECT_DOUBLE_EQ(s.materials.at(1).exponent_x, 2 / (0.25 * 0.25) - 2);  // α = r²
+}
+
 TEST(ShadeScene, ErrorsNameTheField) {
   const auto bad = [](const std::string& text, const std::string& mention) {
     try {
@@ -235,7 +249,39 @@ TEST(ShadeScene, ErrorsNameTheField) {
   bad("{" + light + R"("materials": {"1": {"ndf": "ggx"}}})", "s.json: camera: missing");
   bad("{" + cam + light + R"("materials": {"3": {"ndf": "ggxx"}}})", "materials.3.ndf");
   bad("{" + cam + light + R"("materials": {"3": {"masking": "smith"}}})", "materials.3.ndf: missing");
-  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "alpha": -1}}})", "materials.1");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "alpha": -1}}})",
+      "materials.1.alpha: -1 is out of range: expected a value in [0, 10]");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "roughness": -1}}})", "materials.1.roughness: -1 is out of range");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "f0": [0.1, 1.5, 0]}}})",
+      "materials.1.f0[1]: 1.5 is out of range: expected a value in [0, 1]");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "fresnel": "schlick", "ior": 0}}})",
+      "materials.1.ior: 0 is out of range: expected a value in [0.1, 10]");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "blinn-phong", "roughness": 0.001}}})", "materials.1.roughness: α = roughness², the Blinn-Phong width α 1e-06 is out of range: expected [0.0015, 10]");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ward", "masking": "smith"}}})",
+      "materials.1.masking: masking 'smith' does not apply to ndf 'ward'");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggxx"}}})", "materials.1.ndf: 'ggxx' is unknown; expected one of");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "alpha": 1e400}}})", "s.json: not valid JSON");
+  bad(R"({"camera": {"position": [0, 0, 5], "fov": 40}, )" + light + R"("materials": {"1": {"ndf": "ggx"}}})",
+      "camera.fov: unknown field; expected position, matrix, fov_deg");
+  bad(R"({"camera": {"position": [0, 0, 5], "fov_deg": 0}, )" + light + R"("materials": {"1": {"ndf": "ggx"}}})",
+      "camera.fov_deg: 0 is out of range: expected degrees in (0, 180)");
+  bad(R"({"camera": {"position": [0, 0, 1e39]}, )" + light + R"("materials": {"1": {"ndf": "ggx"}}})",
+      "camera.position[2]: 1e+39 is out of range");
+  bad(R"({"camera": {"matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[1,2,3,4]], "fov_deg": 40}, )" + light +
+          R"("materials": {"1": {"ndf": "ggx"}}})",
+      "camera.matrix[3]: expected [0, 0, 0, 1]");
+  bad(R"({"camera": {"matrix": [[0,0,0,0],[0,0,0,0],[0,0,0,0],[0,0,0,1]], "fov_deg": 40}, )" + light +
+          R"("materials": {"1": {"ndf": "ggx"}}})",
+      "camera.matrix: its 3x3 part is singular");
+  bad(R"({"camera": 5, )" + light + R"("materials": {"1": {"ndf": "ggx"}}})", "camera: expected an object");
+  bad("{" + cam + R"("lights": [{"type": "directional", "direction": [0, 0, 1], "irradiance": [1, -1, 1]}], )" +
+          R"("materials": {"1": {"ndf": "ggx"}}})",
+      "lights[0].irradiance[1]: -1 is out of range: expected a value in [0, 1e+30]");
+  bad("{" + cam + R"("lights": [{"type": "point", "position": [0, 0, 1], "intensity": 1, "color": 1}], )" +
+          R"("materials": {"1": {"ndf": "ggx"}}})",
+      "lights[0].color: unknown field");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "preset": "blender"})", "preset: unknown field");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "channels": 5})", "channels: expected an object");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "colour": 1}}})", "materials.1.colour: unknown field");
   bad("{" + cam + R"("lights": [{"type": "spot"}], "materials": {"1": {"ndf": "ggx"}}})", "lights[0].type");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "channels": {"preset": "maya"}})", "channels");

@@ -26,8 +26,10 @@ TEST(Stability, ReducedSweepHoldsItsBounds) {
   EXPECT_TRUE(r.pass());
 }
 
-// Regression (facet check): pbrt-v3's real conductor formula cancelled as η + ik → 1 and
-// returned negative F (−2e-35) with relative errors up to 8e4. The rearranged form keeps 64 ulp.
+// Regressions (facet check): pbrt-v3's real conductor formula cancelled as η + ik → 1 and
+// returned negative F (−2e-35) with relative errors up to 8e4; and at η = 0.01, e + c² = n² − s²
+// cancelled after e = n² − 1 was rounded (6e-4 at normal incidence in float). The rearranged form
+// keeps 64 ulp at both ends of the accepted range.
 TEST(Stability, ConductorFresnelNearOne) {
   Directions d;
   for (double t : {0.0, 0.3, 1.0, 1.4, 1.5707}) {
@@ -35,7 +37,8 @@ TEST(Stability, ConductorFresnelNearOne) {
     d.push(glm::dvec3(float(l.x), 0.0, float(l.z)), glm::dvec3(-float(l.x), 0.0, float(l.z)));  // h = n, v·h = cos t
   }
   // (0.2, 0): total internal reflection below cos θ = 0.98, where F must be exactly 1.
-  for (auto [eta, k] : {std::pair{1.0, 0.0}, {1 + 1e-6, 0.0}, {1 - 1e-6, 0.0}, {1.0, 1e-3}, {0.05, 10.0}, {3.0, 0.5}, {0.2, 0.0}}) {
+  for (auto [eta, k] : {std::pair{1.0, 0.0}, {1 + 1e-6, 0.0}, {1 - 1e-6, 0.0}, {1.0, 1e-3}, {0.05, 10.0}, {3.0, 0.5}, {0.2, 0.0},
+                             {0.010001, 0.0}, {0.0100001, 0.0}, {0.010001, 100.0}, {100.0, 0.0}, {100.0, 100.0}, {1.0, 100.0}}) {
     Material m;
     m.fresnel = FACET_FRESNEL_CONDUCTOR;
     m.eta = {double(float(eta)), double(float(eta)), double(float(eta))};

@@ -59,9 +59,12 @@ std::vector<Material> sweep_materials(bool full, const std::string& filter) {
       full ? std::vector<std::pair<double, double>>{{1e-30, 1e-30}, {1e-7, 1e-7}, {1e-4, 1e-4}, {1e-3, 1e-3}, {0.01, 0.01},
                                                     {0.1, 0.1}, {0.5, 0.5}, {1, 1}, {2, 2}, {10, 10}, {1e-3, 1}, {0.01, 10}}
            : std::vector<std::pair<double, double>>{{1e-30, 1e-30}, {1e-4, 1e-4}, {0.1, 0.1}, {1, 1}, {10, 10}, {1e-3, 1}};
-  const std::vector<double> exponents = full ? std::vector<double>{0, 1, 100, 1e4, 1e6} : std::vector<double>{0, 100, 1e4};
-  const double iors[] = {1.0, 1 - 1e-6, 1 + 1e-6, 1.0001, 3.0, 10.0};
-  const Rgb etas[] = {{1.0, 1 + 1e-6, 3.0}, {0.2, 1.0001, 10.0}}, ks[] = {{0.0, 1.0, 10.0}, {3.9, 0.0, 2.0}};
+  const std::vector<double> exponents = full ? std::vector<double>{0, 1, 100, 1e4, 1e6} : std::vector<double>{0, 100, 1e4, 1e6};
+  // The ends of limits:: (model/material.h) are in the sweep: what facet accepts, it vouches for.
+  // The reduced sweep takes the first six widths, so the ends come first.
+  const double iors[] = {0.1, 10.0, 1.0, 1 - 1e-6, 1 + 1e-6, 1.0001, 3.0, 0.667};
+  const Rgb etas[] = {{1.0, 1 + 1e-6, 3.0}, {0.2, 1.0001, 10.0}, {0.010001, 100.0, 0.05}},  // float(0.01) is below 0.01
+            ks[] = {{0.0, 1.0, 10.0}, {100.0, 1e-3, 0.0}, {3.9, 0.0, 2.0}};
   const Rgb f0s[] = {{0.0, 1.0, 0.04}, {1.0, 0.5, 0.0}};
   std::vector<Material> out;
   for (const auto& b : bases) {
@@ -71,7 +74,7 @@ std::vector<Material> sweep_materials(bool full, const std::string& filter) {
       if (b.ndf == FACET_NDF_BLINN_PHONG) m.exponent_x = exponents[i];
       else if (b.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY) m.exponent_x = exponents[i], m.exponent_y = exponents[(i + 1) % nparams];
       else m.alpha_x = widths[i].first, m.alpha_y = b.ndf == FACET_NDF_GAUSSIAN ? widths[i].first : widths[i].second;
-      m.ior = iors[i % 6], m.eta = etas[i % 2], m.k = ks[(i / 2) % 2], m.f0 = f0s[i % 2];
+      m.ior = iors[i % 8], m.eta = etas[i % 3], m.k = ks[(i / 3) % 3], m.f0 = f0s[i % 2];
       auto r = [](double& v) { v = round_to_float(v); };
       for (double* v : {&m.alpha_x, &m.alpha_y, &m.exponent_x, &m.exponent_y, &m.ior}) r(*v);
       for (Rgb* c : {&m.f0, &m.eta, &m.k})

@@ -63,7 +63,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       for (const auto& f : r.frames)
         fs.push_back({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", f.message},
                       {"kernel", f.kernel},
-                      {"seconds", f.seconds}, {"bad_normals", f.bad_normals}, {"bad_roughness", f.bad_roughness}});
+                      {"seconds", f.seconds}, {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
       fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},
                                         {"failed", r.failed}, {"wall_seconds", r.wall_seconds}, {"frames", fs}}
                              .dump(2));

@@ -23,38 +23,57 @@ void MaterialFlags::add_to(CLI::App& app) {
                  fmt::format("Fresnel: {} (default schlick)", fmt::join(fresnel_names(), " | ")))
       ->group("Model");
   o_alpha_ = app.add_option("--alpha", alpha_,
-                            "Lobe width α (Beckmann, GGX, Ward; the Gaussian's m), > 0 (default 0.25). "
-                            "Widths below 1e-4 evaluate as 1e-4")
+                            fmt::format("Lobe width α (Beckmann, GGX, Ward; the Gaussian's m) in {} (default "
+                                        "0.25). Widths below 1e-4 evaluate as 1e-4",
+                                        range_text(limits::alpha)))
                  ->group("Parameters");
   o_alpha_y_ = app.add_option("--alpha-y", alpha_y_, "Width along the bitangent (default: --alpha)")->group("Parameters");
-  o_roughness_ = app.add_option("--roughness", roughness_, "Perceptual roughness r, α = r² (instead of --alpha)")
+  o_roughness_ = app.add_option("--roughness", roughness_, fmt::format("Perceptual roughness r in {}, α = r² (instead of --alpha)",
+                                                                    range_text(limits::roughness)))
                      ->group("Parameters");
   o_exponent_ = app.add_option("--exponent", exponent_,
-                               "Blinn-Phong exponent e >= 0 (default 100, or 2/α² − 2 from --alpha); "
-                               "Ashikhmin-Shirley nu = nv")
+                               fmt::format("Blinn-Phong exponent e in {} (default 100, or 2/α² − 2 from --alpha); "
+                                           "Ashikhmin-Shirley nu = nv",
+                                           range_text(limits::exponent)))
                     ->group("Parameters");
   o_nu_ = app.add_option("--nu", nu_, "Ashikhmin-Shirley exponent along the tangent")->group("Parameters");
   o_nv_ = app.add_option("--nv", nv_, "Ashikhmin-Shirley exponent along the bitangent")->group("Parameters");
-  app.add_option("--f0", f0_, "Schlick reflectance at normal incidence: r,g,b or one value (default 0.04)")
+  app.add_option("--f0", f0_, fmt::format("Schlick reflectance at normal incidence in {}: r,g,b or one value (default 0.04)",
+                                             range_text(limits::f0)))
       ->group("Parameters");
-  app.add_option("--ior", ior_, "Dielectric relative IOR η (default 1.5)")->group("Parameters");
-  app.add_option("--eta", eta_, "Conductor η per channel r,g,b (default gold 0.2,0.92,1.1)")->group("Parameters");
-  app.add_option("--k", k_, "Conductor k per channel r,g,b (default gold 3.9,2.45,2.14)")->group("Parameters");
-  app.add_option("--diffuse", diffuse_, "Adds a Lambert base of albedo r,g,b (or one value)")->group("Parameters");
+  app.add_option("--ior", ior_, fmt::format("Dielectric relative IOR η in {} (default 1.5)", range_text(limits::ior)))->group("Parameters");
+  app.add_option("--eta", eta_, fmt::format("Conductor η in {} per channel r,g,b (default gold 0.2,0.92,1.1)",
+                                               range_text(limits::eta)))->group("Parameters");
+  app.add_option("--k", k_, fmt::format("Conductor k in {} per channel r,g,b (default gold 3.9,2.45,2.14)",
+                                           range_text(limits::k)))->group("Parameters");
+  app.add_option("--diffuse", diffuse_, fmt::format("Adds a Lambert base of albedo in {}: r,g,b (or one value)",
+                                                       range_text(limits::albedo)))->group("Parameters");
 }
+
+namespace {
+// Prefixes a name parser's message with the flag it came from: "--ndf 'ggxx' is unknown; ...".
+template <typename F>
+auto flagged(const char* flag, F parse) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{} {}", flag, e.what()));
+  }
+}
+}  // namespace
 
 Material MaterialFlags::build() const {
   Material m;
-  m.ndf = parse_ndf(ndf_);
+  m.ndf = flagged("--ndf", [&] { return parse_ndf(ndf_); });
   const bool lobe = FACET_NDF_IS_LOBE(m.ndf);
-  m.masking = masking_.empty() ? (lobe ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED) : parse_masking(masking_);
-  if (!fresnel_.empty()) m.fresnel = parse_fresnel(fresnel_);
+  m.masking = masking_.empty() ? (lobe ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED)
+                               : flagged("--masking", [&] { return parse_masking(masking_); });
+  if (!fresnel_.empty()) m.fresnel = flagged("--fresnel", [&] { return parse_fresnel(fresnel_); });
 
   if (o_alpha_->count() && o_roughness_->count())
     throw std::invalid_argument("--alpha and --roughness both given: use one (α = r²)");
   if (o_roughness_->count()) {
-    if (!(roughness_ > 0))
-      throw std::invalid_argument(fmt::format("--roughness {} is invalid: expected a value > 0", roughness_));
+    check_range(roughness_, limits::roughness, "roughness");
     m.alpha_x = roughness_ * roughness_;
   } else if (o_alpha_->count()) {
     m.alpha_x = alpha_;
@@ -62,8 +81,7 @@ Material MaterialFlags::build() const {
   m.alpha_y = o_alpha_y_->count() ? alpha_y_ : m.alpha_x;
 
   if (m.ndf == FACET_NDF_BLINN_PHONG && !o_exponent_->count() && (o_alpha_->count() || o_roughness_->count())) {
-    if (!(m.alpha_x > 0)) throw std::invalid_argument(fmt::format("--alpha {} is invalid: expected a value > 0", m.alpha_x));
-    m.exponent_x = std::max(0.0, 2 / (m.alpha_x * m.alpha_x) - 2);  // Walter 2007, sec. 5.2
+    m.exponent_x = m.exponent_y = blinn_phong_exponent(m.alpha_x, "alpha");
   } else if (o_exponent_->count()) {
     m.exponent_x = m.exponent_y = exponent_;
   }

@@ -1,5 +1,6 @@
 #include "model/material.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,11 +20,10 @@ const char* const kDiffuseNames[] = {FACET_DIFFUSE_LIST(FACET_NAME_)};
 #undef FACET_NAME_
 
 template <size_t N>
-int parse_name(const char* const (&names)[N], const std::string& s, const char* what) {
+int parse_name(const char* const (&names)[N], const std::string& s) {
   for (size_t i = 0; i < N; ++i)
     if (s == names[i]) return static_cast<int>(i);
-  throw std::invalid_argument(
-      fmt::format("{} '{}' is unknown; expected one of: {}", what, s, fmt::join(names, ", ")));
+  throw std::invalid_argument(fmt::format("'{}' is unknown; expected one of: {}", s, fmt::join(names, ", ")));
 }
 }  // namespace
 
@@ -31,15 +31,15 @@ const char* ndf_name(facet_ndf v) { return kNdfNames[v]; }
 const char* masking_name(facet_masking v) { return kMaskingNames[v]; }
 const char* fresnel_name(facet_fresnel v) { return kFresnelNames[v]; }
 const char* diffuse_name(facet_diffuse v) { return kDiffuseNames[v]; }
-facet_ndf parse_ndf(const std::string& s) { return facet_ndf(parse_name(kNdfNames, s, "--ndf")); }
+facet_ndf parse_ndf(const std::string& s) { return facet_ndf(parse_name(kNdfNames, s)); }
 facet_masking parse_masking(const std::string& s) {
-  return facet_masking(parse_name(kMaskingNames, s, "--masking"));
+  return facet_masking(parse_name(kMaskingNames, s));
 }
 facet_fresnel parse_fresnel(const std::string& s) {
-  return facet_fresnel(parse_name(kFresnelNames, s, "--fresnel"));
+  return facet_fresnel(parse_name(kFresnelNames, s));
 }
 facet_diffuse parse_diffuse(const std::string& s) {
-  return facet_diffuse(parse_name(kDiffuseNames, s, "diffuse"));
+  return facet_diffuse(parse_name(kDiffuseNames, s));
 }
 std::vector<std::string> ndf_names() { return {std::begin(kNdfNames), std::end(kNdfNames)}; }
 std::vector<std::string> masking_names() {
@@ -49,46 +49,47 @@ std::vector<std::string> fresnel_names() {
   return {std::begin(kFresnelNames), std::end(kFresnelNames)};
 }
 
-namespace {
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
+ParameterError::ParameterError(std::string f, int c, double v, Range r)
+    : std::invalid_argument(""), field(std::move(f)), component(c), value(v), range(r) {
+  std::string flag = "--" + field;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  const std::string where = component >= 0 ? fmt::format(" (channel {})", "rgb"[component]) : "";
+  message_ = fmt::format("{} {}{} is out of range: expected a value in {}", flag, value, where, range_text(range));
 }
-void require_positive(double v, const char* flag) {
-  require(std::isfinite(v) && v > 0, fmt::format("{} {} is invalid: expected a finite value > 0", flag, v));
+const char* ParameterError::what() const noexcept { return message_.c_str(); }
+
+std::string ParameterError::problem() const {
+  return fmt::format("{} is out of range: expected a value in {}", value, range_text(range));
 }
-void require_non_negative(double v, const char* flag) {
-  require(std::isfinite(v) && v >= 0, fmt::format("{} {} is invalid: expected a finite value >= 0", flag, v));
+
+std::string range_text(Range r) { return fmt::format("[{:g}, {:g}]", r.lo, r.hi); }
+
+void check_range(double v, Range r, const std::string& field, int component) {
+  if (!r.contains(v)) throw ParameterError(field, component, v, r);
 }
-}  // namespace
 
 void validate(const Material& m) {
-  const bool lobe = FACET_NDF_IS_LOBE(m.ndf);
-  require(!lobe || m.masking == FACET_MASKING_NONE,
-          fmt::format("--masking {} does not apply to --ndf {}: that model has its own geometric "
-                      "factor; use --masking none",
-                      masking_name(m.masking), ndf_name(m.ndf)));
-  switch (m.ndf) {
-  case FACET_NDF_BLINN_PHONG: require_non_negative(m.exponent_x, "--exponent"); break;
-  case FACET_NDF_ASHIKHMIN_SHIRLEY:
-    require_non_negative(m.exponent_x, "--nu");
-    require_non_negative(m.exponent_y, "--nv");
-    break;
-  case FACET_NDF_GAUSSIAN: require_positive(m.alpha_x, "--alpha"); break;
-  default:
-    require_positive(m.alpha_x, "--alpha");
-    require_positive(m.alpha_y, "--alpha-y");
+  if (FACET_NDF_IS_LOBE(m.ndf) && m.masking != FACET_MASKING_NONE)
+    throw std::invalid_argument(fmt::format("masking '{}' does not apply to ndf '{}': that model has its own "
+                                            "geometric factor; use masking 'none'",
+                                            masking_name(m.masking), ndf_name(m.ndf)));
+  check_range(m.alpha_x, limits::alpha, "alpha");
+  check_range(m.alpha_y, limits::alpha, "alpha_y");
+  const bool as = m.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY;
+  check_range(m.exponent_x, limits::exponent, as ? "nu" : "exponent");
+  check_range(m.exponent_y, limits::exponent, as ? "nv" : "exponent");
+  check_range(m.ior, limits::ior, "ior");
+  for (int c = 0; c < 3; ++c) {
+    check_range(m.f0[c], limits::f0, "f0", c);
+    check_range(m.eta[c], limits::eta, "eta", c);
+    check_range(m.k[c], limits::k, "k", c);
+    check_range(m.diffuse_albedo[c], limits::albedo, "diffuse", c);
   }
-  if (m.fresnel == FACET_FRESNEL_SCHLICK)
-    for (double v : m.f0)
-      require(std::isfinite(v) && v >= 0 && v <= 1,
-              fmt::format("--f0 component {} is invalid: expected a value in [0, 1]", v));
-  if (m.fresnel == FACET_FRESNEL_DIELECTRIC) require_positive(m.ior, "--ior");
-  if (m.fresnel == FACET_FRESNEL_CONDUCTOR) {
-    for (double v : m.eta) require_positive(v, "--eta component");
-    for (double v : m.k) require_non_negative(v, "--k component");
-  }
-  if (m.diffuse == FACET_DIFFUSE_LAMBERT)
-    for (double v : m.diffuse_albedo) require_non_negative(v, "--diffuse component");
+}
+
+double blinn_phong_exponent(double alpha, const std::string& field) {
+  check_range(alpha, limits::blinn_phong_alpha, field);
+  return std::max(0.0, 2 / (alpha * alpha) - 2);
 }
 
 std::string model_label(const Material& m) {

@@ -1,6 +1,7 @@
 #pragma once
 // A BRDF as the user describes it: model IDs (from the shared header) and explicit parameters.
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,8 @@ const char* ndf_name(facet_ndf v);
 const char* masking_name(facet_masking v);
 const char* fresnel_name(facet_fresnel v);
 const char* diffuse_name(facet_diffuse v);
-// Parse a name; throws std::invalid_argument listing the allowed names.
+// Parse a name; throws std::invalid_argument "'x' is unknown; expected one of: ..." (callers name the
+// flag or field).
 facet_ndf parse_ndf(const std::string& s);
 facet_masking parse_masking(const std::string& s);
 facet_fresnel parse_fresnel(const std::string& s);
@@ -45,10 +47,54 @@ std::vector<std::string> ndf_names();
 std::vector<std::string> masking_names();
 std::vector<std::string> fresnel_names();
 
-// Throws std::invalid_argument naming the parameter (as its CLI flag), its value and the
-// allowed range: α <= 0, negative exponents, η <= 0, k < 0, non-finite values, or a masking
-// term on a model that has its own (Ward, Ward-GMD, Ashikhmin-Shirley).
+// The values facet accepts for each parameter, closed intervals. `facet check` sweeps them to
+// their ends, so every value inside evaluates without NaN, Inf or a negative result. Widths
+// below FACET_ALPHA_MIN evaluate as FACET_ALPHA_MIN (so α = 0 is a mirror at that width).
+struct Range {
+  double lo, hi;
+  bool contains(double v) const { return v >= lo && v <= hi; }  // false for NaN
+};
+namespace limits {
+constexpr Range alpha{0, 10};
+constexpr Range roughness{0, FACET_ROUGHNESS_MAX};  // α = r² <= 10
+// Blinn-Phong e, Ashikhmin-Shirley nu, nv. At e = 2e8 (the width FACET_ALPHA_MIN) the double
+// kernel's D misses facet check's bound (2e3 ulp at D = 6e-35: the rounding of y = e/2 ln(1 − s²)
+// times |y| exceeds the 2|ln D| stated for the exponential), so the range stops at 1e6.
+constexpr Range exponent{0, 1e6};
+constexpr Range blinn_phong_alpha{0.0015, 10};  // a Blinn-Phong width: e = 2/α² − 2 <= 888887
+constexpr Range f0{0, 1};
+constexpr Range ior{0.1, 10};   // relative: below 1 seen from inside the denser medium
+constexpr Range eta{0.01, 100};  // conductor (silver's η is ~0.05 in the visible)
+constexpr Range k{0, 100};
+constexpr Range albedo{0, 1};  // the Lambert base
+}  // namespace limits
+
+// A parameter outside its range. field: the scene file's spelling ("alpha", "f0"); component:
+// 0..2 for colours, -1 otherwise. what() spells the field as its CLI flag ("--alpha-y").
+struct ParameterError : std::invalid_argument {
+  ParameterError(std::string field, int component, double value, Range range);
+  std::string field;
+  int component;
+  double value;
+  Range range;
+  std::string problem() const;  // "1.5 is out of range: expected a value in [0, 1]"
+  const char* what() const noexcept override;
+
+ private:
+  std::string message_;
+};
+std::string range_text(Range r);  // "[0, 10]"
+// Throws ParameterError unless r contains v.
+void check_range(double v, Range r, const std::string& field, int component = -1);
+
+// Checks every parameter against its range (also those the chosen model does not read) and
+// throws ParameterError; throws std::invalid_argument for a masking term on a model that has its
+// own (Ward, Ward-GMD, Ashikhmin-Shirley).
 void validate(const Material& m);
+
+// Blinn-Phong's exponent for a Beckmann-equivalent width, e = 2/α² − 2 (Walter 2007, sec. 5.2);
+// throws ParameterError on field when e would leave limits::exponent.
+double blinn_phong_exponent(double alpha, const std::string& field);
 
 // "ggx/smith-correlated/schlick" (+ "+lambert").
 std::string model_label(const Material& m);

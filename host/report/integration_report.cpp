@@ -100,7 +100,7 @@ Section error_vs_time(Integrator& in, const Integral& what, const std::string& l
 Material with(Material m, facet_ndf ndf, facet_masking g, double alpha) {
   m.ndf = ndf, m.masking = g, m.fresnel = FACET_FRESNEL_NONE, m.diffuse = FACET_DIFFUSE_NONE, m.compensate = false;
   m.alpha_x = m.alpha_y = alpha;
-  if (ndf == FACET_NDF_BLINN_PHONG) m.exponent_x = std::max(0.0, 2 / (alpha * alpha) - 2);
+  if (ndf == FACET_NDF_BLINN_PHONG) m.exponent_x = blinn_phong_exponent(alpha, "alpha");
   return m;
 }
 
@@ -113,6 +113,7 @@ Section energy(Integrator& in, const IntegrateOptions& o) {
             "<tr><th>model</th><th>α</th><th>value</th><th>deviation</th><th>error estimate</th><th></th></tr>\n";
   for (facet_ndf ndf : {FACET_NDF_BECKMANN, FACET_NDF_GGX, FACET_NDF_BLINN_PHONG, FACET_NDF_GAUSSIAN})
     for (double a : {1e-3, 0.1, 0.5, 1.0}) {
+      if (ndf == FACET_NDF_BLINN_PHONG && !limits::blinn_phong_alpha.contains(a)) continue;  // e <= 1e6
       const Material m = with({}, ndf, FACET_MASKING_NONE, a);
       const Estimate e = in.run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, quad, n, o);
       const double dev = e.value[0] - 1;

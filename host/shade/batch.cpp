@@ -208,12 +208,12 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     } else {
       try {
         ShadeResult r = shader.shade(scene, cur.g, o.shade);
-        fr.seconds = r.seconds, fr.bad_normals = r.bad_normals, fr.bad_roughness = r.bad_roughness;
+        fr.seconds = r.seconds, fr.bad_normals = r.bad_normals, fr.bad_values = r.bad_values;
         fr.kernel = r.variant;
-        if (r.bad_normals || r.bad_roughness)
-          fr.message = fmt::format("{} pixels with a zero/NaN/Inf normal and {} with a negative or NaN roughness "
-                                   "were left transparent",
-                                   r.bad_normals, r.bad_roughness);
+        if (r.bad_normals || r.bad_values)
+          fr.message = fmt::format("{} pixels with a zero/NaN/Inf normal and {} with a roughness outside [0, {:g}] or a "
+                                   "negative/NaN colour were left transparent",
+                                   r.bad_normals, r.bad_values, limits::roughness.hi);
         report.frames.push_back(fr);
         ++report.shaded;
         const size_t idx = report.frames.size() - 1;

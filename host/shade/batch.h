@@ -43,7 +43,7 @@ struct FrameReport {
   std::string name, output, status, message;  // status: shaded, skipped, failed
   std::string kernel;                         // the variant that shaded it
   double seconds = 0;                         // device time
-  size_t bad_normals = 0, bad_roughness = 0;
+  size_t bad_normals = 0, bad_values = 0;
 };
 
 struct BatchReport {

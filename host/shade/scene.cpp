@@ -1,11 +1,13 @@
 #include "shade/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "io/text_file.h"
@@ -43,19 +45,48 @@ struct Ctx {
     if (!j.is_string()) fail(path, "expected a string");
     return j.get<std::string>();
   }
+  const json& object(const json& j, const std::string& path) const {
+    if (!j.is_object()) fail(path, "expected an object");
+    return j;
+  }
+  // Rejects keys outside `known`, listing them: a misspelt field must not pass silently.
+  void only(const json& j, const std::string& path, std::initializer_list<const char*> known) const {
+    for (const auto& [k, v] : j.items())
+      if (std::find_if(known.begin(), known.end(), [&](const char* s) { return k == s; }) == known.end())
+        fail(path.empty() ? k : path + "." + k, fmt::format("unknown field; expected {}", fmt::join(known, ", ")));
+  }
+  // Coordinates and light powers stay finite in the float kernels.
+  void in_range(double v, double lo, double hi, const std::string& path) const {
+    if (!(v >= lo && v <= hi)) fail(path, fmt::format("{} is out of range: expected a value in [{:g}, {:g}]", v, lo, hi));
+  }
+  std::array<double, 3> point(const json& j, const std::string& path) const {
+    const auto p = triple(j, path, false);
+    for (int i = 0; i < 3; ++i) in_range(p[i], -kFar, kFar, fmt::format("{}[{}]", path, i));
+    return p;
+  }
+  // A unit vector; scaled by its largest component first so that 1e200 or 1e-200 do not overflow.
+  std::array<double, 3> direction(const json& j, const std::string& path) const {
+    auto d = triple(j, path, false);
+    const double big = std::max({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])});
+    if (!(big > 0)) fail(path, "expected a non-zero direction");
+    for (double& v : d) v /= big;
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (double& v : d) v /= len;
+    return d;
+  }
+  static constexpr double kFar = 1e30;
 };
 
 Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (!j.is_object()) c.fail(path, "expected an object");
-  static const char* kKnown[] = {"ndf", "masking", "fresnel", "alpha", "roughness", "alpha_y", "exponent", "nu", "nv",
-                                 "f0",  "ior",     "eta",     "k",     "diffuse"};
-  for (const auto& [k, v] : j.items())
-    if (std::find_if(std::begin(kKnown), std::end(kKnown), [&](const char* s) { return k == s; }) == std::end(kKnown))
-      c.fail(path + "." + k, "unknown field");
+  c.only(j, path, {"ndf", "masking", "fresnel", "alpha", "roughness", "alpha_y", "exponent", "nu", "nv", "f0", "ior",
+                   "eta", "k", "diffuse"});
   Material m;
   auto wrap = [&](const std::string& field, auto fn) {
     try {
       fn();
+    } catch (const ParameterError& e) {
+      c.fail(path + "." + e.field + (e.component >= 0 ? fmt::format("[{}]", e.component) : ""), e.problem());
     } catch (const std::invalid_argument& e) {
       c.fail(path + "." + field, e.what());
     }
@@ -69,9 +100,21 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (j.contains("alpha")) m.alpha_x = c.number(j["alpha"], path + ".alpha");
   if (j.contains("roughness")) {
     const double r = c.number(j["roughness"], path + ".roughness");
+    wrap("roughness", [&] { check_range(r, limits::roughness, "roughness"); });
     m.alpha_x = r * r;
   }
   m.alpha_y = j.contains("alpha_y") ? c.number(j["alpha_y"], path + ".alpha_y") : m.alpha_x;
+  const bool width_given = j.contains("alpha") || j.contains("roughness");
+  if (m.ndf == FACET_NDF_BLINN_PHONG && width_given && !j.contains("exponent")) {
+    try {
+      m.exponent_x = m.exponent_y = blinn_phong_exponent(m.alpha_x, "alpha");
+    } catch (const ParameterError& e) {
+      const bool r = j.contains("roughness");
+      c.fail(path + (r ? ".roughness" : ".alpha"),
+             fmt::format("{}Blinn-Phong width α {} is out of range: expected {}", r ? "α = roughness², the " : "the ",
+                         m.alpha_x, range_text(e.range)));
+    }
+  }
   if (j.contains("exponent")) m.exponent_x = m.exponent_y = c.number(j["exponent"], path + ".exponent");
   if (j.contains("nu")) m.exponent_x = c.number(j["nu"], path + ".nu");
   if (j.contains("nv")) m.exponent_y = c.number(j["nv"], path + ".nv");
@@ -80,7 +123,7 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (j.contains("eta")) m.eta = c.triple(j["eta"], path + ".eta", true);
   if (j.contains("k")) m.k = c.triple(j["k"], path + ".k", true);
   if (j.contains("diffuse")) m.diffuse = FACET_DIFFUSE_LAMBERT, m.diffuse_albedo = c.triple(j["diffuse"], path + ".diffuse", true);
-  wrap("", [&] { validate(m); });
+  wrap("masking", [&] { validate(m); });
   return m;
 }
 
@@ -97,48 +140,66 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond double (1e400)
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", name, e.what()));
   }
+  c.object(j, "(top level)");
+  c.only(j, "", {"camera", "lights", "materials", "channels", "output"});
   Scene s;
   s.source_hash = fmt::format("fnv1a64:{:016x}", fnv1a(text));
-  const json& cam = c.need(j, "camera", "");
+  const json& cam = c.object(c.need(j, "camera", ""), "camera");
+  c.only(cam, "camera", {"position", "matrix", "fov_deg"});
+  if (cam.contains("fov_deg")) {
+    s.fov_deg = c.number(cam["fov_deg"], "camera.fov_deg");
+    if (!(s.fov_deg > 0 && s.fov_deg < 180))
+      c.fail("camera.fov_deg", fmt::format("{} is out of range: expected degrees in (0, 180)", s.fov_deg));
+  }
   if (cam.contains("matrix")) {
     const json& m = cam["matrix"];
     if (!m.is_array() || m.size() != 4) c.fail("camera.matrix", "expected 4 rows of 4 numbers");
     for (int r = 0; r < 4; ++r) {
       if (!m[r].is_array() || m[r].size() != 4) c.fail(fmt::format("camera.matrix[{}]", r), "expected 4 numbers");
-      for (int k = 0; k < 4; ++k) s.camera_matrix[r][k] = c.number(m[r][k], fmt::format("camera.matrix[{}][{}]", r, k));
+      for (int k = 0; k < 4; ++k) {
+        const std::string at = fmt::format("camera.matrix[{}][{}]", r, k);
+        s.camera_matrix[r][k] = c.number(m[r][k], at);
+        c.in_range(s.camera_matrix[r][k], -Ctx::kFar, Ctx::kFar, at);
+      }
     }
+    const auto& M = s.camera_matrix;
+    if (M[3][0] != 0 || M[3][1] != 0 || M[3][2] != 0 || M[3][3] != 1)
+      c.fail("camera.matrix[3]", "expected [0, 0, 0, 1]: an affine world-from-camera matrix");
+    const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                       M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    if (!(std::abs(det) > 1e-12)) c.fail("camera.matrix", fmt::format("its 3x3 part is singular (determinant {:g})", det));
     s.has_matrix = true;
-    s.camera = {s.camera_matrix[0][3], s.camera_matrix[1][3], s.camera_matrix[2][3]};
-    s.fov_deg = c.number(c.need(cam, "fov_deg", "camera"), "camera.fov_deg");
-    if (!(s.fov_deg > 0 && s.fov_deg < 180)) c.fail("camera.fov_deg", "expected degrees in (0, 180)");
+    s.camera = {M[0][3], M[1][3], M[2][3]};
+    c.need(cam, "fov_deg", "camera");
     if (cam.contains("position")) c.fail("camera", "give position or matrix, not both");
   } else {
-    s.camera = c.triple(c.need(cam, "position", "camera"), "camera.position", false);
+    s.camera = c.point(c.need(cam, "position", "camera"), "camera.position");
   }
   const json& lights = c.need(j, "lights", "");
   if (!lights.is_array() || lights.empty()) c.fail("lights", "expected a non-empty array");
   for (size_t i = 0; i < lights.size(); ++i) {
     const std::string p = fmt::format("lights[{}]", i);
     Light l;
+    c.object(lights[i], p);
     const std::string type = c.string(c.need(lights[i], "type", p), p + ".type");
+    std::string power;
     if (type == "directional") {
-      l.vec = c.triple(c.need(lights[i], "direction", p), p + ".direction", false);
-      const double len = std::sqrt(l.vec[0] * l.vec[0] + l.vec[1] * l.vec[1] + l.vec[2] * l.vec[2]);
-      if (!(len > 0)) c.fail(p + ".direction", "expected a non-zero direction");
-      for (double& v : l.vec) v /= len;
-      l.rgb = c.triple(c.need(lights[i], "irradiance", p), p + ".irradiance", true);
+      c.only(lights[i], p, {"type", "direction", "irradiance"});
+      l.vec = c.direction(c.need(lights[i], "direction", p), p + ".direction");
+      power = "irradiance";
     } else if (type == "point") {
+      c.only(lights[i], p, {"type", "position", "intensity"});
       l.point = true;
-      l.vec = c.triple(c.need(lights[i], "position", p), p + ".position", false);
-      l.rgb = c.triple(c.need(lights[i], "intensity", p), p + ".intensity", true);
+      l.vec = c.point(c.need(lights[i], "position", p), p + ".position");
+      power = "intensity";
     } else {
       c.fail(p + ".type", fmt::format("'{}' is unknown; expected directional or point", type));
     }
-    for (double v : l.rgb)
-      if (v < 0) c.fail(p, "light power must be >= 0");
+    l.rgb = c.triple(c.need(lights[i], power, p), p + "." + power, true);
+    for (int k = 0; k < 3; ++k) c.in_range(l.rgb[k], 0, Ctx::kFar, fmt::format("{}.{}[{}]", p, power, k));
     s.lights.push_back(l);
   }
   const json& mats = c.need(j, "materials", "");
@@ -150,7 +211,9 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     s.materials[int(id)] = parse_material(c, value, "materials." + key);
   }
   if (j.contains("channels")) {
-    const json& ch = j["channels"];
+    const json& ch = c.object(j["channels"], "channels");
+    c.only(ch, "channels", {"preset", "overrides"});
+    if (ch.contains("overrides")) c.object(ch["overrides"], "channels.overrides");
     try {
       if (ch.contains("preset")) s.channels = channel_preset(c.string(ch["preset"], "channels.preset"));
       if (ch.contains("overrides"))

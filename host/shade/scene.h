@@ -14,7 +14,9 @@
 // Blender); with fov_deg (horizontal) it lets a depth channel (distance along −Z) stand in for
 // positions.
 // Material fields: ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior,
-// eta, k, diffuse (adds Lambert); channels override them per pixel (roughness: α = r²).
+// eta, k, diffuse (adds Lambert); channels override them per pixel (roughness: α = r²). Their ranges
+// are limits:: of model/material.h; a Blinn-Phong material given alpha or roughness and no exponent
+// gets e = 2/α² − 2, as on the command line. Unknown fields are errors everywhere.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -47,8 +49,9 @@ struct Scene {
   } output;
 };
 
-// Throws std::runtime_error naming the file and the field's path ("materials.3.ndf") for an
-// unknown model, a missing or malformed field.
+// Throws std::runtime_error naming the file and the field's path ("materials.3.f0[1]") for an
+// unknown model or field, a missing or malformed field, or a value outside its range (with the
+// value and the range).
 Scene read_scene(const std::filesystem::path& path);
 Scene parse_scene(const std::string& text, const std::string& name);
 

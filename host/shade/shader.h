@@ -19,7 +19,8 @@ struct ShadeResult {
   std::vector<float> rgba;  // 4 planes
   std::vector<float> aov;   // 9 planes when requested
   size_t bad_normals = 0;   // shaded-material pixels with a zero, NaN or Inf normal: left transparent
-  size_t bad_roughness = 0; // ... with a negative or non-finite roughness: left transparent
+  size_t bad_values = 0;    // ... with a usable normal but a roughness outside [0, 3.16], a negative or
+                            // non-finite colour, or a non-finite metallic or anisotropy: left transparent
   double seconds = 0;       // device time
   std::string variant;      // what the kernel was specialized to
 };

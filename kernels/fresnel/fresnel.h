@@ -31,10 +31,13 @@ FACET_FN real fresnel_dielectric(real c, real eta) {
 /* Exact conductor Fresnel for complex IOR n = η + ik (relative to the outside medium), from the
  * amplitude coefficients (Born & Wolf; pbrt-v4 FrComplex) rearranged so that nothing cancels as
  * n → 1 (the real form of pbrt-v3 went negative there: facet check, issue 5). With e = n² − 1,
- * formed as (η − 1)(η + 1) − k² + 2iηk, and g = sqrt(e + c²) (= n cos θt):
+ * formed as (η − 1)(η + 1) − k² + 2iηk, and g = sqrt(e + c²) = sqrt(n² − s²) (= n cos θt), s² = 1 − c²:
  *   r⊥ = (c − g)/(c + g) = −e/(c + g)²
  *   r∥ = (n²c − g)/(n²c + g) = e (c²(n² + 1) − 1)/(n²c + g)²
- *   F = (|r⊥|² + |r∥|²)/2,  non-negative by construction. */
+ *   F = (|r⊥|² + |r∥|²)/2,  non-negative by construction.
+ * n² = (η − k)(η + k) + 2iηk and s² = (1 − c)(1 + c) are formed directly, and Re g² takes whichever of
+ * e + c² and n² − s² has the smaller terms: each cancels at one end (n → 1 at grazing c; η = 0.01 at
+ * normal incidence, where e + c² made F 6e-4 wrong in float: facet check at limits::eta's end). */
 typedef struct { real re, im; } cplx;
 FACET_FN cplx cx_make(real re, real im) { cplx z; z.re = re; z.im = im; return z; }
 FACET_FN real cx_norm2(cplx z) { return z.re * z.re + z.im * z.im; }
@@ -48,18 +51,20 @@ FACET_FN cplx cx_sqrt(cplx z) {
 }
 
 FACET_FN real fresnel_conductor(real c, real eta, real k) {
-  const cplx e = cx_make((eta - R(1.0)) * (eta + R(1.0)) - k * k, R(2.0) * eta * k);
-  const cplx g = cx_sqrt(cx_make(e.re + c * c, e.im));
+  const cplx n2 = cx_make((eta - k) * (eta + k), R(2.0) * eta * k);
+  const cplx e = cx_make((eta - R(1.0)) * (eta + R(1.0)) - k * k, n2.im); /* n² − 1 */
+  const real s2 = (R(1.0) - c) * (R(1.0) + c);
+  const real g2 = fabs(e.re) + c * c <= fabs(n2.re) + s2 ? e.re + c * c : n2.re - s2;
+  const cplx g = cx_sqrt(cx_make(g2, n2.im));
   const real e2 = cx_norm2(e);
   const real cg = cx_norm2(cx_make(c + g.re, g.im));                      /* |c + g|² */
-  const cplx n2 = cx_make(e.re + R(1.0), e.im);                           /* n² */
   const real pg = cx_norm2(cx_make(n2.re * c + g.re, n2.im * c + g.im));  /* |n²c + g|² */
-  const real q = cx_norm2(cx_make(c * c * (n2.re + R(1.0)) - R(1.0), c * c * n2.im));
+  const real q = cx_norm2(cx_make(c * c * n2.re - s2, c * c * n2.im));    /* |c²(n² + 1) − 1|² */
   const real rs = e2 / fmax(cg * cg, (real)FACET_TINY);
   const real rp = e2 * q / fmax(pg * pg, (real)FACET_TINY);
   /* k = 0 past the critical angle (η < 1): total internal reflection, F = 1 exactly; the
    * expression above reaches it only to ~100 ulp (facet check --full). */
-  const int tir = k == R(0.0) && e.re + c * c <= R(0.0);
+  const int tir = k == R(0.0) && g2 <= R(0.0);
   return tir ? R(1.0) : fmin(R(0.5) * (rs + rp), R(1.0));
 }
 
