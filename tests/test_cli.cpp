@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -28,7 +29,7 @@ fs::path temp_dir() {
 
 void expect_error(const std::string& args, const std::string& must_mention) {
   const CliRun r = facet(args);
-  EXPECT_NE(r.status, 0) << args << "\n" << r.out;
+  EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
   EXPECT_NE(r.out.find(must_mention), std::string::npos) << args << " should mention '" << must_mention << "':\n" << r.out;
 }
 
@@ -94,6 +95,14 @@ TEST(Cli, BadCsvLineLeavesNoOutput) {
   expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:1: wi");
   EXPECT_FALSE(fs::exists(out));
   expect_error("eval --csv " + (dir / "missing.csv").string() + " --output " + out.string(), "missing.csv");
+  EXPECT_FALSE(fs::exists(out));
+  // Only a first line whose first field is no number is a header: nan is a number, and not finite.
+  std::ofstream(in) << "nan,0,1,0,0,1\n";
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:1: wi (nan, 0, 1) is invalid");
+  std::ofstream(in) << "wi_x,wi_y,wi_z,wo_x,wo_y,wo_z\n";
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv: no direction pairs");
+  std::ofstream(in) << "";
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv: no direction pairs");
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -187,8 +196,18 @@ TEST(Cli, IntegrateBadInput) {
   expect_error("integrate albedo --theta 0:x:3", "--theta '0:x:3'");
   expect_error("integrate albedo --method mc-foo", "--method 'mc-foo' is unknown");
   expect_error("integrate ndf --ndf ward --masking none", "--ndf ward has no microfacet distribution");
-  expect_error("integrate albedo --samples 2", "--samples 2 is invalid");
+  expect_error("integrate albedo --samples 2", "--samples 2 is out of range: expected an integer in [4, 4294967295]");
+  expect_error("integrate albedo --samples -1", "--samples -1 is out of range: expected an integer in [4, 4294967295]");
+  expect_error("integrate albedo --samples 5e9", "--samples 5e9 is out of range: expected an integer in [4, 4294967295]");
+  expect_error("integrate albedo --samples 1.5", "--samples 1.5 is out of range");
+  expect_error("integrate albedo --samples many", "--samples 'many' is not an integer");
   expect_error("integrate albedo --tol -1", "--tol -1 is invalid");
+  expect_error("integrate albedo --tol inf", "--tol inf is invalid: expected a finite value > 0");
+  expect_error("integrate table --mu-size 0", "--mu-size 0 is out of range: expected an integer in [2, 1024]");
+  expect_error("integrate table --alpha-size 0", "--alpha-size 0 is out of range: expected an integer in [1, 1024]");
+  expect_error("integrate albedo --theta 30,", "--theta '30,': an empty value; expected degrees in [0, 90)");
+  expect_error("integrate albedo --theta 0,,30", "--theta '0,,30': an empty value");
+  expect_error("integrate albedo --theta nan", "--theta 'nan': 'nan' is not a number; expected degrees in [0, 90)");
 }
 
 TEST(Cli, CheckWritesItsReports) {
@@ -210,6 +229,8 @@ TEST(Cli, CheckWritesItsReports) {
   EXPECT_TRUE(fs::exists(dir / "check.md"));
   expect_error("check --precision half", "--precision 'half' is unknown");
   expect_error("check --model nosuchmodel", "--model 'nosuchmodel' matches no model");
+  expect_error("check --model nosuchmodel", "ggx/smith-correlated/{none,schlick,dielectric,conductor}");
+  expect_error("check --model beckmann/smith-walter", "matches no model of the reduced sweep (--full has it)");
 }
 
 TEST(Cli, NoPlatformNamesThePackage) {
@@ -232,6 +253,81 @@ TEST(Cli, DevicesAndHelp) {
     EXPECT_NE(h.out.find(mention), std::string::npos) << cmd << ":\n" << h.out;
   }
   expect_error("eval --device 99 --wi 0,0,1 --wo 0,0,1", "--device 99");
+  // A device index that overflows or is negative: the same message, with the devices listed.
+  const std::string name = nlohmann::json::parse(d.out)[0]["name"];
+  for (const char* bad : {"-1", "99999999999999999999", "no-such-device"}) {
+    const std::string args = std::string("eval --device ") + bad + " --wi 0,0,1 --wo 0,0,1";
+    expect_error(args, std::string("--device ") + bad + ": expected a device index 0..");
+    expect_error(args, "or part of a device name");
+    expect_error(args, "0 " + name);
+  }
+}
+
+// Each bad value: facet's error format, exit status 1, and a message with the flag (or field),
+// the value and what would be accepted.
+TEST(Cli, ValidationNamesValueAndRange) {
+  const fs::path dir = temp_dir() / "validation";
+  fs::create_directories(dir);
+  const std::string pair = " --wi 0,0,1 --wo 0,0,1";
+
+  // Values CLI11 cannot convert.
+  expect_error("eval --alpha abc" + pair, "facet: error: --alpha 'abc' is not a valid number");
+  expect_error("eval --slice x.exr --size 1.5", "facet: error: --size '1.5' is not a valid integer");
+  expect_error("eval --bogus" + pair, "--bogus");  // CLI11's own message, exit status 1
+
+  // Slice angles.
+  const std::string slice = "eval --slice " + (dir / "slice.exr").string();
+  for (const char* v : {"nan", "inf"})
+    expect_error(slice + " --phi-d " + v,
+                 fmt::format("--phi-d {} is out of range: expected finite degrees in [-360, 360]", v));
+  expect_error(slice + " --phi-d 1e308", "--phi-d 1e+308 is out of range");
+  expect_error(slice + " --phi-h nan", "--phi-h nan is out of range: expected finite degrees in [-360, 360]");
+  expect_error(slice + " --size 0", "--size 0 is out of range: expected an integer in [1, 8192]");
+  EXPECT_FALSE(fs::exists(dir / "slice.exr"));
+
+  // Directions whose length overflows or underflows are fine: only zero or non-finite ones fail.
+  CliRun r = facet("eval --wi 1e200,0,1 --wo 1e-200,0,1e-200 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["wi"][0].get<double>(), 1.0);
+  EXPECT_NEAR(j["wo"][0].get<double>(), M_SQRT1_2, 1e-15);
+  const fs::path csv = dir / "far.csv", csv_out = dir / "far-out.csv";
+  std::ofstream(csv) << "1e200,0,1,1e-200,0,1e-200\n";
+  r = facet("eval --csv " + csv.string() + " -o " + csv_out.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+
+  // facet demo --size: no trailing text.
+  expect_error("demo --size 64x64abc -o " + (dir / "demo").string(), "--size '64x64abc': expected WIDTHxHEIGHT, 16 to 8192");
+  EXPECT_FALSE(fs::exists(dir / "demo"));
+
+  // facet shade.
+  const std::string data = std::string(FACET_TEST_DATA) + "/blender/";
+  const std::string shade = "shade " + data + "material_row.exr --scene " + data + "material_row.scene.json -o " +
+                            (dir / "shaded.exr").string() + " --force";
+  for (const char* bad : {"/2", "1/", "1/2x", "-1/2", "2/2"})
+    expect_error(shade + " --shard " + bad, fmt::format("--shard '{}': expected I/N, two integers with 0 <= I < N", bad));
+  const std::string kinds = "expected one of none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa[:LEVEL], dwab[:LEVEL]";
+  expect_error(shade + " --compression foo", "--compression 'foo' is unknown; " + kinds);
+  expect_error(shade + " --compression zip:99", "--compression 'zip:99' is unknown");
+  expect_error(shade + " --compression dwaa:0", "--compression 'dwaa:0' is unknown");
+  EXPECT_FALSE(fs::exists(dir / "shaded.exr"));
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(data + "material_row.scene.json"));
+  scene["output"] = {{"compression", "foo"}};
+  const fs::path scene_path = dir / "scene.json";
+  std::ofstream(scene_path) << scene.dump();
+  expect_error("shade " + data + "material_row.exr --scene " + scene_path.string() + " -o " +
+                   (dir / "shaded.exr").string(),
+               "scene.json: output.compression 'foo' is unknown; " + kinds);
+  r = facet(shade + " --compression dwaa:100");
+  EXPECT_EQ(r.status, 0) << r.out;
+  expect_error(shade + " --jobs 99999999999", "--jobs 99999999999 is out of range: expected an integer in [1, 64]");
+  expect_error(shade + " --channel foo=x",
+               "role 'foo' is unknown; expected normal, position, material, roughness, diffuse, specular, depth, view, "
+               "base, metallic, anisotropy, tangent");
+  // A channel the user named must be in the file, even for an optional role.
+  expect_error(shade + " --channel roughness=nonexistent", "channel nonexistent (role roughness, from an override) is missing");
+  expect_error(shade + " --channel roughness=nonexistent", "found: ViewLayer.Combined.R");
+  expect_error(shade + " --channel roughness=", "--channel 'roughness=': a channel name is empty");
 }
 
 }  // namespace

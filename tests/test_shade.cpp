@@ -244,12 +244,23 @@ TEST(ShadeScene, ErrorsNameTheField) {
 
 TEST(ShadeGBuffer, MissingChannelListsWhatWasFound) {
   ChannelMap map = channel_preset("blender");
-  apply_channel_override(map, "roughness=ViewLayer.rough.X");
+  map.names[Role::Roughness] = {"ViewLayer.rough.X"};  // a preset's default that this file lacks
   try {
     read_gbuffer(kData + "material_row.exr", map);
   } catch (...) {
-    FAIL() << "an absent optional channel is not an error";
+    FAIL() << "an absent optional channel of a preset is not an error";
   }
+  apply_channel_override(map, "roughness=ViewLayer.rough.X");
+  try {
+    read_gbuffer(kData + "material_row.exr", map);
+    FAIL() << "a channel named by an override must be in the file, even for an optional role";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("channel ViewLayer.rough.X (role roughness"), std::string::npos) << what;
+    EXPECT_NE(what.find("ViewLayer.roughness.X"), std::string::npos) << "lists the channels found: " << what;
+  }
+  EXPECT_THROW(apply_channel_override(map, "roughness="), std::invalid_argument);
+  map = channel_preset("blender");
   apply_channel_override(map, "normal=N.X,N.Y,N.Z");
   try {
     read_gbuffer(kData + "material_row.exr", map);

@@ -125,6 +125,13 @@ double percentile99(std::vector<double>& v) {
 
 }  // namespace
 
+std::vector<std::string> sweep_model_labels(bool full) {
+  std::vector<std::string> labels;
+  for (const Material& m : sweep_materials(full, ""))  // a model's parameter variants are adjacent
+    if (labels.empty() || labels.back() != model_label(m)) labels.push_back(model_label(m));
+  return labels;
+}
+
 CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   CheckReport rep;

@@ -45,6 +45,8 @@ struct CheckReport {
 };
 
 CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o);
+// The labels (ndf/masking/fresnel) of the sweep's models, in sweep order: what model_filter matches.
+std::vector<std::string> sweep_model_labels(bool full);
 nlohmann::json check_json(const CheckReport& r);
 std::string check_table(const CheckReport& r);  // fixed-width text, one row per model × term × precision
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace facet {
 
@@ -69,18 +70,36 @@ std::vector<DeviceInfo> list_devices() {
   return out;
 }
 
+namespace {
+
+std::invalid_argument bad_device(const std::string& spec, const std::vector<DeviceInfo>& devices) {
+  std::vector<std::string> list;
+  for (const auto& d : devices) list.push_back(fmt::format("{} {} [{}]", d.index, d.name, d.platform_name));
+  return std::invalid_argument(fmt::format(
+      "--device {}: expected a device index 0..{} or part of a device name; {} device{}: {}", spec,
+      devices.size() - 1, devices.size(), devices.size() == 1 ? "" : "s", fmt::join(list, "; ")));
+}
+
+// "3" or "-1": meant as an index (so a negative one is an error, not a name to search for).
+bool looks_like_index(const std::string& spec) {
+  const size_t digits = spec[0] == '-' ? 1 : 0;
+  return spec.size() > digits &&
+         std::all_of(spec.begin() + digits, spec.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+}  // namespace
+
 DeviceInfo select_device(const std::string& spec) {
   auto devices = list_devices();
   if (spec.empty()) {
     auto cpu = std::find_if(devices.begin(), devices.end(), [](auto& d) { return d.is_cpu; });
     return cpu != devices.end() ? *cpu : devices.front();
   }
-  if (std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c); })) {
-    const size_t i = std::stoul(spec);
-    if (i >= devices.size())
-      throw std::runtime_error(fmt::format("--device {}: there are only {} devices (see `facet devices`)",
-                                           spec, devices.size()));
-    return devices[i];
+  if (looks_like_index(spec)) {
+    // Nine digits at most, so that stoul cannot overflow (no machine has a billion devices).
+    const bool in_range = spec[0] != '-' && spec.size() <= 9 && std::stoul(spec) < devices.size();
+    if (!in_range) throw bad_device(spec, devices);
+    return devices[std::stoul(spec)];
   }
   auto lower = [](std::string s) {
     for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -88,7 +107,7 @@ DeviceInfo select_device(const std::string& spec) {
   };
   for (auto& d : devices)
     if (lower(d.name).find(lower(spec)) != std::string::npos) return d;
-  throw std::runtime_error(fmt::format("--device {}: no device name contains it (see `facet devices`)", spec));
+  throw bad_device(spec, devices);
 }
 
 Runtime::Runtime(const std::string& device_spec)

@@ -22,6 +22,7 @@ std::vector<DeviceInfo> list_devices();
 
 // Picks a device: "" = the first CPU device, else the first device; a number = the index in
 // list_devices(); anything else = the first device whose name contains it (case-insensitive).
+// Throws std::invalid_argument listing the devices when spec picks none.
 DeviceInfo select_device(const std::string& spec);
 
 // A device with its context and an in-order, profiling-enabled queue.

@@ -21,8 +21,9 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--output,-o", *dir, "Folder for the files (default facet-demo)");
   cmd->add_option("--size", *size, "WIDTHxHEIGHT (default 960x540)");
   cmd->callback([dir, size, &global] {
-    int w = 0, h = 0;
-    if (std::sscanf(size->c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+    int w = 0, h = 0, used = 0;  // %n: sscanf stops at trailing text without saying so
+    if (std::sscanf(size->c_str(), "%dx%d%n", &w, &h, &used) != 2 || size_t(used) != size->size() || w < 16 ||
+        h < 16 || w > 8192 || h > 8192)
       throw std::invalid_argument(fmt::format("--size '{}': expected WIDTHxHEIGHT, 16 to 8192 each", *size));
     namespace fs = std::filesystem;
     fs::create_directories(*dir);

@@ -20,7 +20,7 @@ namespace {
 struct EvalArgs {
   MaterialFlags material;
   std::string wi, wo, csv, output, slice, precision = "float";
-  int size = 256;
+  long long size = 256;
   double phi_d = 90, phi_h = 0;
   bool generic = false, fast_math = false, json = false, compensate = false;
 };
@@ -88,12 +88,14 @@ nlohmann::json stats_json(const EvalResult& r) {
 }
 
 void run_slice(const EvalArgs& a, const Material& m, const EvalOptions& o, Session& s, bool verbose) {
-  if (a.size < 1 || a.size > 8192)
-    throw std::invalid_argument(fmt::format("--size {} is invalid: expected 1 to 8192", a.size));
-  const Directions d = slice_directions(a.size, a.size, a.phi_d * M_PI / 180, a.phi_h * M_PI / 180);
+  check_integer_range("--size", a.size, 1, 8192);
+  check_degrees("--phi-d", a.phi_d, -360, 360);
+  check_degrees("--phi-h", a.phi_h, -360, 360);
+  const int size = int(a.size);
+  const Directions d = slice_directions(size, size, a.phi_d * M_PI / 180, a.phi_h * M_PI / 180);
   const EvalResult r = s.evaluator.run(m, d, o);
   Image img;
-  img.width = img.height = a.size;
+  img.width = img.height = size;
   img.channels = {"R", "G", "B"};
   img.pixels.resize(size_t(3) * r.n);
   for (size_t i = 0; i < r.n; ++i)
@@ -156,9 +158,9 @@ void register_eval(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--csv", a->csv, "CSV of pairs wi_x,wi_y,wi_z,wo_x,wo_y,wo_z")->group("Input");
   cmd->add_option("--output,-o", a->output, "Output CSV for --csv (wi, wo, f_r, f_g, f_b)")->group("Input");
   cmd->add_option("--slice", a->slice, "Write a θh × θd slice at --phi-d to this EXR")->group("Input");
-  cmd->add_option("--size", a->size, "Slice resolution N (N×N, default 256)")->group("Input");
-  cmd->add_option("--phi-d", a->phi_d, "Slice φd in degrees (default 90)")->group("Input");
-  cmd->add_option("--phi-h", a->phi_h, "Slice φh in degrees (default 0; anisotropic models)")->group("Input");
+  cmd->add_option("--size", a->size, "Slice resolution N (N×N), 1 to 8192 (default 256)")->group("Input");
+  cmd->add_option("--phi-d", a->phi_d, "Slice φd in degrees, -360 to 360 (default 90)")->group("Input");
+  cmd->add_option("--phi-h", a->phi_h, "Slice φh in degrees, -360 to 360 (default 0; anisotropic models)")->group("Input");
   cmd->add_option("--precision", a->precision, "float (default) or double (needs cl_khr_fp64)");
   cmd->add_flag("--generic", a->generic, "Use the generic kernel (model IDs at run time) instead of a specialized one");
   cmd->add_flag("--fast-math", a->fast_math, "Build with -cl-fast-relaxed-math");

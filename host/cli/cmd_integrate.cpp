@@ -20,11 +20,10 @@ namespace {
 struct IntegrateArgs {
   MaterialFlags material;
   std::string quantity, theta = "0", method = "quadrature", precision = "float", output, report;
-  size_t samples = 65536;
+  std::string samples = "65536";  // text: CLI11 would wrap -1 into a size_t
   double tol = 0;
-  int mu_size = 32, alpha_size = 32;
+  long long mu_size = 32, alpha_size = 32;
   bool json = false, compensate = false, generic = false;
-  CLI::Option* o_samples = nullptr;
 };
 
 nlohmann::json estimate_json(const Estimate& e, bool rgb) {
@@ -88,12 +87,15 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--method", a->method,
                   "Estimator: quadrature (default), mc-uniform, mc-cosine, mc-ndf, mc-vndf, rqmc-uniform, "
                   "rqmc-cosine, rqmc-ndf, rqmc-vndf");
-  a->o_samples = cmd->add_option("--samples", a->samples, "Samples per integral (quadrature: nodes of the finer rule; default 65536)");
+  cmd->add_option("--samples", a->samples,
+                  fmt::format("Samples per integral, {} to {} (quadrature: nodes of the finer rule; default 65536)",
+                              kMinSamples, kMaxSamples))
+      ->type_name("UINT");
   cmd->add_option("--tol", a->tol,
                   "ndf, furnace, albedo: pick the fastest estimator whose error estimate reaches this tolerance; "
                   "avg-albedo, table: refine each quadrature until its error estimate reaches it");
-  cmd->add_option("--mu-size", a->mu_size, "table: μ cells (default 32)");
-  cmd->add_option("--alpha-size", a->alpha_size, "table: roughness cells (default 32), α = r²");
+  cmd->add_option("--mu-size", a->mu_size, "table: μ cells, 2 to 1024 (default 32)");
+  cmd->add_option("--alpha-size", a->alpha_size, "table: roughness cells, 1 to 1024 (default 32), α = r²");
   cmd->add_option("--output,-o", a->output, "table: write PREFIX.exr and PREFIX.csv");
   cmd->add_option("--report", a->report, "Write an integration report (report.json, report.html) to this folder");
   cmd->add_option("--precision", a->precision, "float (default) or double");
@@ -101,8 +103,11 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--compensate", a->compensate, "Add the Kulla-Conty multiple-scattering lobe, from facet's own table");
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a, cmd, &global] {
-    if (cmd->count("--tol") && !(a->tol > 0))
-      throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a value > 0", a->tol));
+    if (cmd->count("--tol") && !(a->tol > 0 && std::isfinite(a->tol)))
+      throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a finite value > 0", a->tol));
+    const size_t requested_samples = parse_integer("--samples", a->samples, kMinSamples, kMaxSamples);
+    check_integer_range("--mu-size", a->mu_size, 2, 1024);
+    check_integer_range("--alpha-size", a->alpha_size, 1, 1024);
     static const char* kQuantities[] = {"ndf", "furnace", "albedo", "avg-albedo", "table"};
     if (std::find(std::begin(kQuantities), std::end(kQuantities), a->quantity) == std::end(kQuantities))
       throw std::invalid_argument(fmt::format(
@@ -113,7 +118,7 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     Integrator in(rt, cache);
     Effort effort;
     effort.estimator = parse_estimator(a->method);
-    effort.samples = a->samples;
+    effort.samples = requested_samples;
     effort.options.precision = parse_precision(a->precision);
     effort.options.specialized = !a->generic;
     const std::vector<double> thetas = parse_theta_list(a->theta);
@@ -151,9 +156,7 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     } else if (a->quantity == "avg-albedo") {
       finish_single(average_albedo(in, m, effort));
     } else if (a->quantity == "table") {
-      if (a->mu_size < 2 || a->alpha_size < 1 || a->mu_size > 1024 || a->alpha_size > 1024)
-        throw std::invalid_argument("--mu-size must be 2 to 1024 and --alpha-size 1 to 1024");
-      const AlbedoTable t = albedo_table(in, m, a->mu_size, a->alpha_size, effort);
+      const AlbedoTable t = albedo_table(in, m, int(a->mu_size), int(a->alpha_size), effort);
       if (!a->output.empty()) write_table(a->output, t);
       size_t samples = 0;
       nlohmann::json values = nlohmann::json::array(), avgs = nlohmann::json::array();

@@ -16,7 +16,7 @@ struct ShadeArgs {
   std::vector<std::string> inputs, channels;
   std::string scene, output, shard, compression;
   bool aov = false, as_float = false, force = false, json = false, generic = false;
-  int jobs = 2;
+  long long jobs = 2;
 };
 }  // namespace
 
@@ -31,16 +31,21 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--channel", a->channels, "Channel override ROLE=NAME[,NAME...], e.g. roughness=ViewLayer.roughness.X");
   cmd->add_flag("--aov", a->aov, "Also write diffuse, specular, D, G and F channels");
   cmd->add_flag("--float", a->as_float, "Write float instead of half");
-  cmd->add_option("--compression", a->compression, "EXR compression: none, zip (default), piz, dwaa, ... (or the scene's)");
+  cmd->add_option("--compression", a->compression,
+                  "EXR compression: none, rle, zips, zip (default), piz, pxr24, b44, b44a, dwaa[:LEVEL], "
+                  "dwab[:LEVEL] (or the scene's)");
   cmd->add_flag("--force", a->force, "Overwrite outputs that are newer than their inputs");
-  cmd->add_option("--jobs", a->jobs, "Frames encoding in parallel behind the one shading (default 2)");
+  cmd->add_option("--jobs", a->jobs, "Frames encoding in parallel behind the one shading, 1 to 64 (default 2)");
   cmd->add_option("--shard", a->shard, "I/N: shade only frames with index % N == I (render-farm array jobs)");
   cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of one specialized to the scene");
   cmd->add_flag("--json", a->json, "Print a JSON report");
   cmd->callback([a, &global] {
     Scene scene = read_scene(a->scene);
     for (const auto& c : a->channels) apply_channel_override(scene.channels, c);
-    if (a->jobs < 1 || a->jobs > 64) throw std::invalid_argument(fmt::format("--jobs {} is invalid: expected 1 to 64", a->jobs));
+    check_integer_range("--jobs", a->jobs, 1, 64);
+    // Checked before any frame is shaded; the scene's value is named as Scene errors name their fields.
+    const std::string compression = a->compression.empty() ? scene.output.compression : a->compression;
+    check_exr_compression(compression, a->compression.empty() ? a->scene + ": output.compression" : "--compression");
     std::vector<Frame> frames = expand_frames(a->inputs, a->output);
     if (!a->shard.empty()) frames = shard(frames, a->shard);
     Runtime rt(global.device);
@@ -50,9 +55,9 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     // Command-line flags win over the scene file's output options.
     o.shade.aovs = a->aov || scene.output.aov;
     o.shade.specialized = !a->generic;
-    o.exr = {!(a->as_float || scene.output.as_float), a->compression.empty() ? scene.output.compression : a->compression};
+    o.exr = {!(a->as_float || scene.output.as_float), compression};
     o.force = a->force;
-    o.jobs = a->jobs;
+    o.jobs = int(a->jobs);
     o.progress = !a->json && isatty(STDERR_FILENO);
     std::string variant;
     shade_program_key(scene, o.shade, &variant);

@@ -3,8 +3,26 @@
 #include <exception>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "cli/commands.h"
+
+namespace {
+
+// CLI11 words a value it cannot convert as "Could not convert: --alpha = abc" (CLI11 2.x).
+std::string conversion_message(const CLI::App& app, const CLI::ConversionError& e) {
+  const std::string what = e.what(), prefix = "Could not convert: ";
+  const auto eq = what.find(" = ");
+  if (what.rfind(prefix, 0) != 0 || eq == std::string::npos) return what;
+  const std::string flag = what.substr(prefix.size(), eq - prefix.size()), value = what.substr(eq + 3);
+  const CLI::Option* o = app.get_option_no_throw(flag);
+  for (const CLI::App* sub : app.get_subcommands())
+    if (!o) o = sub->get_option_no_throw(flag);
+  const std::string type = o ? o->get_type_name() : "";
+  return fmt::format("{} '{}' is not a valid {}", flag, value, type == "INT" || type == "UINT" ? "integer" : "number");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"facet " FACET_VERSION ": evaluate and integrate microfacet BRDFs on OpenCL devices.\n"
@@ -26,8 +44,14 @@ int main(int argc, char** argv) {
   facet::cli::register_check(app, global);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ConversionError& e) {
+    facet::cli::print_error(conversion_message(app, e));
+    return 1;
+  } catch (const CLI::ValidationError& e) {
+    facet::cli::print_error(e.what());
+    return 1;
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 1;  // --help and --help-all exit 0; CLI11's other codes collapse to 1
   } catch (const std::exception& e) {
     facet::cli::print_error(e.what());
     return 1;

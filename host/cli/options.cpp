@@ -1,7 +1,6 @@
 #include "cli/options.h"
 
 #include <cmath>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -159,10 +158,13 @@ namespace facet::cli {
 
 std::vector<double> parse_theta_list(const std::string& s) {
   auto number = [&](const std::string& t) {
+    if (t.empty())
+      throw std::invalid_argument(fmt::format("--theta '{}': an empty value; expected degrees in [0, 90)", s));
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
-    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
-      throw std::invalid_argument(fmt::format("--theta '{}': '{}' is not a number", s, t));
+    if (end != t.c_str() + t.size() || !std::isfinite(v))
+      throw std::invalid_argument(
+          fmt::format("--theta '{}': '{}' is not a number; expected degrees in [0, 90)", s, t));
     if (v < 0 || v >= 90)
       throw std::invalid_argument(fmt::format("--theta {} is invalid: expected degrees in [0, 90)", v));
     return v;
@@ -181,11 +183,36 @@ std::vector<double> parse_theta_list(const std::string& s) {
     for (long i = 0; i < n; ++i) out.push_back(n == 1 ? lo : lo + (hi - lo) * double(i) / double(n - 1));
     return out;
   }
-  std::string field;
-  std::istringstream in(s);
-  while (std::getline(in, field, ',')) out.push_back(number(field));
-  if (out.empty()) throw std::invalid_argument("--theta is empty");
-  return out;
+  // Split by hand: std::getline drops the empty item after a trailing comma ("30,").
+  for (size_t at = 0;;) {
+    const size_t comma = s.find(',', at);
+    out.push_back(number(s.substr(at, comma == std::string::npos ? std::string::npos : comma - at)));
+    if (comma == std::string::npos) return out;
+    at = comma + 1;
+  }
+}
+
+void check_integer_range(const std::string& flag, long long v, long long lo, long long hi) {
+  if (v < lo || v > hi)
+    throw std::invalid_argument(fmt::format("{} {} is out of range: expected an integer in [{}, {}]", flag, v, lo, hi));
+}
+
+void check_degrees(const std::string& flag, double v, double lo, double hi) {
+  if (!(v >= lo && v <= hi))  // also catches NaN
+    throw std::invalid_argument(fmt::format("{} {} is out of range: expected finite degrees in [{}, {}]", flag, v, lo, hi));
+}
+
+unsigned long long parse_integer(const std::string& flag, const std::string& s, unsigned long long lo,
+                                 unsigned long long hi) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || std::isnan(v))
+    throw std::invalid_argument(
+        fmt::format("{} '{}' is not an integer: expected an integer in [{}, {}]", flag, s, lo, hi));
+  // Exact: a double holds every integer below 2^53, and the ranges here stay below it.
+  if (!(v >= double(lo) && v <= double(hi)) || v != std::floor(v))
+    throw std::invalid_argument(fmt::format("{} {} is out of range: expected an integer in [{}, {}]", flag, s, lo, hi));
+  return static_cast<unsigned long long>(v);
 }
 
 }  // namespace facet::cli

@@ -44,4 +44,12 @@ void print_error(const std::string& message);
 namespace facet::cli {
 // --theta: "30", "0,30,60" or "a:b:n" (n values from a to b); each in [0, 90).
 std::vector<double> parse_theta_list(const std::string& s);
+
+// Range checks on flag values; each throws std::invalid_argument naming the flag, the value and the range.
+void check_integer_range(const std::string& flag, long long v, long long lo, long long hi);
+void check_degrees(const std::string& flag, double v, double lo, double hi);
+// An integer flag kept as text, so that -1 or 5e9 are reported rather than wrapped or cut:
+// digits, or exponent notation with an integer value (1e6).
+unsigned long long parse_integer(const std::string& flag, const std::string& s, unsigned long long lo,
+                                 unsigned long long hi);
 }  // namespace facet::cli

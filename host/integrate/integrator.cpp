@@ -98,7 +98,8 @@ Integrator::Sums Integrator::launch(const Integral& in, const Estimator& e, cons
   cl::Buffer nodes = dbl ? upload_as<double>(rt_, gl) : upload_as<float>(rt_, gl);
   const size_t local = std::min<size_t>(128, pow2_at_most(rt_.info.max_work_group));
   const size_t groups = (count + local - 1) / local;
-  if (groups * local > 0xffffffffull) throw std::invalid_argument("--samples: at most 2^32 points per integral");
+  if (count > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
+    throw std::logic_error(fmt::format("a launch of {} points overflows the kernel's uint index", count));
   cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * real_size);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * real_size);
   const Material& m = in.material;
@@ -159,7 +160,8 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
 }
 
 Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o) {
-  if (!(tol > 0)) throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a value > 0", tol));
+  if (!(tol > 0 && std::isfinite(tol)))
+    throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a finite value > 0", tol));
   Integral in = in_raw;
   Estimate est = run(in, Estimator{}, 16 * 16, o);  // Q_16 against Q_8
   est.estimator = "quadrature-adaptive";
@@ -198,7 +200,9 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
     if (!(in.o.z > double(FACET_COS_MIN)))
       throw std::invalid_argument("the outgoing direction must be above the horizon (θo < 90°)");
   }
-  if (samples < 4) throw std::invalid_argument(fmt::format("--samples {} is invalid: expected at least 4", samples));
+  if (samples < kMinSamples || samples > kMaxSamples)
+    throw std::invalid_argument(fmt::format("--samples {} is out of range: expected an integer in [{}, {}]", samples,
+                                            kMinSamples, kMaxSamples));
   const bool dbl = o.precision == Precision::Double;
   if (!dbl) {  // the float kernel sees a float direction
     in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
@@ -207,7 +211,8 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
   Estimate est;
   est.estimator = e.name();
   if (e.points == FACET_POINTS_GAUSS_LEGENDRE) {
-    const unsigned n = std::max<unsigned>(2, unsigned(std::lround(std::sqrt(double(samples)))) & ~1u);
+    // Even, and at most 65534 so that n² fits a launch.
+    const unsigned n = std::clamp<unsigned>(unsigned(std::lround(std::sqrt(double(samples)))) & ~1u, 2, 65534);
     double q[2][3];
     for (int pass = 0; pass < 2; ++pass) {
       const unsigned qn = pass == 0 ? n : n / 2;

@@ -44,12 +44,16 @@ struct IntegrateOptions {
   int replicates = 16;  // RQMC: independent digital shifts for the standard error
 };
 
+// The sample counts run() takes: a launch indexes its points with a 32-bit uint.
+constexpr size_t kMinSamples = 4, kMaxSamples = 0xffffffff;
+
 class Integrator {
  public:
   Integrator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
-  // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n).
-  // Throws std::invalid_argument for a quantity the model lacks (ndf and furnace of Ward,
-  // Ward-GMD and Ashikhmin-Shirley, which have no D) or an estimator it cannot use.
+  // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n), in
+  // [kMinSamples, kMaxSamples]. Throws std::invalid_argument for samples out of that range, a
+  // quantity the model lacks (ndf and furnace of Ward, Ward-GMD and Ashikhmin-Shirley, which have
+  // no D) or an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
   // Quadrature refined until |Q_n − Q_{n/2}| <= tol: n = 16, 32, ... up to max_n, each step

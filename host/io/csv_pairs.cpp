@@ -1,5 +1,6 @@
 #include "io/csv_pairs.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -57,11 +58,14 @@ glm::dvec3 parse_triple(const std::string& s, const std::string& what, bool allo
 }
 
 glm::dvec3 checked_direction(const glm::dvec3& d, const std::string& what) {
-  const double len = glm::length(d);
-  if (!std::isfinite(len) || !(len > 0))
+  // Scaled by the largest component first: the length of (1e200, 0, 1) overflows and that of
+  // (1e-200, 0, 1e-200) underflows, though both are fine directions.
+  const double scale = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || !(scale > 0))
     throw std::invalid_argument(fmt::format("{} ({}, {}, {}) is invalid: expected a finite, non-zero direction",
                                             what, d.x, d.y, d.z));
-  return d / len;
+  const glm::dvec3 s = d / scale;
+  return s / glm::length(s);
 }
 
 Directions parse_pairs_csv(const std::string& text, const std::string& name) {
@@ -74,16 +78,16 @@ Directions parse_pairs_csv(const std::string& text, const std::string& name) {
     ++number;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    if (first && std::isalpha(static_cast<unsigned char>(t[0]))) {
-      first = false;
-      continue;  // header
-    }
-    first = false;
     const auto fields = split(t, ',');
+    double v[6];
+    // A header is a first line whose first field is no number ("nan" and "inf" are numbers: the
+    // direction check rejects them, naming the line).
+    const bool may_be_header = first;
+    first = false;
+    if (may_be_header && !parse_number(fields[0], v[0])) continue;
     if (fields.size() != 6)
       throw std::runtime_error(fmt::format("{}:{}: expected 6 numbers wi_x,wi_y,wi_z,wo_x,wo_y,wo_z, got {} fields",
                                            name, number, fields.size()));
-    double v[6];
     for (int i = 0; i < 6; ++i)
       if (!parse_number(fields[i], v[i]))
         throw std::runtime_error(fmt::format("{}:{}: field {} '{}' is not a number", name, number, i + 1, fields[i]));
@@ -93,6 +97,9 @@ Directions parse_pairs_csv(const std::string& text, const std::string& name) {
       throw std::runtime_error(fmt::format("{}:{}: {}", name, number, e.what()));
     }
   }
+  if (d.size() == 0)
+    throw std::runtime_error(
+        fmt::format("{}: no direction pairs; expected lines wi_x,wi_y,wi_z,wo_x,wo_y,wo_z", name));
   return d;
 }
 

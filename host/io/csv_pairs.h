@@ -1,6 +1,6 @@
 #pragma once
-// CSV of direction pairs: one pair a line, wi_x,wi_y,wi_z,wo_x,wo_y,wo_z. A first line that
-// starts with a letter is a header; blank lines and lines starting with '#' are skipped.
+// CSV of direction pairs: one pair a line, wi_x,wi_y,wi_z,wo_x,wo_y,wo_z. A first line whose
+// first field is not a number is a header; blank lines and lines starting with '#' are skipped.
 #include <filesystem>
 #include <string>
 
@@ -10,7 +10,7 @@
 namespace facet {
 
 // Directions are normalized; throws std::runtime_error naming the file and line of a malformed
-// line, a zero or non-finite direction.
+// line, a zero or non-finite direction, and naming the file when it holds no pair.
 Directions read_pairs_csv(const std::filesystem::path& path);
 Directions parse_pairs_csv(const std::string& text, const std::string& name);
 

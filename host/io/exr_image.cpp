@@ -1,17 +1,44 @@
 #include "io/exr_image.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/atomic_file.h"
 
 namespace facet {
 
+namespace {
+bool is_dwa(const std::string& name) { return name == "dwaa" || name == "dwab"; }
+}  // namespace
+
+void check_exr_compression(const std::string& compression, const std::string& what) {
+  static const std::vector<std::string> kNames = {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a",
+                                                  "dwaa", "dwab"};
+  const auto colon = compression.find(':');
+  std::string name = compression.substr(0, colon);
+  for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  bool ok = std::find(kNames.begin(), kNames.end(), name) != kNames.end();
+  if (ok && colon != std::string::npos) {
+    const std::string level = compression.substr(colon + 1);
+    char* end = nullptr;
+    const double v = std::strtod(level.c_str(), &end);
+    ok = is_dwa(name) && !level.empty() && *end == '\0' && v > 0 && std::isfinite(v);
+  }
+  if (ok) return;
+  std::vector<std::string> expected;
+  for (const auto& n : kNames) expected.push_back(is_dwa(n) ? n + "[:LEVEL]" : n);
+  throw std::invalid_argument(fmt::format("{} '{}' is unknown; expected one of {} (LEVEL a number > 0)", what,
+                                          compression, fmt::join(expected, ", ")));
+}
+
 void write_exr(const std::filesystem::path& path, const Image& img, const ExrOptions& o) {
+  check_exr_compression(o.compression);
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) throw std::runtime_error(fmt::format("{}: cannot create an EXR writer: {}", path.string(), OIIO::geterror()));

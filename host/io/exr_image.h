@@ -16,10 +16,15 @@ struct Image {
 
 struct ExrOptions {
   bool half = false;                // store HALF (shaded output) instead of FLOAT
-  std::string compression = "zip";  // none, zip, piz, dwaa, ...
+  std::string compression = "zip";  // see check_exr_compression
 };
 
-// Writes atomically; throws naming the file on failure.
+// OpenImageIO's OpenEXR compressions: none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab
+// (any case); dwaa and dwab take an optional ":LEVEL", a number > 0 (default 45). Throws
+// std::invalid_argument naming `what` (the flag or field) and the value.
+void check_exr_compression(const std::string& compression, const std::string& what = "compression");
+
+// Writes atomically; throws naming the file on failure (std::invalid_argument for a bad compression).
 void write_exr(const std::filesystem::path& path, const Image& img, const ExrOptions& o = {});
 
 // An 8-bit sRGB preview (PNG or any format OIIO writes), from linear RGB(A), atomically.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -110,14 +111,22 @@ std::vector<Frame> expand_frames(const std::vector<std::string>& inputs, const s
   return frames;
 }
 
+namespace {
+// Digits only (no sign, no blank), at most 9 so that the value fits a long.
+bool parse_shard_number(const std::string& s, long& out) {
+  if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return false;
+  out = std::stol(s);
+  return true;
+}
+}  // namespace
+
 std::vector<Frame> shard(const std::vector<Frame>& frames, const std::string& spec) {
   const auto slash = spec.find('/');
-  char* e1 = nullptr;
-  char* e2 = nullptr;
-  const long i = std::strtol(spec.c_str(), &e1, 10);
-  const long n = slash == std::string::npos ? 0 : std::strtol(spec.c_str() + slash + 1, &e2, 10);
-  if (slash == std::string::npos || e1 != spec.c_str() + slash || (e2 && *e2) || n < 1 || i < 0 || i >= n)
-    throw std::invalid_argument(fmt::format("--shard '{}': expected I/N with 0 <= I < N", spec));
+  long i = 0, n = 0;
+  if (slash == std::string::npos || !parse_shard_number(spec.substr(0, slash), i) ||
+      !parse_shard_number(spec.substr(slash + 1), n) || i >= n)
+    throw std::invalid_argument(fmt::format("--shard '{}': expected I/N, two integers with 0 <= I < N", spec));
   std::vector<Frame> out;
   for (size_t k = 0; k < frames.size(); ++k)
     if (long(k % size_t(n)) == i) out.push_back(frames[k]);

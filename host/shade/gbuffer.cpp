@@ -31,20 +31,23 @@ std::vector<std::string> rgb(const std::string& layer) { return {layer + ".R", l
 }  // namespace
 
 ChannelMap channel_preset(const std::string& name) {
+  ChannelMap m;
   if (name == "blender")
-    return {{Role::Normal, xyz("ViewLayer.Normal")},       {Role::Position, xyz("ViewLayer.Position")},
-            {Role::Material, {"ViewLayer.IndexMA.X"}},    {Role::Roughness, {"ViewLayer.roughness.X"}},
-            {Role::DiffuseColor, rgb("ViewLayer.DiffCol")}, {Role::SpecularColor, rgb("ViewLayer.GlossCol")},
-            {Role::Depth, {"ViewLayer.Depth.Z"}}};
-  if (name == "generic")
-    return {{Role::Normal, xyz("N")},          {Role::Position, xyz("P")},
-            {Role::Material, {"material.X"}},  {Role::Roughness, {"roughness.X"}},
-            {Role::DiffuseColor, rgb("diffuse")}, {Role::SpecularColor, rgb("specular")},
-            {Role::Depth, {"depth.Z"}}, {Role::View, xyz("view")}, {Role::BaseColor, rgb("base")},
-            {Role::Metallic, {"metallic.X"}}, {Role::Anisotropy, {"anisotropy.X"}}, {Role::Tangent, xyz("T")}};
-  if (name == "pbrt")
-    return {{Role::Normal, xyz("N")}, {Role::Position, xyz("P")}, {Role::DiffuseColor, rgb("Albedo")}};
-  throw std::invalid_argument(fmt::format("channel preset '{}' is unknown; expected blender, generic or pbrt", name));
+    m.names = {{Role::Normal, xyz("ViewLayer.Normal")},       {Role::Position, xyz("ViewLayer.Position")},
+               {Role::Material, {"ViewLayer.IndexMA.X"}},    {Role::Roughness, {"ViewLayer.roughness.X"}},
+               {Role::DiffuseColor, rgb("ViewLayer.DiffCol")}, {Role::SpecularColor, rgb("ViewLayer.GlossCol")},
+               {Role::Depth, {"ViewLayer.Depth.Z"}}};
+  else if (name == "generic")
+    m.names = {{Role::Normal, xyz("N")},          {Role::Position, xyz("P")},
+               {Role::Material, {"material.X"}},  {Role::Roughness, {"roughness.X"}},
+               {Role::DiffuseColor, rgb("diffuse")}, {Role::SpecularColor, rgb("specular")},
+               {Role::Depth, {"depth.Z"}}, {Role::View, xyz("view")}, {Role::BaseColor, rgb("base")},
+               {Role::Metallic, {"metallic.X"}}, {Role::Anisotropy, {"anisotropy.X"}}, {Role::Tangent, xyz("T")}};
+  else if (name == "pbrt")
+    m.names = {{Role::Normal, xyz("N")}, {Role::Position, xyz("P")}, {Role::DiffuseColor, rgb("Albedo")}};
+  else
+    throw std::invalid_argument(fmt::format("channel preset '{}' is unknown; expected blender, generic or pbrt", name));
+  return m;
 }
 
 void apply_channel_override(ChannelMap& map, const std::string& spec) {
@@ -65,12 +68,16 @@ void apply_channel_override(ChannelMap& map, const std::string& spec) {
     if (int(names.size()) != r.components)
       throw std::invalid_argument(
           fmt::format("--channel '{}': role {} takes {} channel name(s)", spec, r.name, r.components));
-    map[r.role] = names;
+    if (std::find(names.begin(), names.end(), "") != names.end())
+      throw std::invalid_argument(fmt::format("--channel '{}': a channel name is empty", spec));
+    map.names[r.role] = names;
+    map.overridden.insert(r.role);
     return;
   }
-  throw std::invalid_argument(fmt::format(
-      "--channel '{}': role '{}' is unknown; expected normal, position, material, roughness, diffuse, specular", spec,
-      role));
+  std::vector<std::string> known;
+  for (const auto& r : roles()) known.push_back(r.name);
+  throw std::invalid_argument(
+      fmt::format("--channel '{}': role '{}' is unknown; expected {}", spec, role, fmt::join(known, ", ")));
 }
 
 namespace {
@@ -111,7 +118,7 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
 
 GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map) {
   std::vector<std::string> wanted;
-  for (const auto& [role, names] : map) wanted.insert(wanted.end(), names.begin(), names.end());
+  for (const auto& [role, names] : map.names) wanted.insert(wanted.end(), names.begin(), names.end());
   std::vector<FileChannels> files;
   for (const auto& p : paths) {
     files.push_back(read_channels(p, wanted));
@@ -126,8 +133,8 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
   for (const auto& f : files) found.insert(found.end(), f.names.begin(), f.names.end());
   const std::string where = paths.size() == 1 ? paths[0].string() : fmt::format("{} (+{} files)", paths[0].string(), paths.size() - 1);
   for (const auto& r : roles()) {
-    const auto it = map.find(r.role);
-    if (it == map.end()) {
+    const auto it = map.names.find(r.role);
+    if (it == map.names.end()) {
       if (r.required) throw std::runtime_error(fmt::format("{}: the channel map has no {} channels", where, r.name));
       continue;
     }
@@ -140,18 +147,20 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
           break;
         }
       if (!plane) {
-        if (!r.required && planes.empty()) break;  // an optional role that is absent: fine
-        throw std::runtime_error(fmt::format("{}: channel {} (role {}) is missing; the map expects {}; found: {}",
-                                             where, name, r.name, fmt::join(it->second, ", "), fmt::join(found, ", ")));
+        const bool overridden = map.overridden.count(r.role) > 0;
+        if (!r.required && !overridden && planes.empty()) break;  // a preset's optional role that is absent: fine
+        throw std::runtime_error(fmt::format("{}: channel {} (role {}{}) is missing; the map expects {}; found: {}",
+                                             where, name, r.name, overridden ? ", from an override" : "",
+                                             fmt::join(it->second, ", "), fmt::join(found, ", ")));
       }
       planes.push_back(*plane);
     }
     if (!planes.empty()) g.planes[r.role] = std::move(planes);
   }
   if (!g.has(Role::Position) && !g.has(Role::Depth) && !g.has(Role::View)) {
-    const auto it = map.find(Role::Position);
+    const auto it = map.names.find(Role::Position);
     throw std::runtime_error(fmt::format("{}: no position channels ({}), depth or view direction; found: {}", where,
-                                         it == map.end() ? std::string("none mapped") : fmt::format("{}", fmt::join(it->second, ", ")),
+                                         it == map.names.end() ? std::string("none mapped") : fmt::format("{}", fmt::join(it->second, ", ")),
                                          fmt::join(found, ", ")));
   }
   return g;

@@ -3,6 +3,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,11 +24,17 @@ struct RoleInfo {
 const std::vector<RoleInfo>& roles();
 
 // Channel names per role component: a preset, with overrides.
-using ChannelMap = std::map<Role, std::vector<std::string>>;
+struct ChannelMap {
+  std::map<Role, std::vector<std::string>> names;
+  // Roles whose names came from an override (--channel, a scene's channels.overrides): the
+  // user asked for these channels, so a file without them is an error even for an optional role.
+  std::set<Role> overridden;
+};
 // Presets: "blender" (ViewLayer.Normal.X, ...), "generic" (N.X, P.X, material.X, roughness.X,
 // diffuse.R, specular.R), "pbrt" (pbrt-v4's G-buffer film: N.X, P.X, Albedo.R).
 ChannelMap channel_preset(const std::string& name);
-// "roughness=ViewLayer.roughness.X" or "normal=N.X,N.Y,N.Z"; throws naming the override.
+// "roughness=ViewLayer.roughness.X" or "normal=N.X,N.Y,N.Z"; throws std::invalid_argument naming
+// the override.
 void apply_channel_override(ChannelMap& map, const std::string& spec);
 
 // The planes of one frame, in float, one vector per role component; absent optional roles are empty.
@@ -38,8 +45,9 @@ struct GBuffer {
   size_t pixels() const { return size_t(width) * height; }
 };
 
-// Reads the mapped channels of an EXR (every subimage is searched). A missing required channel
-// throws, naming the file, the channels found and what the map expects.
+// Reads the mapped channels of an EXR (every subimage is searched). A missing channel of a
+// required or overridden role throws, naming the file, the role, the channel, what the map
+// expects and the channels found; a preset's optional role that is absent is left out.
 GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map);
 
 // The same over several files (one EXR per pass): each channel comes from the first file that
