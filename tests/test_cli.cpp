@@ -337,7 +337,7 @@ TEST(Cli, ValidationNamesValueAndRange) {
   std::ofstream(scene_path) << scene.dump();
   expect_error("shade " + data + "material_row.exr --scene " + scene_path.string() + " -o " +
                    (dir / "shaded.exr").string(),
-               "scene.json: output.compression 'foo' is unknown; " + kinds);
+               "scene.json: output.compression: 'foo' is unknown; " + kinds);
   r = facet(shade + " --compression dwaa:100");
   EXPECT_EQ(r.status, 0) << r.out;
   expect_error(shade + " --jobs 99999999999", "--jobs 99999999999 is out of range: expected an integer in [1, 64]");

@@ -43,9 +43,9 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     Scene scene = read_scene(a->scene);
     for (const auto& c : a->channels) apply_channel_override(scene.channels, c);
     check_integer_range("--jobs", a->jobs, 1, 64);
-    // Checked before any frame is shaded; the scene's value is named as Scene errors name their fields.
+    // Checked before any frame is shaded (read_scene checks the scene's own value).
+    if (!a->compression.empty()) check_exr_compression(a->compression, "--compression");
     const std::string compression = a->compression.empty() ? scene.output.compression : a->compression;
-    check_exr_compression(compression, a->compression.empty() ? a->scene + ": output.compression" : "--compression");
     std::vector<Frame> frames = expand_frames(a->inputs, a->output);
     if (!a->shard.empty()) frames = shard(frames, a->shard);
     Runtime rt(global.device);

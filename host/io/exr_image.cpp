@@ -33,8 +33,8 @@ void check_exr_compression(const std::string& compression, const std::string& wh
   if (ok) return;
   std::vector<std::string> expected;
   for (const auto& n : kNames) expected.push_back(is_dwa(n) ? n + "[:LEVEL]" : n);
-  throw std::invalid_argument(fmt::format("{} '{}' is unknown; expected one of {} (LEVEL a number > 0)", what,
-                                          compression, fmt::join(expected, ", ")));
+  throw std::invalid_argument(fmt::format("{}'{}' is unknown; expected one of {} (LEVEL a number > 0)",
+                                          what.empty() ? "" : what + " ", compression, fmt::join(expected, ", ")));
 }
 
 void write_exr(const std::filesystem::path& path, const Image& img, const ExrOptions& o) {

@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "io/exr_image.h"
 #include "io/text_file.h"
 
 namespace facet {
@@ -232,6 +233,11 @@ Scene parse_scene(const std::string& text, const std::string& name) {
         (k == "float" ? s.output.as_float : s.output.aov) = v.get<bool>();
       } else if (k == "compression") {
         s.output.compression = c.string(v, "output.compression");
+        try {
+          check_exr_compression(s.output.compression, "");
+        } catch (const std::invalid_argument& e) {
+          c.fail("output.compression", e.what());
+        }
       } else {
         c.fail("output." + k, "unknown field; expected float, compression, aov");
       }
