@@ -43,6 +43,7 @@ add_library(facet_core STATIC
   host/model/material.cpp
   host/model/gaussian_c.cpp
   host/reference/reference.cpp
+  host/reference/sensitivity.cpp
   host/eval/evaluator.cpp
   host/eval/slice.cpp
   host/integrate/gauss_legendre.cpp

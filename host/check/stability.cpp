@@ -10,6 +10,7 @@
 #include "model/float_round.h"
 #include "oracle/oracle.h"
 #include "reference/reference.h"
+#include "reference/sensitivity.h"
 
 namespace facet {
 
@@ -99,26 +100,6 @@ double ulp_of(double v, bool dbl) {
   return double(std::nextafterf(f, INFINITY)) - double(f);
 }
 
-// The double reference's relative change when l and v move by 2ε per axis (ε of the kernel's
-// precision). In double the reference's own rounding adds a few ulp to it: harmless here.
-void sensitivity(const Material& m, const glm::dvec3& l, const glm::dvec3& v, double eps_in, double s[10]) {
-  const ref::Terms base = ref::eval(m, l, v);
-  auto val = [](const ref::Terms& t, int k) {
-    const double a[10] = {t.D, t.G1v, t.G1l, t.G, t.F.x, t.F.y, t.F.z, t.f.x, t.f.y, t.f.z};
-    return a[k];
-  };
-  std::fill(s, s + 10, 0.0);
-  const double e = 2 * eps_in;
-  for (int p = 0; p < 8; ++p) {
-    auto sg = [&](int bit) { return (p >> bit) & 1 ? 1.0 : -1.0; };
-    const glm::dvec3 lp = l + e * glm::dvec3(sg(0), -sg(1), sg(2)), vp = v + e * glm::dvec3(-sg(2), sg(0), sg(1));
-    if ((lp.z > FACET_COS_MIN) != (l.z > FACET_COS_MIN) || (vp.z > FACET_COS_MIN) != (v.z > FACET_COS_MIN)) continue;
-    const ref::Terms t = ref::eval(m, lp, vp);
-    for (int k = 0; k < 10; ++k)
-      s[k] = std::max(s[k], std::abs(val(t, k) - val(base, k)) / std::max(std::abs(val(base, k)), DBL_MIN));
-  }
-}
-
 double percentile99(std::vector<double>& v) {
   if (v.empty()) return 0;
   const size_t k = std::min(v.size() - 1, size_t(0.99 * double(v.size())));
@@ -153,8 +134,8 @@ CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
     std::vector<std::array<double, 10>> sens_f(pairs.size()), sens_d(pairs.size());
     for (size_t i = 0; i < pairs.size(); ++i) {
       want[i] = oracle::eval(m, {pairs[i].l.x, pairs[i].l.y, pairs[i].l.z}, {pairs[i].v.x, pairs[i].v.y, pairs[i].v.z});
-      sensitivity(m, pairs[i].l, pairs[i].v, FLT_EPSILON, sens_f[i].data());
-      sensitivity(m, pairs[i].l, pairs[i].v, DBL_EPSILON, sens_d[i].data());
+      ref::input_sensitivity(m, pairs[i].l, pairs[i].v, FLT_EPSILON, sens_f[i].data());
+      ref::input_sensitivity(m, pairs[i].l, pairs[i].v, DBL_EPSILON, sens_d[i].data());
     }
     for (Precision p : precs) {
       EvalOptions eo;
@@ -168,7 +149,11 @@ CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
       const auto& sens = dbl ? sens_d : sens_f;
       for (int term = 0; term < 6; ++term) {
         const std::string key = fmt::format("{}|{}|{}", label, kTerms[term], precision_name(p));
-        if (!acc.count(key)) order.push_back(key), acc[key].s = {label, kTerms[term], precision_name(p)};
+        if (!acc.count(key)) {
+          order.push_back(key);
+          TermStats& st = acc[key].s;
+          st.model = label, st.term = kTerms[term], st.precision = precision_name(p);
+        }
         Acc& a = acc[key];
         const int channels = term >= 4 ? 3 : 1;
         for (size_t i = 0; i < pairs.size(); ++i) {

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "cl/buffers.h"
+
 namespace facet {
 
 ProgramKey eval_program_key(const Material& m, const EvalOptions& o) {
@@ -23,14 +25,6 @@ ProgramKey eval_program_key(const Material& m, const EvalOptions& o) {
 namespace {
 size_t real_size(Precision p) { return p == Precision::Double ? sizeof(double) : sizeof(float); }
 
-// A read-only device buffer holding src converted to the precision.
-cl::Buffer upload(Runtime& rt, const std::vector<double>& src, Precision p) {
-  if (p == Precision::Double)
-    return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, src.size() * sizeof(double),
-                      const_cast<double*>(src.data()));
-  std::vector<float> tmp(src.begin(), src.end());
-  return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, tmp.size() * sizeof(float), tmp.data());
-}
 }  // namespace
 
 DevicePairs::DevicePairs(Runtime& rt, const Directions& d, Precision p) : n(d.size()), precision(p) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "cl/buffers.h"
 #include "integrate/gauss_legendre.h"
 
 namespace facet {
@@ -67,12 +68,6 @@ ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const I
 
 namespace {
 template <typename T>
-cl::Buffer upload_as(Runtime& rt, const std::vector<double>& v) {
-  std::vector<T> t(v.begin(), v.end());
-  if (t.empty()) t.push_back(T(0));
-  return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t.size() * sizeof(T), t.data());
-}
-template <typename T>
 void read_as(Runtime& rt, const cl::Buffer& b, size_t n, double* out) {
   std::vector<T> t(n);
   rt.queue.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(T), t.data());
@@ -94,8 +89,8 @@ Integrator::Sums Integrator::launch(const Integral& in, const Estimator& e, cons
   cl::Kernel k(program, "facet_integrate");
   const auto packed = pack_params(in.material);
   const std::vector<double> pv(packed.begin(), packed.end());
-  cl::Buffer params = dbl ? upload_as<double>(rt_, pv) : upload_as<float>(rt_, pv);
-  cl::Buffer nodes = dbl ? upload_as<double>(rt_, gl) : upload_as<float>(rt_, gl);
+  cl::Buffer params = upload(rt_, pv, o.precision);
+  cl::Buffer nodes = upload(rt_, gl, o.precision);
   const size_t local = std::min<size_t>(128, pow2_at_most(rt_.info.max_work_group));
   const size_t groups = (count + local - 1) / local;
   if (count > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
@@ -138,7 +133,7 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
   const cl::Program& program = cache_.get(integrate_program_key(in, Estimator{FACET_POINTS_RANDOM, sampler}, o));
   cl::Kernel k(program, "facet_sample");
   const auto packed = pack_params(in.material);
-  cl::Buffer params = upload_as<float>(rt_, std::vector<double>(packed.begin(), packed.end()));
+  cl::Buffer params = upload(rt_, std::vector<double>(packed.begin(), packed.end()), Precision::Float);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
   const glm::dvec3 dir = glm::normalize(in.o);
   int a = 0;

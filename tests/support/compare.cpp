@@ -4,6 +4,8 @@
 #include <cfloat>
 #include <cmath>
 
+#include "reference/sensitivity.h"
+
 namespace facet::test {
 
 const char* const kTermNames[kTermCount] = {"D", "G1(wo)", "G1(wi)", "G", "F.r", "F.g", "F.b", "f.r", "f.g", "f.b"};
@@ -27,23 +29,8 @@ TermValues kernel_terms(const EvalResult& r, size_t i) {
 double term(const TermValues& t, int k) { return k < 4 ? (&t.D)[k] : k < 7 ? t.F[k - 4] : t.f[k - 7]; }
 
 void reference_sensitivity(const Material& m, const glm::dvec3& l, const glm::dvec3& v, double s[kTermCount]) {
-  const TermValues base = reference_terms(m, l, v);
-  std::fill(s, s + kTermCount, 0.0);
-  const double e = 2 * FLT_EPSILON;
-  // Eight sign patterns of a move of 2ε along each axis, applied to l and v together: a float
-  // direction is unit only to ~ε, and a float kernel forming l + v turns that into a tilt of h
-  // of ~ε/|l + v| whichever way it normalizes.
-  for (int pattern = 0; pattern < 8; ++pattern) {
-    auto sg = [&](int bit) { return (pattern >> bit) & 1 ? 1.0 : -1.0; };
-    const glm::dvec3 lp = l + e * glm::dvec3(sg(0), -sg(1), sg(2));
-    const glm::dvec3 vp = v + e * glm::dvec3(-sg(2), sg(0), sg(1));
-    if ((lp.z > FACET_COS_MIN) != (l.z > FACET_COS_MIN) || (vp.z > FACET_COS_MIN) != (v.z > FACET_COS_MIN)) continue;
-    const TermValues p = reference_terms(m, lp, vp);
-    for (int k = 0; k < kTermCount; ++k) {
-      const double b = term(base, k);
-      s[k] = std::max(s[k], std::abs(term(p, k) - b) / std::max(std::abs(b), double(FLT_MIN)));
-    }
-  }
+  static_assert(int(kTermCount) == int(ref::kSensitivityTerms), "the same ten terms, in the same order");
+  ref::input_sensitivity(m, l, v, FLT_EPSILON, s);
 }
 
 double tolerance(double ref, double sensitivity) {
