@@ -50,11 +50,11 @@ FACET_FN real sqr(real x) { return x * x; }
  * the normal range; below that exp(ln 2^64 + e ln z) carries its |e ln z| ε condition error (the
  * exponential's own, and a documented exception of `facet check`) but no subnormal rounding. */
 FACET_FN real cos_pow_scaled(real s2, real z, real e) {
-  const int near_normal = s2 <= R(0.5);
-  const real y = near_normal ? R(0.5) * e * log1p(-fmin(s2, R(0.5))) : e * log(fmax(z, (real)FACET_REAL_MIN));
-  const real by_exp = exp(FACET_LN_SCALE + y);
-  const real by_pow = pow(z, e);
-  return (near_normal | (by_pow < (real)FACET_REAL_MIN)) ? by_exp : by_pow * FACET_SCALE;
+  if (s2 <= R(0.5)) return exp(FACET_LN_SCALE + R(0.5) * e * log1p(-s2));
+  const real p = pow(z, e);
+  /* Rare, so a branch: the kernels that use this do not vectorize (exp blocks it, notes/pocl.md). */
+  if (p >= (real)FACET_REAL_MIN) return p * FACET_SCALE;
+  return exp(FACET_LN_SCALE + e * log(fmax(z, (real)FACET_REAL_MIN)));
 }
 
 FACET_FN real cos_pow(real s2, real z, real e) { return cos_pow_scaled(s2, z, e) * FACET_INV_SCALE; }
