@@ -139,15 +139,17 @@ TEST(Batch, BadPixelValuesAreCountedNeverWritten) {
   write_modified(d / "g.exr", [](Image& img) {
     const int nx = channel(img, "ViewLayer.Normal.X"), r = channel(img, "ViewLayer.roughness.X");
     const int m = channel(img, "ViewLayer.IndexMA.X"), dc = channel(img, "ViewLayer.DiffCol.G");
+    const int sc = channel(img, "ViewLayer.GlossCol.B");
     size_t edited = 0;
-    for (size_t i = 0; i < size_t(img.width) * img.height && edited < 400; ++i)
+    for (size_t i = 0; i < size_t(img.width) * img.height && edited < 500; ++i)
       if (img.pixels[i * img.channels.size() + m] > 0.5f) {
         float* px = &img.pixels[i * img.channels.size()];
-        switch (edited++ % 4) {
+        switch (edited++ % 5) {
         case 0: px[nx] = NAN; break;
         case 1: px[r] = -0.5f; break;
         case 2: px[r] = 1e30f; break;  // α = r² would overflow float
-        default: px[dc] = NAN;
+        case 3: px[dc] = NAN; break;
+        default: px[sc] = -1.0f;
         }
       }
   });
@@ -156,7 +158,7 @@ TEST(Batch, BadPixelValuesAreCountedNeverWritten) {
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frames"][0]["bad_normals"], 100);
-  EXPECT_EQ(j["frames"][0]["bad_values"], 300);
+  EXPECT_EQ(j["frames"][0]["bad_values"], 400);
   const Image out = read_exr(d / "o.exr");
   for (float v : out.pixels) ASSERT_TRUE(std::isfinite(v));
 }

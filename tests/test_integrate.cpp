@@ -67,6 +67,19 @@ TEST(Integrate, FurnaceIsOneForMatchedSmithAndTheVCavity) {
       }
 }
 
+// Regression (review): at θo ~ 1e-33° the facing cut o_z/(−P) overflowed to inf (P subnormal), m
+// became NaN for half of φ, and the furnace read 0.503 with an error estimate of 0.011.
+TEST(Integrate, FurnaceAndAlbedoAtTinyAngles) {
+  const Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 1e-4, 1e-4);
+  for (double t : {1e-33, 1e-20, 1e-10, 1e-5}) {
+    const Estimate f = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256);
+    EXPECT_NEAR(f.value[0], 1.0, 1e-5) << "theta " << t;
+    const Material bare = mat(FACET_NDF_GGX, FACET_MASKING_NONE, 1e-4, 1e-4);
+    const Estimate a = integrator().run({FACET_QUANTITY_ALBEDO, bare, outgoing(t)}, kQuadrature, 256 * 256);
+    EXPECT_NEAR(a.value[0], 1 / (1 + 1e-8), 1e-5) << "theta " << t;  // E(1) = 1/(1 + α²) with G = F = 1
+  }
+}
+
 TEST(Integrate, FurnaceDiffersForApproximationsAndMismatchedLambda) {
   const auto furnace = [](const Material& m, double t) {
     return integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256).value[0];

@@ -3,11 +3,13 @@
 #include <cfloat>
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "check/stability.h"
 #include "check/stiff_integrals.h"
 #include "oracle/oracle.h"
+#include "reference/sensitivity.h"
 #include "support/device.h"
 
 namespace facet::test {
@@ -120,6 +122,42 @@ TEST(Stability, StiffIntegralsReachTheirStatedError) {
   }
   EXPECT_GE(binding, 40u);
   EXPECT_GE(flagged_uniform, 2u);
+}
+
+// Regression (review): exp(ln 2^64 + y) rounds the sum near 44 to float's 3.8e-6 spacing, so the
+// scaled exponentials lost ~2e-6 (17 ulp) where D ~ 1 and nothing is near subnormal. Near their
+// peak the exp lobes must keep the accuracy of exp itself: 16 ulp + 4 × the input sensitivity.
+TEST(Stability, ExponentialLobesKeepFloatAccuracyNearThePeak) {
+  Directions d;
+  for (double t = 0; t <= 0.2; t += 0.004) {
+    const glm::dvec3 l(std::sin(t), 0.3 * std::sin(t), std::cos(t));
+    const glm::dvec3 ln = l / glm::length(l);
+    d.push(glm::dvec3(float(ln.x), float(ln.y), float(ln.z)), glm::dvec3(0.0, 0.0, 1.0));
+  }
+  std::vector<Material> mats;
+  Material m;
+  m.masking = FACET_MASKING_NONE, m.fresnel = FACET_FRESNEL_NONE;
+  for (double e : {10.0, 100.0, 1000.0}) m.ndf = FACET_NDF_BLINN_PHONG, m.exponent_x = m.exponent_y = e, mats.push_back(m);
+  for (double a : {0.1, 0.3, 0.7}) {
+    m.alpha_x = m.alpha_y = double(float(a));
+    for (facet_ndf n : {FACET_NDF_BECKMANN, FACET_NDF_GAUSSIAN}) m.ndf = n, mats.push_back(m);
+  }
+  m.ndf = FACET_NDF_WARD, mats.push_back(m);
+  m.ndf = FACET_NDF_ASHIKHMIN_SHIRLEY, m.exponent_x = 100, m.exponent_y = 300, mats.push_back(m);
+  for (const Material& mat : mats) {
+    EvalOptions o;
+    o.terms = true, o.specialized = false;
+    const EvalResult r = evaluator().run(mat, d, o);
+    for (size_t i = 0; i < d.size(); ++i) {
+      const glm::dvec3 l(d.lx[i], d.ly[i], d.lz[i]), v(d.vx[i], d.vy[i], d.vz[i]);
+      const double want = oracle::eval(mat, {l.x, l.y, l.z}, {v.x, v.y, v.z}).D.convert_to<double>();
+      if (want < 1e-3) continue;  // the peak region only
+      double s[ref::kSensitivityTerms];
+      ref::input_sensitivity(mat, l, v, FLT_EPSILON, s);
+      EXPECT_LE(std::abs(r.term(EvalResult::D, i) - want) / want, 16 * FLT_EPSILON + 4 * s[0])
+          << ndf_name(mat.ndf) << " alpha " << mat.alpha_x << " e " << mat.exponent_x << " pair " << i;
+    }
+  }
 }
 
 }  // namespace

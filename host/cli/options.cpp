@@ -80,7 +80,13 @@ Material MaterialFlags::build() const {
   m.alpha_y = o_alpha_y_->count() ? alpha_y_ : m.alpha_x;
 
   if (m.ndf == FACET_NDF_BLINN_PHONG && !o_exponent_->count() && (o_alpha_->count() || o_roughness_->count())) {
-    m.exponent_x = m.exponent_y = blinn_phong_exponent(m.alpha_x, "alpha");
+    try {
+      m.exponent_x = m.exponent_y = blinn_phong_exponent(m.alpha_x, "alpha");
+    } catch (const ParameterError& e) {
+      if (!o_roughness_->count()) throw;
+      throw std::invalid_argument(fmt::format("--roughness {} gives the Blinn-Phong width α = r² = {}, outside {}",
+                                              roughness_, m.alpha_x, range_text(e.range)));
+    }
   } else if (o_exponent_->count()) {
     m.exponent_x = m.exponent_y = exponent_;
   }
@@ -105,7 +111,16 @@ Material MaterialFlags::build() const {
     m.diffuse = FACET_DIFFUSE_LAMBERT;
     m.diffuse_albedo = {v.x, v.y, v.z};
   }
-  validate(m);
+  try {
+    validate(m);
+  } catch (const ParameterError& e) {
+    // The exponents have three flags: name the one the user gave.
+    const bool exponent_field = e.field == "exponent" || e.field == "nu" || e.field == "nv";
+    const bool own_flag = (e.field == "nu" && o_nu_->count()) || (e.field == "nv" && o_nv_->count());
+    if (!exponent_field || own_flag) throw;
+    const char* given = o_exponent_->count() ? "exponent" : e.field == "exponent" && o_nv_->count() ? "nv" : e.field.c_str();
+    throw ParameterError(given, e.component, e.value, e.range);
+  }
   return m;
 }
 

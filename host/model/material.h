@@ -56,7 +56,7 @@ struct Range {
 };
 namespace limits {
 constexpr Range alpha{0, 10};
-constexpr Range roughness{0, FACET_ROUGHNESS_MAX};  // α = r² <= 10
+constexpr Range roughness{0, FACET_ROUGHNESS_MAX};  // α = r² = 9.99 at most
 // Blinn-Phong e, Ashikhmin-Shirley nu, nv. At e = 2e8 (the width FACET_ALPHA_MIN) the double
 // kernel's D misses facet check's bound (2e3 ulp at D = 6e-35: the rounding of y = e/2 ln(1 − s²)
 // times |y| exceeds the 2|ln D| stated for the exponential), so the range stops at 1e6.

@@ -60,10 +60,6 @@ struct C {
 C operator+(const C& a, const C& b) { return {a.re + b.re, a.im + b.im}; }
 C operator-(const C& a, const C& b) { return {a.re - b.re, a.im - b.im}; }
 C operator*(const C& a, const C& b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
-C operator/(const C& a, const C& b) {
-  const mp d = b.re * b.re + b.im * b.im;
-  return {(a.re * b.re + a.im * b.im) / d, (a.im * b.re - a.re * b.im) / d};
-}
 C csqrt(const C& z) {  // principal root
   const mp r = sqrt(z.re * z.re + z.im * z.im);
   const mp re = sqrt(max(mp(0), (r + z.re) / 2)), im = sqrt(max(mp(0), (r - z.re) / 2));

@@ -177,7 +177,10 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
   std::vector<const Frame*> todo;
   for (const auto& f : frames) {
     if (!o.force && up_to_date(f, scene_path)) {
-      report.frames.push_back({f.name, f.output.string(), "skipped", "output is newer than its inputs (use --force)"});
+      FrameReport skipped;
+      skipped.name = f.name, skipped.output = f.output.string(), skipped.status = "skipped";
+      skipped.message = "output is newer than its inputs (use --force)";
+      report.frames.push_back(skipped);
       ++report.skipped;
     } else {
       todo.push_back(&f);
@@ -209,7 +212,8 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     const Frame& f = *todo[k];
     Loaded cur = next.get();
     if (k + 1 < todo.size()) next = std::async(std::launch::async, load, todo[k + 1]);
-    FrameReport fr{f.name, f.output.string(), "shaded", ""};
+    FrameReport fr;
+    fr.name = f.name, fr.output = f.output.string(), fr.status = "shaded";
     if (!cur.error.empty()) {
       fr.status = "failed", fr.message = cur.error;
       report.frames.push_back(fr);

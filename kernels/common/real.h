@@ -39,10 +39,24 @@ FACET_FN real sqr(real x) { return x * x; }
 
 /* Terms that can leave the normal range before the BRDF does are computed times 2^64 ("scaled"):
  * an exponential lobe at grazing can be subnormal while D · G/(4 n·l n·v) is not (V <= 2.5e17).
- * Scaling by a power of two is exact, so the scale costs no accuracy and D = scaled · 2^-64. */
+ * Multiplying by a power of two is exact, so D = scaled · 2^-64 costs no accuracy; folding the
+ * scale into the exponent, exp(y + ln 2^64), does cost some (y + 44.36 rounds to float's 3.8e-6
+ * spacing), so exp_scaled does that only where exp(y) itself would leave the normal range. */
 #define FACET_SCALE R(18446744073709551616.0)
 #define FACET_INV_SCALE R(5.42101086242752217004e-20)
 #define FACET_LN_SCALE R(44.3614195558364998)
+#if defined(FACET_DOUBLE) && FACET_DOUBLE
+#define FACET_EXP_NORMAL_ARG R(-700.0) /* exp(y) is a normal double above this */
+#else
+#define FACET_EXP_NORMAL_ARG R(-85.0)  /* exp(y) is a normal float above this */
+#endif
+
+/* 2^64 exp(y), with one exp. */
+FACET_FN real exp_scaled(real y) {
+  const int fold = y < FACET_EXP_NORMAL_ARG;
+  const real v = exp(fold ? y + FACET_LN_SCALE : y);
+  return fold ? v : v * FACET_SCALE;
+}
 
 /* 2^64 cos^e θ for a unit vector with sin²θ = s2 and cos θ = z. Near the normal, z rounds to within
  * an ulp of 1 and pow(z, e) inherits that error times e (6e-4 at e = 1e4); exp(e/2 · log1p(−s2))
@@ -50,18 +64,18 @@ FACET_FN real sqr(real x) { return x * x; }
  * the normal range; below that exp(ln 2^64 + e ln z) carries its |e ln z| ε condition error (the
  * exponential's own, and a documented exception of `facet check`) but no subnormal rounding. */
 FACET_FN real cos_pow_scaled(real s2, real z, real e) {
-  if (s2 <= R(0.5)) return exp(FACET_LN_SCALE + R(0.5) * e * log1p(-s2));
+  if (s2 <= R(0.5)) return exp_scaled(R(0.5) * e * log1p(-s2));
   const real p = pow(z, e);
   /* Rare, so a branch: the kernels that use this do not vectorize (exp blocks it, notes/pocl.md). */
   if (p >= (real)FACET_REAL_MIN) return p * FACET_SCALE;
-  return exp(FACET_LN_SCALE + e * log(fmax(z, (real)FACET_REAL_MIN)));
+  return exp_scaled(e * log(fmax(z, (real)FACET_REAL_MIN)));
 }
 
 FACET_FN real cos_pow(real s2, real z, real e) { return cos_pow_scaled(s2, z, e) * FACET_INV_SCALE; }
 
 /* 2^64 exp(−t), and exp(−t) / den without a detour through subnormals: when den < 1, exp(−t)
  * leaves the normal range (t > 87 in float) before the quotient does. */
-FACET_FN real exp_neg_scaled(real t) { return exp(FACET_LN_SCALE - t); }
+FACET_FN real exp_neg_scaled(real t) { return exp_scaled(-t); }
 
 FACET_FN real exp_neg_over(real t, real den) { return exp_neg_scaled(t) / (den * FACET_SCALE); }
 

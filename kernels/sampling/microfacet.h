@@ -31,6 +31,7 @@ FACET_FN v3 m_from_slope(real rho, real phi, real ax, real ay) {
  * α = 1e-3, θo = 0 and 1e-7 at α = 1e-4, θo = 89°, with |Q_n − Q_{n/2}| blind to it (facet check
  * found this). The logarithm costs log1p + expm1 per point, so nearer cuts keep the t map. */
 #define SLOPE_LOG_MAP_FROM R(64.0)
+#define SLOPE_CUT_MAX R(1e8)
 #define SLOPE_CLIP_NONE 0
 #define SLOPE_CLIP_FACING 1
 #define SLOPE_CLIP_REFLECT 2
@@ -42,8 +43,11 @@ FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* 
   /* The larger root in a form without cancellation for either sign of P. */
   const real rho_reflect = P >= R(0.0) ? (P + S) / (o.z * Q) : o.z / (S - P);
   const real rho_facing = P < R(0.0) ? o.z / (-P) : R(0.0);
-  const int cut = (clip == SLOPE_CLIP_REFLECT) | ((clip == SLOPE_CLIP_FACING) & (P < R(0.0)));
   const real rho_max = clip == SLOPE_CLIP_REFLECT ? rho_reflect : rho_facing;
+  /* A cut beyond SLOPE_CUT_MAX lobe widths (up to inf when P underflows at θo ~ 1e-33) is no cut:
+   * the lobe's mass out there is < 1e-16, and an infinite span would turn m into NaN. */
+  const int cut = ((clip == SLOPE_CLIP_REFLECT) | ((clip == SLOPE_CLIP_FACING) & (P < R(0.0)))) &
+                  (rho_max < SLOPE_CUT_MAX);
   real rho, drho;
   if (cut & (rho_max > SLOPE_LOG_MAP_FROM)) {
     const real log_span = log1p(rho_max);

@@ -110,7 +110,7 @@ enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT = FACET_P_M
  *
  * FACET_TINY guards denominators that only underflow where their numerator is already 0. */
 #define FACET_ALPHA_MIN 1e-4f
-/* The largest roughness accepted (α = r² <= 10), in scene files and per G-buffer pixel. */
+/* The largest roughness accepted (α = r² = 9.99), in flags, scene files and per G-buffer pixel. */
 #define FACET_ROUGHNESS_MAX 3.16f
 #define FACET_COS_MIN 1e-9f
 #define FACET_TINY 1e-30f
