@@ -168,22 +168,25 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   }
   r.seconds = event_seconds(ev);
   // Count the pixels of known materials the kernel left transparent (the tests of kernels/shade.cl).
+  // Channel planes are looked up once, not per pixel; an absent channel is a null plane.
+  auto planes = [&](Role role) { return g.has(role) ? &g.planes.at(role) : nullptr; };
   const auto& N = g.planes.at(Role::Normal);
-  auto colour_ok = [&](Role role, size_t i) {
-    if (!g.has(role)) return true;
-    const auto& c = g.planes.at(role);
-    return c[0][i] >= 0 && c[1][i] >= 0 && c[2][i] >= 0 && std::isfinite(c[0][i] + c[1][i] + c[2][i]);
+  const auto *ids = planes(Role::Material), *rough = planes(Role::Roughness), *diffuse = planes(Role::DiffuseColor),
+             *spec = planes(Role::SpecularColor), *base = planes(Role::BaseColor), *metal = planes(Role::Metallic),
+             *aniso = planes(Role::Anisotropy);
+  auto colour_ok = [](const auto* c, size_t i) {
+    return !c || ((*c)[0][i] >= 0 && (*c)[1][i] >= 0 && (*c)[2][i] >= 0 &&
+                  std::isfinite((*c)[0][i] + (*c)[1][i] + (*c)[2][i]));
   };
-  auto finite = [&](Role role, size_t i) { return !g.has(role) || std::isfinite(g.planes.at(role)[0][i]); };
+  auto finite = [](const auto* c, size_t i) { return !c || std::isfinite((*c)[0][i]); };
   for (size_t i = 0; i < n; ++i) {
-    const int id = has_mat ? int(g.planes.at(Role::Material)[0][i]) : 1;
+    const int id = ids ? int((*ids)[0][i]) : 1;
     if (!scene.materials.count(id)) continue;
     const double l2 = double(N[0][i]) * N[0][i] + double(N[1][i]) * N[1][i] + double(N[2][i]) * N[2][i];
     const bool normal_ok = l2 > 1e-12 && std::isfinite(l2);
-    const bool rough_ok = !g.has(Role::Roughness) || limits::roughness.contains(g.planes.at(Role::Roughness)[0][i]);
-    const bool values_ok = rough_ok && colour_ok(Role::DiffuseColor, i) && colour_ok(Role::SpecularColor, i) &&
-                           (!g.has(Role::Metallic) || (colour_ok(Role::BaseColor, i) && finite(Role::Metallic, i))) &&
-                           finite(Role::Anisotropy, i);
+    const bool rough_ok = !rough || limits::roughness.contains((*rough)[0][i]);
+    const bool values_ok = rough_ok && colour_ok(diffuse, i) && colour_ok(spec, i) &&
+                           (!metal || (colour_ok(base, i) && finite(metal, i))) && finite(aniso, i);
     if (!normal_ok) ++r.bad_normals;
     else if (!values_ok) ++r.bad_values;
   }
