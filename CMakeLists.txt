@@ -41,6 +41,7 @@ add_library(facet_core STATIC
   host/cl/runtime.cpp
   host/cl/program_cache.cpp
   host/model/material.cpp
+  host/model/resolved.cpp
   host/model/gaussian_c.cpp
   host/reference/reference.cpp
   host/reference/sensitivity.cpp

@@ -102,8 +102,8 @@ int main(int argc, char** argv) {
     s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
   })->Unit(benchmark::kMillisecond)->UseRealTime();
 
-  auto add_opencl = [&](const std::string& name, Material m, bool specialized) {
-    benchmark::RegisterBenchmark(name.c_str(), [&, m, specialized](benchmark::State& s) {
+  auto add_opencl = [&](const std::string& name, const Material& material, bool specialized) {
+    benchmark::RegisterBenchmark(name.c_str(), [&, m = resolve(material), specialized](benchmark::State& s) {
       EvalOptions o;
       o.specialized = specialized;
       evaluator.launch(m, pairs, out, o).wait();  // warm-up: build and first-launch compile

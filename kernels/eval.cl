@@ -1,12 +1,11 @@
 /* Entry points for evaluating a BRDF over arrays of direction pairs (structure of arrays).
  * Specialization: specialize.h. */
 #include "brdf.h"
-
 #include "specialize.h"
 
 #define FACET_EVAL_AT(i)                                                                        \
-  facet_brdf(FACET_NDF_ID, FACET_MASKING_ID, FACET_FRESNEL_ID, FACET_DIFFUSE_ID,                 \
-             FACET_COMPENSATE_ID, params,                                                       \
+  facet_brdf(facet_material_make(FACET_NDF_ID, FACET_MASKING_ID, FACET_FRESNEL_ID, FACET_DIFFUSE_ID, \
+                                 FACET_COMPENSATE_ID, params),                                  \
              v3_make(lx[i], ly[i], lz[i]), v3_make(vx[i], vy[i], vz[i]))
 
 /* out holds 3 planes of n: f_r, f_g, f_b. */

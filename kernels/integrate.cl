@@ -5,8 +5,8 @@
  * FACET_QUANTITY, FACET_POINTS, FACET_SAMPLER are defined. */
 #include "brdf.h"
 #include "sampling/hemisphere.h"
-#include "sampling/microfacet.h"
 #include "sampling/sequences.h"
+#include "sampling/slope.h"
 #include "specialize.h"
 
 #ifdef FACET_QUANTITY
@@ -19,47 +19,10 @@
 #define FACET_SAMPLER_ID sampler
 #endif
 
-/* The width the samplers and the quadrature map use: the model's own (Ashikhmin-Shirley: the
- * Blinn-Phong-equivalent width of each exponent). */
-FACET_FN real map_alpha(int ndf, __constant const real* p, int y) {
-  if (ndf == FACET_NDF_ASHIKHMIN_SHIRLEY)
-    return blinn_phong_alpha(p[y ? FACET_P_EXPONENT_Y : FACET_P_EXPONENT_X]);
-  return y ? facet_alpha_y(ndf, p) : facet_alpha_x(ndf, p);
-}
-
-/* NDF importance sampling: exact D·cos sampling for GGX, Beckmann and Blinn-Phong; the other
- * models draw from Beckmann at their width, with Beckmann's density (still unbiased). */
-FACET_FN v3 ndf_sample(int ndf, real u1, real u2, real ax, real ay, __constant const real* p) {
-  if (ndf == FACET_NDF_GGX) return sample_ggx(u1, u2, ax, ay);
-  if (ndf == FACET_NDF_BLINN_PHONG) return sample_blinn_phong(u1, u2, p[FACET_P_EXPONENT_X]);
-  return sample_beckmann(u1, u2, ax, ay);
-}
-FACET_FN real ndf_sample_pdf(int ndf, v3 m, real ax, real ay, __constant const real* p) {
-  if (ndf == FACET_NDF_GGX) return ggx_D(m, ax, ay) * m.z;
-  if (ndf == FACET_NDF_BLINN_PHONG) return blinn_phong_D(m, p[FACET_P_EXPONENT_X]) * m.z;
-  return beckmann_D(m, ax, ay) * m.z;
-}
-
-/* G1(o, m) of the masking term, for the weak white furnace. Kelemen has none (1). */
-FACET_FN real facet_G1(int masking, int ndf, v3 o, v3 m, real ax, real ay) {
-  const real om = v3_dot(o, m);
-  switch (masking) {
-  case FACET_MASKING_COOK_TORRANCE:
-  case FACET_MASKING_COOK_TORRANCE_PRODUCT:
-    return vcavity_G1(m.z, o.z, fmax(om, (real)FACET_COS_MIN));
-  case FACET_MASKING_SMITH:
-  case FACET_MASKING_SMITH_CORRELATED: return smith_G1(ndf, o, ax, ay);
-  case FACET_MASKING_SMITH_WALTER: return R(1.0) / (R(1.0) + beckmann_lambda_walter(o, ax, ay));
-  case FACET_MASKING_SCHLICK_SMITH:
-    return schlick_smith_G1(o.z, sqrt(ax * ay) * R(0.797884560802865355879));
-  default: return R(1.0);
-  }
-}
-
 /* A direction in the integration domain (m for NDF and FURNACE, l for ALBEDO) from the point
  * (u1, u2), and 1 / its density per solid angle in *inv_pdf (0 where it has none). */
-FACET_FN v3 draw(int sampler, int ndf, int quantity, real u1, real u2, v3 o, real ax, real ay,
-                 __constant const real* params, real* inv_pdf, v3* m_out) {
+FACET_FN v3 draw(int sampler, int ndf, facet_lobe a, int quantity, real u1, real u2, v3 o, real* inv_pdf,
+                 v3* m_out) {
   *m_out = v3_make(R(0.0), R(0.0), R(0.0)); /* set when the sampler draws m */
   if ((sampler == FACET_SAMPLER_UNIFORM) | (sampler == FACET_SAMPLER_COSINE)) {
     const int cosine = sampler == FACET_SAMPLER_COSINE;
@@ -73,14 +36,11 @@ FACET_FN v3 draw(int sampler, int ndf, int quantity, real u1, real u2, v3 o, rea
     const int clip = quantity == FACET_QUANTITY_ALBEDO    ? SLOPE_CLIP_REFLECT
                      : quantity == FACET_QUANTITY_FURNACE ? SLOPE_CLIP_FACING
                                                           : SLOPE_CLIP_NONE;
-    m = slope_map(u1, u2, ax, ay, o, clip, &jac);
-  } else if (sampler == FACET_SAMPLER_NDF) {
-    m = ndf_sample(ndf, u1, u2, ax, ay, params);
-    const real pdf = ndf_sample_pdf(ndf, m, ax, ay, params);
-    jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
+    m = slope_map(u1, u2, a.ax, a.ay, o, clip, &jac);
   } else {
-    m = sample_ggx_vndf(o, u1, u2, ax, ay);
-    const real pdf = ggx_G1(o, ax, ay) * fmax(v3_dot(o, m), R(0.0)) * ggx_D(m, ax, ay) / o.z;
+    const int ndf_sampler = sampler == FACET_SAMPLER_NDF;
+    m = ndf_sampler ? facet_sample_ndf(ndf, a, u1, u2) : ggx_sample_visible(o, u1, u2, a.ax, a.ay);
+    const real pdf = ndf_sampler ? facet_pdf_ndf(ndf, a, m) : ggx_pdf_visible(o, m, a.ax, a.ay);
     jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
   }
   if (quantity != FACET_QUANTITY_ALBEDO) {
@@ -139,36 +99,37 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     u2 = unit_from_bits(pcg_hash((2u * idx + 1u) ^ pcg_hash(seed + 1u)));
   }
 
-  const real ax = map_alpha(ndf_id, params, 0), ay = map_alpha(ndf_id, params, 1);
+  const facet_material mat = facet_material_make(ndf_id, masking_id, fresnel_id, diffuse_id, compensate_id, params);
   real inv_pdf;
   v3 drawn_m;
-  const v3 d = draw(sampler_id, ndf_id, quantity_id, u1, u2, o, ax, ay, params, &inv_pdf, &drawn_m);
+  const v3 d = draw(sampler_id, ndf_id, mat.lobe, quantity_id, u1, u2, o, &inv_pdf, &drawn_m);
 
   rgb c;
   if (quantity_id == FACET_QUANTITY_NDF) {
-    c = rgb_splat(d.z > R(0.0) ? facet_ndf_D(ndf_id, d, ax, ay, params) * d.z * inv_pdf * w : R(0.0));
+    c = rgb_splat(d.z > R(0.0) ? facet_D(ndf_id, mat.lobe, d) * d.z * inv_pdf * w : R(0.0));
   } else if (quantity_id == FACET_QUANTITY_FURNACE) {
     const real om = v3_dot(o, d);
-    const real g1 = facet_G1(masking_id, ndf_id, o, d, ax, ay);
-    const real D = facet_ndf_D(ndf_id, d, ax, ay, params);
+    const real g1 = facet_G1(masking_id, ndf_id, mat.lobe, o, d.z, fmax(om, (real)FACET_COS_MIN));
+    const real D = facet_D(ndf_id, mat.lobe, d);
     c = rgb_splat(d.z > R(0.0) && om > R(0.0) ? g1 * om * D / o.z * inv_pdf * w : R(0.0));
   } else {
     /* The specular lobe through the sampler; the broad lobes (Lambert, Kulla-Conty) through
      * cosine-weighted points from the same (u1, u2): f cosθ / pdf = π f, which integrates a
      * constant exactly and the smooth f_ms with low variance. */
     /* With a drawn m, evaluate at it (facet_brdf_half): |l + o| = 2 o·m for l = reflect(o, m). */
+    facet_material spec = mat;
+    spec.diffuse = FACET_DIFFUSE_NONE;
+    spec.compensate = 0;
     const real om = v3_dot(o, drawn_m);
     const int drawn = drawn_m.z > R(0.0);
-    const facet_terms t =
-        drawn ? facet_brdf_half(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0, params, d, o, drawn_m,
-                                clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om,
-                                facet_alpha_x(ndf_id, params), facet_alpha_y(ndf_id, params))
-              : facet_brdf(ndf_id, masking_id, fresnel_id, FACET_DIFFUSE_NONE, 0, params, d, o);
+    const facet_terms t = drawn ? facet_brdf_half(spec, d, o, drawn_m, clamp(om, (real)FACET_COS_MIN, R(1.0)),
+                                                  R(4.0) * om * om)
+                                : facet_brdf(spec, d, o);
     c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
     if ((diffuse_id != FACET_DIFFUSE_NONE) | compensate_id) {
       const v3 lc = sample_cosine_hemisphere(u1, u2);
       const int ok = lc.z > (real)FACET_COS_MIN && o.z > (real)FACET_COS_MIN;
-      const rgb b = facet_broad(diffuse_id, compensate_id, params, lc.z, o.z);
+      const rgb b = facet_broad(mat, lc.z, o.z);
       c = rgb_add(c, rgb_scale(b, ok ? FACET_PI * w : R(0.0)));
     }
   }
@@ -202,10 +163,10 @@ __kernel void facet_sample(__constant real* params, int ndf, int quantity, int s
   if (i >= count) return;
   const real u1 = unit_from_bits(pcg_hash(2u * i ^ pcg_hash(seed)));
   const real u2 = unit_from_bits(pcg_hash((2u * i + 1u) ^ pcg_hash(seed + 1u)));
-  const real ax = map_alpha(ndf, params, 0), ay = map_alpha(ndf, params, 1);
   real inv_pdf;
   v3 drawn_m;
-  const v3 d = draw(sampler, ndf, quantity, u1, u2, v3_make(ox, oy, oz), ax, ay, params, &inv_pdf, &drawn_m);
+  const v3 d = draw(sampler, ndf, facet_lobe_from_params(params), quantity, u1, u2, v3_make(ox, oy, oz), &inv_pdf,
+                    &drawn_m);
   out[i] = d.x;
   out[count + i] = d.y;
   out[2 * count + i] = d.z;

@@ -10,12 +10,11 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <glm/geometric.hpp>
 
 #include "io/exr_image.h"
-#include "reference/reference.h"
 #include "shade/shader.h"
 #include "support/device.h"
+#include "support/shade_reference.h"
 
 namespace facet::test {
 namespace {
@@ -195,26 +194,12 @@ TEST(ShadePixels, PerPixelParametersMatchTheReference) {
   Shader shader(runtime(), programs());
   const ShadeResult s = shader.shade(scene, g, {});
   for (int i = 0; i < n; ++i) {
-    const glm::dvec3 nrm = glm::normalize(glm::dvec3(N[0][i], N[1][i], N[2][i]));
-    const glm::dvec3 t0(T[0][i], T[1][i], T[2][i]);
-    const glm::dvec3 tan = glm::normalize(t0 - nrm * glm::dot(t0, nrm)), bit = glm::cross(nrm, tan);
-    auto local = [&](const glm::dvec3& w) { return glm::dvec3(glm::dot(w, tan), glm::dot(w, bit), glm::dot(w, nrm)); };
-    const glm::dvec3 pos(P[0][i], P[1][i], P[2][i]);
-    const glm::dvec3 v = local(glm::normalize(glm::dvec3(0.3, -2, 3) - pos));
     Material m = scene.materials.at(int(M[0][i]));
     const double a = double(Rg[0][i]) * Rg[0][i], an = An[0][i], mt = Met[0][i];
     m.alpha_x = std::max(a * (1 + an), 1e-4), m.alpha_y = std::max(a * (1 - an), 1e-4);
     for (int c = 0; c < 3; ++c) m.f0[c] = 0.04 * (1 - mt) + Base[c][i] * mt, m.diffuse_albedo[c] = Base[c][i] * (1 - mt);
     m.diffuse = FACET_DIFFUSE_LAMBERT;
-    glm::dvec3 want(0.0);
-    for (const auto& L : scene.lights) {
-      glm::dvec3 lw(L.vec[0], L.vec[1], L.vec[2]);
-      double falloff = 1;
-      if (L.point) lw -= pos, falloff = 1 / glm::dot(lw, lw);
-      const glm::dvec3 l = local(glm::normalize(lw));
-      const glm::dvec3 f = ref::eval(m, l, v).f;
-      for (int c = 0; c < 3; ++c) want[c] += f[c] * L.rgb[c] * falloff * std::max(l.z, 0.0);
-    }
+    const glm::dvec3 want = reference_radiance(scene, m, g, size_t(i));
     for (int c = 0; c < 3; ++c)
       // Float shading of float inputs: the tolerance of test_kernel_vs_reference's smooth cases.
       EXPECT_NEAR(s.rgba[c * n + i], want[c], 2e-5 * std::max(want[c], 1e-3)) << "pixel " << i << " channel " << c;

@@ -13,12 +13,7 @@ ProgramKey eval_program_key(const Material& m, const EvalOptions& o) {
   key.source = "eval.cl";
   key.precision = o.precision;
   key.fast_math = o.fast_math;
-  if (o.specialized)
-    key.defines = {{"FACET_NDF", std::to_string(m.ndf)},
-                   {"FACET_MASKING", std::to_string(m.masking)},
-                   {"FACET_FRESNEL", std::to_string(m.fresnel)},
-                   {"FACET_DIFFUSE", std::to_string(m.diffuse)},
-                   {"FACET_COMPENSATE", m.compensate ? "1" : "0"}};
+  if (o.specialized) key.defines = model_defines(m);
   return key;
 }
 
@@ -38,12 +33,13 @@ std::string Evaluator::variant(const Material& m, const EvalOptions& o) {
                      precision_name(o.precision), o.fast_math ? " fast-math" : "");
 }
 
-cl::Event Evaluator::launch(const Material& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o) {
+cl::Event Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs, cl::Buffer& out,
+                            const EvalOptions& o) {
   if (o.precision != pairs.precision) throw std::logic_error("Evaluator::launch: precision of the pairs differs");
+  const Material& m = rm.material;
   const cl::Program& program = cache_.get(eval_program_key(m, o));
   cl::Kernel kernel(program, o.terms ? "facet_eval_terms" : "facet_eval");
-  const auto packed = pack_params(m);
-  cl::Buffer params = upload(rt_, std::vector<double>(packed.begin(), packed.end()), o.precision);
+  cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
   for (int i = 0; i < 3; ++i) kernel.setArg(i, pairs.l[i]), kernel.setArg(3 + i, pairs.v[i]);
   kernel.setArg(6, out);
   kernel.setArg(7, params);
@@ -61,7 +57,7 @@ cl::Event Evaluator::launch(const Material& m, const DevicePairs& pairs, cl::Buf
 }
 
 EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOptions& o) {
-  validate(m);
+  const ResolvedMaterial rm = resolve(m);
   EvalResult r;
   r.n = d.size();
   r.terms = o.terms;
@@ -72,7 +68,7 @@ EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOpti
   const DevicePairs pairs(rt_, d, o.precision);
   const size_t bytes = r.planes.size() * real_size(o.precision);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, bytes);
-  const cl::Event ev = launch(m, pairs, out, o);
+  const cl::Event ev = launch(rm, pairs, out, o);
   if (o.precision == Precision::Double) {
     rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, bytes, r.planes.data());
   } else {

@@ -5,7 +5,7 @@
 
 #include "cl/program_cache.h"
 #include "eval/directions.h"
-#include "model/material.h"
+#include "model/resolved.h"
 
 namespace facet {
 
@@ -49,7 +49,7 @@ class Evaluator {
 
   // Enqueues one evaluation of resident pairs into `out` (3 planes, or 10 with terms, of the
   // pairs' precision) and returns its event. o.precision must match the pairs'.
-  cl::Event launch(const Material& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o);
+  cl::Event launch(const ResolvedMaterial& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o);
   // The variant's description: source, specialization, precision.
   static std::string variant(const Material& m, const EvalOptions& o);
 

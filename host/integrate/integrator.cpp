@@ -53,15 +53,10 @@ ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const I
   key.source = "integrate.cl";
   key.precision = o.precision;
   if (o.specialized) {
-    const Material& m = in.material;
-    key.defines = {{"FACET_NDF", std::to_string(m.ndf)},
-                   {"FACET_MASKING", std::to_string(m.masking)},
-                   {"FACET_FRESNEL", std::to_string(m.fresnel)},
-                   {"FACET_DIFFUSE", std::to_string(m.diffuse)},
-                   {"FACET_COMPENSATE", m.compensate ? "1" : "0"},
-                   {"FACET_QUANTITY", std::to_string(in.quantity)},
-                   {"FACET_POINTS", std::to_string(e.points)},
-                   {"FACET_SAMPLER", std::to_string(e.sampler)}};
+    key.defines = model_defines(in.material);
+    key.defines.insert(key.defines.end(), {{"FACET_QUANTITY", std::to_string(in.quantity)},
+                                           {"FACET_POINTS", std::to_string(e.points)},
+                                           {"FACET_SAMPLER", std::to_string(e.sampler)}});
   }
   return key;
 }
@@ -80,16 +75,14 @@ size_t pow2_at_most(size_t v) {
 }
 }  // namespace
 
-Integrator::Sums Integrator::launch(const Integral& in, const Estimator& e, const std::vector<double>& gl,
-                                    unsigned qn, unsigned seed, size_t count, const IntegrateOptions& o,
-                                    double& seconds) {
+Integrator::Sums Integrator::launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
+                                    const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count,
+                                    const IntegrateOptions& o, double& seconds) {
   const bool dbl = o.precision == Precision::Double;
   const size_t real_size = dbl ? sizeof(double) : sizeof(float);
   const cl::Program& program = cache_.get(integrate_program_key(in, e, o));
   cl::Kernel k(program, "facet_integrate");
-  const auto packed = pack_params(in.material);
-  const std::vector<double> pv(packed.begin(), packed.end());
-  cl::Buffer params = upload(rt_, pv, o.precision);
+  cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
   cl::Buffer nodes = upload(rt_, gl, o.precision);
   const size_t local = std::min<size_t>(128, pow2_at_most(rt_.info.max_work_group));
   const size_t groups = (count + local - 1) / local;
@@ -127,13 +120,12 @@ Integrator::Sums Integrator::launch(const Integral& in, const Estimator& e, cons
 }
 
 std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sampler, size_t n, unsigned seed) {
-  validate(in.material);
+  const ResolvedMaterial rm = resolve(in.material);
   IntegrateOptions o;
   o.specialized = false;
   const cl::Program& program = cache_.get(integrate_program_key(in, Estimator{FACET_POINTS_RANDOM, sampler}, o));
   cl::Kernel k(program, "facet_sample");
-  const auto packed = pack_params(in.material);
-  cl::Buffer params = upload(rt_, std::vector<double>(packed.begin(), packed.end()), Precision::Float);
+  cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), Precision::Float);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
   const glm::dvec3 dir = glm::normalize(in.o);
   int a = 0;
@@ -158,7 +150,8 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   if (!(tol > 0 && std::isfinite(tol)))
     throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a finite value > 0", tol));
   Integral in = in_raw;
-  Estimate est = run(in, Estimator{}, 16 * 16, o);  // Q_16 against Q_8
+  Estimate est = run(in, Estimator{}, 16 * 16, o);  // Q_16 against Q_8 (and validates)
+  const ResolvedMaterial rm = resolve(in.material);
   est.estimator = "quadrature-adaptive";
   double prev[3] = {est.value[0], est.value[1], est.value[2]};
   for (unsigned n = 32; n <= max_n; n *= 2) {
@@ -168,7 +161,7 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
       in.o = glm::normalize(in.o);
       if (o.precision == Precision::Float) in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
     }
-    const Sums s = launch(in, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, o, est.seconds);
+    const Sums s = launch(in, rm, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, o, est.seconds);
     est.samples += size_t(n) * n;
     for (int c = 0; c < 3; ++c) {
       est.error_estimate[c] = std::abs(s.s[c] - prev[c]);
@@ -179,7 +172,7 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
 }
 
 Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samples, const IntegrateOptions& o) {
-  validate(in_raw.material);
+  const ResolvedMaterial rm = resolve(in_raw.material);
   Integral in = in_raw;
   const Material& m = in.material;
   if (FACET_NDF_IS_LOBE(m.ndf) && in.quantity != FACET_QUANTITY_ALBEDO)
@@ -211,7 +204,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
     double q[2][3];
     for (int pass = 0; pass < 2; ++pass) {
       const unsigned qn = pass == 0 ? n : n / 2;
-      const Sums s = launch(in, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, o, est.seconds);
+      const Sums s = launch(in, rm, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, o, est.seconds);
       for (int c = 0; c < 3; ++c) q[pass][c] = s.s[c];
       est.samples += size_t(qn) * qn;
     }
@@ -219,7 +212,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
     return est;
   }
   if (e.points == FACET_POINTS_RANDOM) {
-    const Sums s = launch(in, e, {}, 1, o.seed, samples, o, est.seconds);
+    const Sums s = launch(in, rm, e, {}, 1, o.seed, samples, o, est.seconds);
     const double N = double(samples);
     for (int c = 0; c < 3; ++c) {
       const double mean = s.s[c] / N;
@@ -234,7 +227,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
   const size_t M = std::max<size_t>(2, (samples + R - 1) / R);
   double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
   for (int r = 0; r < R; ++r) {
-    const Sums s = launch(in, e, {}, 1, mix_seed(o.seed, uint32_t(r)), M, o, est.seconds);
+    const Sums s = launch(in, rm, e, {}, 1, mix_seed(o.seed, uint32_t(r)), M, o, est.seconds);
     for (int c = 0; c < 3; ++c) {
       const double v = s.s[c] / double(M);
       sum[c] += v, sum2[c] += v * v;

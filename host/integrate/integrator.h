@@ -8,7 +8,7 @@
 #include <glm/vec4.hpp>
 
 #include "cl/program_cache.h"
-#include "model/material.h"
+#include "model/resolved.h"
 
 namespace facet {
 
@@ -69,8 +69,8 @@ class Integrator {
     double s[6] = {0, 0, 0, 0, 0, 0};
   };
   // One launch over points [0, count) plus the reduction; adds device seconds.
-  Sums launch(const Integral& in, const Estimator& e, const std::vector<double>& gl, unsigned qn, unsigned seed,
-              size_t count, const IntegrateOptions& o, double& seconds);
+  Sums launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e, const std::vector<double>& gl,
+              unsigned qn, unsigned seed, size_t count, const IntegrateOptions& o, double& seconds);
   Runtime& rt_;
   ProgramCache& cache_;
 };

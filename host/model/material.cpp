@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "model/gaussian_c.h"
 
 namespace facet {
 
@@ -97,28 +96,6 @@ std::string model_label(const Material& m) {
   if (m.diffuse != FACET_DIFFUSE_NONE) s += fmt::format("+{}", diffuse_name(m.diffuse));
   if (m.compensate) s += "+kulla-conty";
   return s;
-}
-
-std::array<double, FACET_P_COUNT> pack_params(const Material& m) {
-  std::array<double, FACET_P_COUNT> p{};
-  p[FACET_P_ALPHA_X] = m.alpha_x;
-  p[FACET_P_ALPHA_Y] = m.alpha_y;
-  p[FACET_P_EXPONENT_X] = m.exponent_x;
-  p[FACET_P_EXPONENT_Y] = m.exponent_y;
-  p[FACET_P_GAUSS_C] =
-      m.ndf == FACET_NDF_GAUSSIAN ? gaussian_normalization(std::max(m.alpha_x, double(FACET_ALPHA_MIN))) : 0.0;
-  for (int c = 0; c < 3; ++c) {
-    p[FACET_P_F0_R + c] = m.f0[c];
-    p[FACET_P_ETA_R + c] = m.eta[c];
-    p[FACET_P_K_R + c] = m.k[c];
-    p[FACET_P_DIFFUSE_R + c] = m.diffuse_albedo[c];
-  }
-  p[FACET_P_IOR] = m.ior;
-  p[FACET_P_COMPENSATE] = m.compensate ? 1 : 0;
-  p[FACET_P_MS_EAVG] = m.ms_eavg;
-  for (int c = 0; c < 3; ++c) p[FACET_P_MS_F_R + c] = m.ms_f[c];
-  for (int k = 0; k < FACET_MS_TABLE_SIZE; ++k) p[FACET_P_MS_TABLE + k] = m.ms_table[k];
-  return p;
 }
 
 }  // namespace facet

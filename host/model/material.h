@@ -99,8 +99,4 @@ double blinn_phong_exponent(double alpha, const std::string& field);
 // "ggx/smith-correlated/schlick" (+ "+lambert").
 std::string model_label(const Material& m);
 
-// The parameter array the kernels read (layout FACET_P_* of shared/model.h), in double;
-// derived values (the Gaussian's c) are computed here.
-std::array<double, FACET_P_COUNT> pack_params(const Material& m);
-
 }  // namespace facet

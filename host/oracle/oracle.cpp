@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/gaussian_c.h"
+#include "model/resolved.h"
 
 namespace facet::oracle {
 

@@ -237,10 +237,10 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
             img.width = r.width, img.height = r.height;
             const size_t n = size_t(r.width) * r.height;
             img.channels = {"R", "G", "B", "A"};
+#define FACET_AOV_NAME_(e, s) s,
             if (!r.aov.empty())
-              for (const char* c : {"diffuse.R", "diffuse.G", "diffuse.B", "specular.R", "specular.G", "specular.B",
-                                    "D.X", "G.X", "F.X"})
-                img.channels.push_back(c);
+              for (const char* c : {FACET_AOV_LIST(FACET_AOV_NAME_)}) img.channels.push_back(c);
+#undef FACET_AOV_NAME_
             const size_t nc = img.channels.size();
             img.pixels.resize(n * nc);
             for (size_t i = 0; i < n; ++i) {

@@ -193,7 +193,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
       power = "irradiance";
     } else if (type == "point") {
       c.only(lights[i], p, {"type", "position", "intensity"});
-      l.point = true;
+      l.type = FACET_LIGHT_POINT;
       l.vec = c.point(c.need(lights[i], "position", p), p + ".position");
       power = "intensity";
     } else {

@@ -29,7 +29,7 @@
 namespace facet {
 
 struct Light {
-  bool point = false;
+  facet_light_type type = FACET_LIGHT_DIRECTIONAL;
   std::array<double, 3> vec{0, 0, 1};  // direction towards the light, or position
   std::array<double, 3> rgb{1, 1, 1};  // irradiance (directional) or intensity (point)
 };

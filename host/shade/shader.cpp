@@ -1,11 +1,67 @@
 #include "shade/shader.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "model/resolved.h"
+
 namespace facet {
+
+namespace {
+
+// Where each kernel input plane (FACET_PLANE_LIST) comes from in a G-buffer.
+struct PlaneSource {
+  Role role;
+  int component;
+};
+const std::array<PlaneSource, FACET_PLANE_COUNT>& plane_sources() {
+  static const auto table = [] {
+    std::array<PlaneSource, FACET_PLANE_COUNT> t{};
+    auto set = [&](facet_plane first, Role role, int components) {
+      for (int c = 0; c < components; ++c) t[first + c] = {role, c};
+    };
+    set(FACET_PLANE_NORMAL_X, Role::Normal, 3);
+    set(FACET_PLANE_POSITION_X, Role::Position, 3);
+    set(FACET_PLANE_MATERIAL, Role::Material, 1);
+    set(FACET_PLANE_ROUGHNESS, Role::Roughness, 1);
+    set(FACET_PLANE_DIFFUSE_R, Role::DiffuseColor, 3);
+    set(FACET_PLANE_SPECULAR_R, Role::SpecularColor, 3);
+    set(FACET_PLANE_BASE_R, Role::BaseColor, 3);
+    set(FACET_PLANE_METALLIC, Role::Metallic, 1);
+    set(FACET_PLANE_ANISOTROPY, Role::Anisotropy, 1);
+    set(FACET_PLANE_TANGENT_X, Role::Tangent, 3);
+    return t;
+  }();
+  return table;
+}
+
+struct ChannelInfo {
+  const char* name;
+  Role role;
+};
+#define FACET_CHANNEL_INFO_(e, s, plane) {s, plane_sources()[plane].role},
+const std::vector<ChannelInfo>& channels() {
+  static const std::vector<ChannelInfo> c = {FACET_CHANNEL_LIST(FACET_CHANNEL_INFO_)};
+  return c;
+}
+#undef FACET_CHANNEL_INFO_
+
+// The optional channels a G-buffer has, as the bit set FACET_CHANNELS of kernels/surface.h.
+int channel_bits(const GBuffer& g, std::string* names) {
+  int bits = 0;
+  for (int c = 0; c < FACET_CHANNEL_COUNT; ++c)
+    if (g.has(channels()[c].role)) {
+      bits |= 1 << c;
+      if (names) *names += std::string(names->empty() ? "" : ", ") + channels()[c].name;
+    }
+  return bits;
+}
+
+}  // namespace
 
 ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description, const GBuffer* g) {
   ProgramKey key;
@@ -21,9 +77,9 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
   }
   std::string what;
   if (uniform) {
-    key.defines = {{"FACET_NDF", std::to_string(first.ndf)},       {"FACET_MASKING", std::to_string(first.masking)},
-                   {"FACET_FRESNEL", std::to_string(first.fresnel)}, {"FACET_DIFFUSE", "0"},
-                   {"FACET_COMPENSATE", "0"}};
+    key.defines = {{"FACET_NDF", std::to_string(first.ndf)},
+                   {"FACET_MASKING", std::to_string(first.masking)},
+                   {"FACET_FRESNEL", std::to_string(first.fresnel)}};
     what = fmt::format("{}/{}/{}", ndf_name(first.ndf), masking_name(first.masking), fresnel_name(first.fresnel));
   } else {
     int ndfs = 0, maskings = 0, fresnels = 0;
@@ -32,23 +88,23 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
       ndfs |= 1 << m.ndf, maskings |= 1 << m.masking, fresnels |= 1 << m.fresnel;
       models += fmt::format("{}{}: {}", models.empty() ? "" : ", ", id, model_label(m));
     }
+    // The metallic workflow's F0 goes through Schlick's Fresnel (kernels/surface.h).
+    if (!g || g->has(Role::Metallic)) fresnels |= 1 << FACET_FRESNEL_SCHLICK;
     key.defines = {{"FACET_NDF_SET", std::to_string(ndfs)}, {"FACET_MASKING_SET", std::to_string(maskings)},
                    {"FACET_FRESNEL_SET", std::to_string(fresnels)}};
     what = fmt::format("materials {} (only these models compiled in, chosen per pixel)", models);
   }
   int types = 0;
-  for (const auto& l : s.lights) types |= l.point ? 2 : 1;
+  for (const auto& l : s.lights) types |= 1 << l.type;
   key.defines.push_back({"FACET_LIGHT_COUNT", std::to_string(s.lights.size())});
   key.defines.push_back({"FACET_LIGHT_TYPES", std::to_string(types)});
-  what += fmt::format("; {} light(s), {}", s.lights.size(), types == 1 ? "directional" : types == 2 ? "point" : "directional and point");
+  what += fmt::format("; {} light(s), {}", s.lights.size(),
+                      types == 1 << FACET_LIGHT_DIRECTIONAL ? "directional"
+                      : types == 1 << FACET_LIGHT_POINT     ? "point"
+                                                            : "directional and point");
   if (g) {
-    const Role order[] = {Role::Roughness, Role::DiffuseColor, Role::SpecularColor, Role::Metallic, Role::Anisotropy, Role::Tangent};
-    const char* names[] = {"roughness", "diffuse", "specular", "metallic", "anisotropy", "tangent"};
-    int bits = 0;
     std::string chans;
-    for (int b = 0; b < 6; ++b)
-      if (g->has(order[b])) bits |= 1 << b, chans += std::string(chans.empty() ? "" : ", ") + names[b];
-    key.defines.push_back({"FACET_CHANNELS", std::to_string(bits)});
+    key.defines.push_back({"FACET_CHANNELS", std::to_string(channel_bits(*g, &chans))});
     what += "; channels: " + (chans.empty() ? std::string("none beyond normal and position") : chans);
   }
   if (description) *description = "shade.cl specialized: " + what;
@@ -81,7 +137,7 @@ std::vector<std::vector<float>> stand_in_positions(const Scene& scene, const GBu
     return P;
   }
   for (const auto& l : scene.lights)
-    if (l.point) throw std::runtime_error("point lights need positions (or depth and a camera matrix), not just view directions");
+    if (l.type == FACET_LIGHT_POINT) throw std::runtime_error("point lights need positions (or depth and a camera matrix), not just view directions");
   const auto& V = g.planes.at(Role::View);
   for (size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) P[k][i] = float(scene.camera[k] - V[k][i]);
@@ -91,11 +147,8 @@ std::vector<std::vector<float>> stand_in_positions(const Scene& scene, const GBu
 }  // namespace
 
 ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
-  if (!g.has(Role::Position) && (g.has(Role::Depth) || g.has(Role::View))) {
-    GBuffer with = g;
-    with.planes[Role::Position] = stand_in_positions(scene, g);
-    return shade(scene, with, o);
-  }
+  if (g.has(Role::Metallic) && !g.has(Role::BaseColor))
+    throw std::runtime_error("the G-buffer has a metallic channel but no base color");
   ShadeResult r;
   r.width = g.width, r.height = g.height;
   const size_t n = g.pixels();
@@ -103,93 +156,88 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   const cl::Program& program = cache_.get(key);
   cl::Kernel k(program, "facet_shade");
 
-  auto plane = [&](Role role, int c) -> cl::Buffer {
-    const auto it = g.planes.find(role);
-    if (it == g.planes.end()) return cl::Buffer(rt_.context, CL_MEM_READ_ONLY, sizeof(float));
-    return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float),
-                      const_cast<float*>(it->second[c].data()));
-  };
-  std::vector<float> ones;
-  const bool has_mat = g.has(Role::Material);
-  if (!has_mat) ones.assign(n, 1.0f);  // no material channel: every pixel is material 1
+  // The input planes, in one buffer: the G-buffer's, stand-in positions when it has none, and
+  // material 1 everywhere when it has no material channel.
+  std::vector<std::vector<float>> stand_in;
+  if (!g.has(Role::Position)) {
+    if (!g.has(Role::Depth) && !g.has(Role::View))
+      throw std::runtime_error("the G-buffer has no positions, depth or view direction");
+    stand_in = stand_in_positions(scene, g);
+  }
+  const std::vector<float> ones(g.has(Role::Material) ? 0 : n, 1.0f);
+  std::vector<const float*> sources;
+  std::vector<cl_int> plane_at(FACET_PLANE_COUNT, 0);  // absent planes read plane 0 (surface.h)
+  for (int p = 0; p < FACET_PLANE_COUNT; ++p) {
+    const PlaneSource& src = plane_sources()[p];
+    const float* data = g.has(src.role)                 ? g.planes.at(src.role)[src.component].data()
+                        : src.role == Role::Position && !stand_in.empty() ? stand_in[src.component].data()
+                        : src.role == Role::Material    ? ones.data()
+                                                        : nullptr;
+    if (!data) continue;
+    plane_at[p] = cl_int(sources.size());
+    sources.push_back(data);
+  }
+  cl::Buffer planes(rt_.context, CL_MEM_READ_ONLY, sources.size() * n * sizeof(float));
+  for (size_t p = 0; p < sources.size(); ++p)
+    rt_.queue.enqueueWriteBuffer(planes, CL_FALSE, p * n * sizeof(float), n * sizeof(float), sources[p]);
+
   const int max_id = scene.materials.rbegin()->first;
   std::vector<float> materials(size_t(max_id + 1) * FACET_P_COUNT, 0.0f);
-  std::vector<cl_int> models(size_t(max_id + 1) * 4, -1);
+  std::vector<cl_int> models(size_t(max_id + 1) * FACET_MODEL_FIELD_COUNT, -1);
   for (const auto& [id, m] : scene.materials) {
-    const auto p = pack_params(m);
+    const auto p = resolve(m).params;
     std::copy(p.begin(), p.end(), materials.begin() + size_t(id) * FACET_P_COUNT);
-    models[4 * id] = m.ndf, models[4 * id + 1] = m.masking, models[4 * id + 2] = m.fresnel, models[4 * id + 3] = m.diffuse;
+    cl_int* rec = &models[size_t(id) * FACET_MODEL_FIELD_COUNT];
+    rec[FACET_MODEL_NDF] = m.ndf, rec[FACET_MODEL_MASKING] = m.masking, rec[FACET_MODEL_FRESNEL] = m.fresnel;
+    rec[FACET_MODEL_DIFFUSE] = m.diffuse;
   }
-  std::vector<float> lights;
-  for (const auto& l : scene.lights) {
-    lights.push_back(l.point ? 1.0f : 0.0f);
-    for (double v : l.vec) lights.push_back(float(v));
-    for (double v : l.rgb) lights.push_back(float(v));
+  std::vector<float> lights(scene.lights.size() * FACET_LIGHT_FIELD_COUNT);
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    float* rec = &lights[i * FACET_LIGHT_FIELD_COUNT];
+    rec[FACET_LIGHT_F_TYPE] = float(l.type);
+    for (int c = 0; c < 3; ++c) rec[FACET_LIGHT_F_VX + c] = float(l.vec[c]), rec[FACET_LIGHT_F_R + c] = float(l.rgb[c]);
   }
+  if (lights.empty()) lights.push_back(0.0f);  // OpenCL has no empty buffers
+  auto input = [&](const auto& v) {
+    return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]),
+                      const_cast<void*>(static_cast<const void*>(v.data())));
+  };
+  const cl::Buffer plane_buf = input(plane_at), mbuf = input(materials), mod = input(models), lbuf = input(lights);
+  const int aov_planes = o.aovs ? FACET_AOV_COUNT : 0;
+  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
+  cl::Buffer status(rt_.context, CL_MEM_WRITE_ONLY, n);
+  cl::Buffer aov(rt_.context, CL_MEM_WRITE_ONLY, std::max(1, aov_planes) * n * sizeof(float));
   int a = 0;
-  cl::Buffer bufs[22] = {plane(Role::Normal, 0), plane(Role::Normal, 1), plane(Role::Normal, 2),
-                         plane(Role::Position, 0), plane(Role::Position, 1), plane(Role::Position, 2),
-                         has_mat ? plane(Role::Material, 0)
-                                 : cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float), ones.data()),
-                         plane(Role::Roughness, 0), plane(Role::DiffuseColor, 0), plane(Role::DiffuseColor, 1),
-                         plane(Role::DiffuseColor, 2), plane(Role::SpecularColor, 0), plane(Role::SpecularColor, 1),
-                         plane(Role::SpecularColor, 2), plane(Role::BaseColor, 0), plane(Role::BaseColor, 1),
-                         plane(Role::BaseColor, 2), plane(Role::Metallic, 0), plane(Role::Anisotropy, 0),
-                         plane(Role::Tangent, 0), plane(Role::Tangent, 1), plane(Role::Tangent, 2)};
-  for (auto& b : bufs) k.setArg(a++, b);
-  for (Role role : {Role::Roughness, Role::DiffuseColor, Role::SpecularColor, Role::Metallic, Role::Anisotropy,
-                    Role::Tangent})
-    k.setArg(a++, int(g.has(role)));
-  if (g.has(Role::Metallic) && !g.has(Role::BaseColor))
-    throw std::runtime_error("the G-buffer has a metallic channel but no base color");
-  cl::Buffer mbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, materials.size() * sizeof(float), materials.data());
-  cl::Buffer mod(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, models.size() * sizeof(cl_int), models.data());
-  cl::Buffer lbuf(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, lights.size() * sizeof(float), lights.data());
+  k.setArg(a++, planes);
+  k.setArg(a++, plane_buf);
+  k.setArg(a++, cl_int(channel_bits(g, nullptr)));
   k.setArg(a++, mbuf);
   k.setArg(a++, mod);
-  k.setArg(a++, int(max_id + 1));
+  k.setArg(a++, cl_int(max_id + 1));
   k.setArg(a++, lbuf);
-  k.setArg(a++, int(scene.lights.size()));
+  k.setArg(a++, cl_int(scene.lights.size()));
   for (double c : scene.camera) k.setArg(a++, float(c));
   k.setArg(a++, cl_uint(n));
-  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
-  cl::Buffer aov(rt_.context, CL_MEM_WRITE_ONLY, (o.aovs ? 9 * n : 1) * sizeof(float));
   k.setArg(a++, out);
-  k.setArg(a++, int(o.aovs ? 9 : 0));
+  k.setArg(a++, status);
+  k.setArg(a++, cl_int(aov_planes));
   k.setArg(a++, aov);
   const size_t local = 128, global = (n + local - 1) / local * local;
   cl::Event ev;
   rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &ev);
   r.rgba.resize(4 * n);
-  rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, 4 * n * sizeof(float), r.rgba.data());
+  r.status.resize(n);
+  rt_.queue.enqueueReadBuffer(out, CL_FALSE, 0, 4 * n * sizeof(float), r.rgba.data());
+  rt_.queue.enqueueReadBuffer(status, CL_FALSE, 0, n, r.status.data());
   if (o.aovs) {
-    r.aov.resize(9 * n);
-    rt_.queue.enqueueReadBuffer(aov, CL_TRUE, 0, 9 * n * sizeof(float), r.aov.data());
+    r.aov.resize(size_t(aov_planes) * n);
+    rt_.queue.enqueueReadBuffer(aov, CL_FALSE, 0, r.aov.size() * sizeof(float), r.aov.data());
   }
+  rt_.queue.finish();
   r.seconds = event_seconds(ev);
-  // Count the pixels of known materials the kernel left transparent (the tests of kernels/shade.cl).
-  // Channel planes are looked up once, not per pixel; an absent channel is a null plane.
-  auto planes = [&](Role role) { return g.has(role) ? &g.planes.at(role) : nullptr; };
-  const auto& N = g.planes.at(Role::Normal);
-  const auto *ids = planes(Role::Material), *rough = planes(Role::Roughness), *diffuse = planes(Role::DiffuseColor),
-             *spec = planes(Role::SpecularColor), *base = planes(Role::BaseColor), *metal = planes(Role::Metallic),
-             *aniso = planes(Role::Anisotropy);
-  auto colour_ok = [](const auto* c, size_t i) {
-    return !c || ((*c)[0][i] >= 0 && (*c)[1][i] >= 0 && (*c)[2][i] >= 0 &&
-                  std::isfinite((*c)[0][i] + (*c)[1][i] + (*c)[2][i]));
-  };
-  auto finite = [](const auto* c, size_t i) { return !c || std::isfinite((*c)[0][i]); };
-  for (size_t i = 0; i < n; ++i) {
-    const int id = ids ? int((*ids)[0][i]) : 1;
-    if (!scene.materials.count(id)) continue;
-    const double l2 = double(N[0][i]) * N[0][i] + double(N[1][i]) * N[1][i] + double(N[2][i]) * N[2][i];
-    const bool normal_ok = l2 > 1e-12 && std::isfinite(l2);
-    const bool rough_ok = !rough || limits::roughness.contains((*rough)[0][i]);
-    const bool values_ok = rough_ok && colour_ok(diffuse, i) && colour_ok(spec, i) &&
-                           (!metal || (colour_ok(base, i) && finite(metal, i))) && finite(aniso, i);
-    if (!normal_ok) ++r.bad_normals;
-    else if (!values_ok) ++r.bad_values;
-  }
+  r.bad_normals = size_t(std::count(r.status.begin(), r.status.end(), uint8_t(FACET_STATUS_BAD_NORMAL)));
+  r.bad_values = size_t(std::count(r.status.begin(), r.status.end(), uint8_t(FACET_STATUS_BAD_VALUE)));
   return r;
 }
 

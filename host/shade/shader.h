@@ -1,5 +1,6 @@
 #pragma once
 // Shades a G-buffer with a scene on the OpenCL device (kernels/shade.cl).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,14 +12,15 @@ namespace facet {
 
 struct ShadeOptions {
   bool specialized = true;  // one model for every material: fixed by defines, with the light count
-  bool aovs = false;        // diffuse RGB, specular RGB, D, G, mean F
+  bool aovs = false;        // FACET_AOV_LIST: diffuse RGB, specular RGB, D, G, mean F
 };
 
 struct ShadeResult {
   int width = 0, height = 0;
   std::vector<float> rgba;  // 4 planes
-  std::vector<float> aov;   // 9 planes when requested
-  size_t bad_normals = 0;   // shaded-material pixels with a zero, NaN or Inf normal: left transparent
+  std::vector<float> aov;   // FACET_AOV_COUNT planes when requested (FACET_AOV_LIST)
+  std::vector<uint8_t> status;  // per pixel, FACET_STATUS_* as the kernel decided it
+  size_t bad_normals = 0;   // pixels of a scene material with a zero, NaN or Inf normal: left transparent
   size_t bad_values = 0;    // ... with a usable normal but a roughness outside [0, 3.16], a negative or
                             // non-finite colour, or a non-finite metallic or anisotropy: left transparent
   double seconds = 0;       // device time

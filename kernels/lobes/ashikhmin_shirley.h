@@ -2,10 +2,11 @@
  * its Fresnel factor, which the caller multiplies in):
  *   f = sqrt((nu + 1)(nv + 1)) / (8π) · (n·h)^E / ((v·h) max(n·l, n·v)),
  *   E = (nu cos²φh + nv sin²φh) / (1 − (n·h)²) = (nu hx² + nv hy²) / (hx² + hy²).
- * At h = n the exponent is 0/0 but (n·h)^E = 1 for any E; E = nu there. */
+ * At h = n the exponent is 0/0 but (n·h)^E = 1 for any E; E = nu there. Its widths are the
+ * Blinn-Phong equivalents of nu and nv (blinn_phong.h), at which it is sampled through Beckmann. */
 #ifndef FACET_LOBES_ASHIKHMIN_SHIRLEY_H
 #define FACET_LOBES_ASHIKHMIN_SHIRLEY_H
-#include "../common/real.h"
+#include "blinn_phong.h"
 
 /* vh, nl, nv are already clamped to >= FACET_COS_MIN by the caller. */
 FACET_FN real ashikhmin_shirley_lobe(v3 h, real vh, real nl, real nv, real nu, real nv_exp) {
@@ -14,6 +15,11 @@ FACET_FN real ashikhmin_shirley_lobe(v3 h, real vh, real nl, real nv, real nu, r
   /* The scaled power times 2^-64 k / (v·h max) (in [2^-69, 2^11]) never passes through subnormals. */
   const real k = sqrt((nu + R(1.0)) * (nv_exp + R(1.0))) * (R(0.125) * FACET_INV_PI);
   return cos_pow_scaled(s2, h.z, e) * (k / (vh * fmax(nl, nv)) * FACET_INV_SCALE);
+}
+
+FACET_FN facet_lobe ashikhmin_shirley_from_width(real ax, real ay) {
+  const real nu = exponent_from_width(ax), nv = exponent_from_width(ay);
+  return lobe_make(width_from_exponent(nu), width_from_exponent(nv), nu, nv, R(0.0));
 }
 
 #endif

@@ -54,6 +54,8 @@ enum facet_diffuse { FACET_DIFFUSE_LIST(FACET_ENUM_DIFFUSE_) FACET_DIFFUSE_COUNT
  * factor: they take no masking term (masking must be NONE). The others are microfacet NDFs. */
 #define FACET_NDF_IS_LOBE(ndf)                                                                  \
   ((ndf) == FACET_NDF_WARD || (ndf) == FACET_NDF_WARD_GMD || (ndf) == FACET_NDF_ASHIKHMIN_SHIRLEY)
+/* The isotropic models take one width, αx (a per-pixel anisotropy does not apply to them). */
+#define FACET_NDF_IS_ISOTROPIC(ndf) ((ndf) == FACET_NDF_GAUSSIAN || (ndf) == FACET_NDF_BLINN_PHONG)
 
 /* Hemisphere integration (kernels/integrate.cl).
  * Quantities:  NDF      ∫ D(m) (n·m) dω_m                                   (over m)
@@ -79,10 +81,13 @@ enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT
  * both ends included, denser near grazing where E changes fastest. */
 #define FACET_MS_TABLE_SIZE 64
 
-/* Parameter layout: the kernels read params[FACET_P_...] from one array of reals.
- *  ALPHA_X/Y   lobe widths (Beckmann, GGX, Ward; Gaussian m is ALPHA_X)
- *  EXPONENT_X/Y  Blinn-Phong exponent (X), Ashikhmin-Shirley nu (X) and nv (Y)
- *  GAUSS_C     the Gaussian NDF's normalization constant c, computed on the host
+/* Parameter layout of a resolved material (host/model/resolved.h packs it): the kernels read
+ * params[FACET_P_...] from one array of reals. Every width-dependent value is resolved already:
+ *  ALPHA_X/Y   the lobe widths after the α → 0 policy, for every model: Beckmann, GGX, Ward's α;
+ *              the Gaussian's m (X = Y); the Beckmann-equivalent widths sqrt(2/(e + 2)) of the
+ *              Blinn-Phong and Ashikhmin-Shirley exponents (masking, sampling, quadrature map)
+ *  EXPONENT_X/Y  Blinn-Phong exponent (X = Y), Ashikhmin-Shirley nu (X) and nv (Y)
+ *  GAUSS_C     the Gaussian NDF's normalization constant c(m)
  *  F0_*        Schlick reflectance at normal incidence, per channel
  *  IOR         dielectric relative index of refraction η (inside / outside)
  *  ETA_*, K_*  conductor complex IOR η + ik, per channel
@@ -110,9 +115,62 @@ enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT = FACET_P_M
  *
  * FACET_TINY guards denominators that only underflow where their numerator is already 0. */
 #define FACET_ALPHA_MIN 1e-4f
+/* The exponent lobes (Blinn-Phong, Ashikhmin-Shirley) given a width: e = 2/α² − 2 with α at least
+ * this, so e <= 888887 stays inside the exponents facet vouches for (limits::exponent). */
+#define FACET_EXPONENT_ALPHA_MIN 0.0015f
 /* The largest roughness accepted (α = r² = 9.99), in flags, scene files and per G-buffer pixel. */
 #define FACET_ROUGHNESS_MAX 3.16f
 #define FACET_COS_MIN 1e-9f
 #define FACET_TINY 1e-30f
+
+/* Shading (kernels/shade.cl, kernels/surface.h, host/shade/shader.cpp).
+ * Input planes: one buffer of float planes of n pixels; plane_at[k] is the position in it of
+ * plane k of this list, or −1 where the G-buffer lacks it. The optional channels are bits of
+ * FACET_CHANNELS in FACET_CHANNEL_LIST order (a specialized program knows which are present). */
+#define FACET_PLANE_LIST(X)                                                                     \
+  X(NORMAL_X) X(NORMAL_Y) X(NORMAL_Z) X(POSITION_X) X(POSITION_Y) X(POSITION_Z) X(MATERIAL)     \
+  X(ROUGHNESS) X(DIFFUSE_R) X(DIFFUSE_G) X(DIFFUSE_B) X(SPECULAR_R) X(SPECULAR_G) X(SPECULAR_B) \
+  X(BASE_R) X(BASE_G) X(BASE_B) X(METALLIC) X(ANISOTROPY) X(TANGENT_X) X(TANGENT_Y) X(TANGENT_Z)
+#define FACET_ENUM_PLANE_(e) FACET_PLANE_##e,
+enum facet_plane { FACET_PLANE_LIST(FACET_ENUM_PLANE_) FACET_PLANE_COUNT };
+/* X(ENUM_SUFFIX, "name", first plane) */
+#define FACET_CHANNEL_LIST(X)                                                                   \
+  X(ROUGHNESS, "roughness", FACET_PLANE_ROUGHNESS) X(DIFFUSE, "diffuse", FACET_PLANE_DIFFUSE_R) \
+  X(SPECULAR, "specular", FACET_PLANE_SPECULAR_R) X(METALLIC, "metallic", FACET_PLANE_METALLIC) \
+  X(ANISOTROPY, "anisotropy", FACET_PLANE_ANISOTROPY) X(TANGENT, "tangent", FACET_PLANE_TANGENT_X)
+#define FACET_ENUM_CHANNEL_(e, s, plane) FACET_CHANNEL_##e,
+enum facet_channel { FACET_CHANNEL_LIST(FACET_ENUM_CHANNEL_) FACET_CHANNEL_COUNT };
+
+/* A material record: FACET_P_COUNT reals per material id (index 0: background), and these ints
+ * per id; NDF < 0 marks an id the scene does not define. */
+#define FACET_MODEL_FIELD_LIST(X) X(NDF) X(MASKING) X(FRESNEL) X(DIFFUSE)
+#define FACET_ENUM_MODEL_FIELD_(e) FACET_MODEL_##e,
+enum facet_model_field { FACET_MODEL_FIELD_LIST(FACET_ENUM_MODEL_FIELD_) FACET_MODEL_FIELD_COUNT };
+
+/* A light record: FACET_LIGHT_FIELD_COUNT reals per light: its type, a direction towards the light
+ * (directional) or a position (point) as V, and RGB irradiance (directional, on a surface facing it)
+ * or intensity (point, 1/d² falloff). */
+#define FACET_LIGHT_TYPE_LIST(X) X(DIRECTIONAL, "directional") X(POINT, "point")
+#define FACET_ENUM_LIGHT_TYPE_(e, s) FACET_LIGHT_##e,
+enum facet_light_type { FACET_LIGHT_TYPE_LIST(FACET_ENUM_LIGHT_TYPE_) FACET_LIGHT_TYPE_COUNT };
+#define FACET_LIGHT_FIELD_LIST(X) X(TYPE) X(VX) X(VY) X(VZ) X(R) X(G) X(B)
+#define FACET_ENUM_LIGHT_FIELD_(e) FACET_LIGHT_F_##e,
+enum facet_light_field { FACET_LIGHT_FIELD_LIST(FACET_ENUM_LIGHT_FIELD_) FACET_LIGHT_FIELD_COUNT };
+
+/* What the shading kernel made of each pixel (its status plane). X(ENUM_SUFFIX, "name") */
+#define FACET_STATUS_LIST(X)                                                                    \
+  X(OK, "ok") X(BACKGROUND, "background") X(UNKNOWN_MATERIAL, "unknown material")               \
+  X(BAD_NORMAL, "bad normal") X(BAD_VALUE, "bad value")
+#define FACET_ENUM_STATUS_(e, s) FACET_STATUS_##e,
+enum facet_status { FACET_STATUS_LIST(FACET_ENUM_STATUS_) FACET_STATUS_COUNT };
+
+/* Output planes of the AOVs, X(ENUM_SUFFIX, "EXR channel"): the diffuse and specular radiance,
+ * and D, G and the mean F summed over the lights. */
+#define FACET_AOV_LIST(X)                                                                       \
+  X(DIFFUSE_R, "diffuse.R") X(DIFFUSE_G, "diffuse.G") X(DIFFUSE_B, "diffuse.B")                 \
+  X(SPECULAR_R, "specular.R") X(SPECULAR_G, "specular.G") X(SPECULAR_B, "specular.B")           \
+  X(D, "D.X") X(G, "G.X") X(F, "F.X")
+#define FACET_ENUM_AOV_(e, s) FACET_AOV_##e,
+enum facet_aov { FACET_AOV_LIST(FACET_ENUM_AOV_) FACET_AOV_COUNT };
 
 #endif

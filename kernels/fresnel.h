@@ -1,8 +1,8 @@
 /* Fresnel reflectance F(c), c = v·h = l·h, per RGB channel. Every form tends to 1 at grazing. */
 #ifndef FACET_FRESNEL_H
 #define FACET_FRESNEL_H
-#include "../common/real.h"
-#include "../shared/model.h"
+#include "common/real.h"
+#include "shared/model.h"
 
 /* Schlick 1994, eq. 15:  F = F0 + (1 − F0)(1 − c)⁵. */
 FACET_FN real fresnel_schlick(real c, real f0) {
@@ -30,14 +30,14 @@ FACET_FN real fresnel_dielectric(real c, real eta) {
 
 /* Exact conductor Fresnel for complex IOR n = η + ik (relative to the outside medium), from the
  * amplitude coefficients (Born & Wolf; pbrt-v4 FrComplex) rearranged so that nothing cancels as
- * n → 1 (the real form of pbrt-v3 went negative there: facet check, issue 5). With e = n² − 1,
+ * n → 1 (the real-arithmetic form goes negative there). With e = n² − 1,
  * formed as (η − 1)(η + 1) − k² + 2iηk, and g = sqrt(e + c²) = sqrt(n² − s²) (= n cos θt), s² = 1 − c²:
  *   r⊥ = (c − g)/(c + g) = −e/(c + g)²
  *   r∥ = (n²c − g)/(n²c + g) = e (c²(n² + 1) − 1)/(n²c + g)²
  *   F = (|r⊥|² + |r∥|²)/2,  non-negative by construction.
  * n² = (η − k)(η + k) + 2iηk and s² = (1 − c)(1 + c) are formed directly, and Re g² takes whichever of
  * e + c² and n² − s² has the smaller terms: each cancels at one end (n → 1 at grazing c; η = 0.01 at
- * normal incidence, where e + c² made F 6e-4 wrong in float: facet check at limits::eta's end). */
+ * normal incidence, where e + c² is 6e-4 wrong in float). */
 typedef struct { real re, im; } cplx;
 FACET_FN cplx cx_make(real re, real im) { cplx z; z.re = re; z.im = im; return z; }
 FACET_FN real cx_norm2(cplx z) { return z.re * z.re + z.im * z.im; }
@@ -63,7 +63,7 @@ FACET_FN real fresnel_conductor(real c, real eta, real k) {
   const real rs = e2 / fmax(cg * cg, (real)FACET_TINY);
   const real rp = e2 * q / fmax(pg * pg, (real)FACET_TINY);
   /* k = 0 past the critical angle (η < 1): total internal reflection, F = 1 exactly; the
-   * expression above reaches it only to ~100 ulp (facet check --full). */
+   * expression above reaches it only to ~100 ulp. */
   const int tir = k == R(0.0) && g2 <= R(0.0);
   return tir ? R(1.0) : fmin(R(0.5) * (rs + rp), R(1.0));
 }

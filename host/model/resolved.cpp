@@ -1,0 +1,64 @@
+#include "model/resolved.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/gaussian_c.h"
+
+namespace facet {
+
+namespace {
+double clamped(double a) { return std::max(a, double(FACET_ALPHA_MIN)); }
+double width_of_exponent(double e) { return std::sqrt(2 / (e + 2)); }  // Walter 2007, sec. 5.2
+}  // namespace
+
+ResolvedMaterial resolve(const Material& m) {
+  validate(m);
+  ResolvedMaterial r;
+  r.material = m;
+  switch (m.ndf) {
+  case FACET_NDF_GAUSSIAN:
+    r.alpha_x = r.alpha_y = clamped(m.alpha_x);
+    r.gaussian_c = gaussian_normalization(r.alpha_x);
+    break;
+  case FACET_NDF_BLINN_PHONG:
+    r.exponent_x = r.exponent_y = m.exponent_x;
+    r.alpha_x = r.alpha_y = width_of_exponent(m.exponent_x);
+    break;
+  case FACET_NDF_ASHIKHMIN_SHIRLEY:
+    r.exponent_x = m.exponent_x, r.exponent_y = m.exponent_y;
+    r.alpha_x = width_of_exponent(m.exponent_x), r.alpha_y = width_of_exponent(m.exponent_y);
+    break;
+  default: r.alpha_x = clamped(m.alpha_x), r.alpha_y = clamped(m.alpha_y);
+  }
+  auto& p = r.params;
+  p[FACET_P_ALPHA_X] = r.alpha_x;
+  p[FACET_P_ALPHA_Y] = r.alpha_y;
+  p[FACET_P_EXPONENT_X] = r.exponent_x;
+  p[FACET_P_EXPONENT_Y] = r.exponent_y;
+  p[FACET_P_GAUSS_C] = r.gaussian_c;
+  for (int c = 0; c < 3; ++c) {
+    p[FACET_P_F0_R + c] = m.f0[c];
+    p[FACET_P_ETA_R + c] = m.eta[c];
+    p[FACET_P_K_R + c] = m.k[c];
+    p[FACET_P_DIFFUSE_R + c] = m.diffuse_albedo[c];
+    p[FACET_P_MS_F_R + c] = m.ms_f[c];
+  }
+  p[FACET_P_IOR] = m.ior;
+  p[FACET_P_COMPENSATE] = m.compensate ? 1 : 0;
+  p[FACET_P_MS_EAVG] = m.ms_eavg;
+  for (int k = 0; k < FACET_MS_TABLE_SIZE; ++k) p[FACET_P_MS_TABLE + k] = m.ms_table[k];
+  return r;
+}
+
+std::vector<std::pair<std::string, std::string>> model_defines(const Material& m) {
+  return {{"FACET_NDF", std::to_string(m.ndf)},
+          {"FACET_MASKING", std::to_string(m.masking)},
+          {"FACET_FRESNEL", std::to_string(m.fresnel)},
+          {"FACET_DIFFUSE", std::to_string(m.diffuse)},
+          {"FACET_COMPENSATE", m.compensate ? "1" : "0"}};
+}
+
+std::array<double, FACET_P_COUNT> pack_params(const Material& m) { return resolve(m).params; }
+
+}  // namespace facet

@@ -1,0 +1,52 @@
+/* Beckmann, anisotropic: the NDF, its exact Smith Λ, Walter's rational Λ, and its sampler.
+ * Walter et al. 2007, eq. 25; Heitz 2014, eq. 83:
+ *   D(h) = exp(−(hx²/αx² + hy²/αy²) / hz²) / (π αx αy hz⁴)
+ * The Gaussian, Blinn-Phong and Ward lobes use its Λ and its sampler at their own widths. */
+#ifndef FACET_LOBES_BECKMANN_H
+#define FACET_LOBES_BECKMANN_H
+#include "widths.h"
+#include "../sampling/slope.h"
+
+/* 2^64 D (real.h: FACET_SCALE); <= 2^64 / (π αx αy), finite in float for α >= FACET_ALPHA_MIN.
+ * The denominator only underflows where the exponential is already 0. */
+FACET_FN real beckmann_D_scaled(v3 h, real ax, real ay) {
+  const real z2 = h.z * h.z;
+  const real t = (sqr(h.x / ax) + sqr(h.y / ay)) / z2;
+  return exp_neg_scaled(t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY);
+}
+
+FACET_FN real beckmann_D(v3 h, real ax, real ay) { return beckmann_D_scaled(h, ax, ay) * FACET_INV_SCALE; }
+
+/* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²),
+ * capped at 1e15 (w on the normal, where q = 0): there Λ is exactly 0 in any precision. */
+FACET_FN real beckmann_a(v3 w, real ax, real ay) {
+  const real q = sqr(ax * w.x) + sqr(ay * w.y);
+  return fmin(w.z / sqrt(fmax(q, (real)FACET_TINY)), R(1e15));
+}
+
+/* Exact Smith Λ (Walter 2007, eq. 27 / Heitz 2014, eq. 83):
+ *   Λ = (erf(a) − 1)/2 + exp(−a²)/(2a√π) = (exp(−a²)/(a√π) − erfc(a)) / 2
+ * erfc avoids forming erf(a) − 1. */
+FACET_FN real beckmann_lambda(v3 w, real ax, real ay) {
+  const real a = beckmann_a(w, ax, ay);
+  return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - erfc(a));
+}
+
+/* Walter 2007, eq. 27: the rational approximation of Beckmann's Λ, zero for a >= 1.6. */
+FACET_FN real beckmann_lambda_walter(v3 w, real ax, real ay) {
+  const real a = beckmann_a(w, ax, ay);
+  const real l = (R(1.0) - R(1.259) * a + R(0.396) * a * a) / (R(3.535) * a + R(2.181) * a * a);
+  return a < R(1.6) ? l : R(0.0);
+}
+
+/* ρ² = −log(1 − u) samples D·cos exactly (Walter 2007, eq. 28); pdf D·cos. */
+FACET_FN v3 beckmann_sample(real u1, real u2, real ax, real ay) {
+  return m_from_slope(sqrt(-log1p(-u1)), R(2.0) * FACET_PI * u2, ax, ay);
+}
+FACET_FN real beckmann_pdf(v3 m, real ax, real ay) { return beckmann_D(m, ax, ay) * m.z; }
+
+FACET_FN facet_lobe beckmann_from_width(real ax, real ay) {
+  return lobe_make(width_clamp(ax), width_clamp(ay), R(0.0), R(0.0), R(0.0));
+}
+
+#endif

@@ -1,0 +1,22 @@
+/* The width-dependent constants of a specular lobe, resolved once per material (host) or per
+ * pixel (a roughness channel: facet_lobe_from_width in lobe.h). Every lobe file reads its
+ * parameters from here, so a width means the same thing wherever it comes from. */
+#ifndef FACET_LOBES_WIDTHS_H
+#define FACET_LOBES_WIDTHS_H
+#include "../common/real.h"
+#include "../shared/model.h"
+
+typedef struct {
+  real ax, ay; /* widths along the tangent and bitangent (masking, sampling, quadrature map) */
+  real ex, ey; /* exponents: Blinn-Phong e (ex = ey), Ashikhmin-Shirley nu (ex) and nv (ey) */
+  real c;      /* the Gaussian's normalization constant */
+} facet_lobe;
+
+FACET_FN facet_lobe lobe_make(real ax, real ay, real ex, real ey, real c) {
+  facet_lobe a; a.ax = ax; a.ay = ay; a.ex = ex; a.ey = ey; a.c = c; return a;
+}
+
+/* A width after the α → 0 policy (shared/model.h: FACET_ALPHA_MIN). */
+FACET_FN real width_clamp(real a) { return fmax(a, (real)FACET_ALPHA_MIN); }
+
+#endif

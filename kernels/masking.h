@@ -1,0 +1,54 @@
+/* Masking-shadowing: one G1(w) per masking model, and G(l, v) built on it. The lobe's widths
+ * come from facet_lobe (lobes/widths.h); for Blinn-Phong and the Gaussian they are the
+ * equivalent Beckmann widths. Cosines are clamped to >= FACET_COS_MIN by the callers. */
+#ifndef FACET_MASKING_H
+#define FACET_MASKING_H
+#include "lobe.h"
+
+typedef struct { real g1v, g1l, g; } facet_masking_terms;
+
+FACET_FN facet_masking_terms masking_make(real g1v, real g1l, real g) {
+  facet_masking_terms m; m.g1v = g1v; m.g1l = g1l; m.g = g; return m;
+}
+
+/* Cook & Torrance 1982, eq. 3 (the V-cavity, Blinn 1977): G1(w) = min(1, 2 (n·m)(n·w)/(w·m)). */
+FACET_FN real vcavity_G1(real nm, real nw, real wm) { return fmin(R(1.0), R(2.0) * nm * nw / wm); }
+
+/* Schlick 1994, eq. 19: G1 = μ / (μ (1 − k) + k), k = α sqrt(2/π) (fitted to Beckmann's Smith G1).
+ * Anisotropic widths enter through α = sqrt(αx αy). */
+FACET_FN real schlick_smith_G1(real mu, facet_lobe a) {
+  const real k = sqrt(a.ax * a.ay) * R(0.797884560802865355879); /* sqrt(2/π) */
+  return mu / (mu * (R(1.0) - k) + k);
+}
+
+/* G1(w) for the microfacet normal m, nm = n·m, wm = w·m (> 0). Kelemen has no G1 (1). */
+FACET_FN real facet_G1(int masking, int ndf, facet_lobe a, v3 w, real nm, real wm) {
+  switch (FACET_USES_MASKING(masking) ? masking : FACET_MASKING_NONE) {
+  case FACET_MASKING_COOK_TORRANCE:
+  case FACET_MASKING_COOK_TORRANCE_PRODUCT: return vcavity_G1(nm, w.z, wm);
+  case FACET_MASKING_SMITH:
+  case FACET_MASKING_SMITH_CORRELATED: return facet_smith_G1(ndf, a, w);
+  case FACET_MASKING_SMITH_WALTER: return R(1.0) / (R(1.0) + beckmann_lambda_walter(w, a.ax, a.ay));
+  case FACET_MASKING_SCHLICK_SMITH: return schlick_smith_G1(w.z, a);
+  default: return R(1.0);
+  }
+}
+
+/* G1(v), G1(l) and G(l, v) at the half vector h (nh = n·h, vh = v·h = l·h); len2 = |l + v|². */
+FACET_FN facet_masking_terms facet_masking(int masking, int ndf, facet_lobe a, v3 l, v3 v, real nh, real vh,
+                                           real len2) {
+  masking = FACET_USES_MASKING(masking) ? masking : FACET_MASKING_NONE;
+  if (masking == FACET_MASKING_SMITH_CORRELATED) {
+    /* Heitz 2014, eq. 99: G2 = 1 / (1 + Λ(v) + Λ(l)). */
+    const real lv = facet_smith_lambda(ndf, a, v), ll = facet_smith_lambda(ndf, a, l);
+    return masking_make(R(1.0) / (R(1.0) + lv), R(1.0) / (R(1.0) + ll), R(1.0) / (R(1.0) + lv + ll));
+  }
+  if (masking == FACET_MASKING_KELEMEN)
+    /* Kelemen & Szirmay-Kalos 2001: G = 2 n·l n·v / (1 + l·v) = 4 n·l n·v / |l + v|² for unit
+     * vectors; the second form does not cancel as v → −l. It is <= (n·h)² <= 1. No G1. */
+    return masking_make(R(1.0), R(1.0), fmin(R(4.0) * l.z * v.z / len2, R(1.0)));
+  const real g1v = facet_G1(masking, ndf, a, v, nh, vh), g1l = facet_G1(masking, ndf, a, l, nh, vh);
+  return masking_make(g1v, g1l, masking == FACET_MASKING_COOK_TORRANCE ? fmin(g1v, g1l) : g1v * g1l);
+}
+
+#endif

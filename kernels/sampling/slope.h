@@ -1,0 +1,64 @@
+/* Microfacet normals m from slopes. Slope space (Heitz 2014, sec. 2): a slope s maps to
+ * m = normalize(−s_x, −s_y, 1), and dω_m = cos³θ_m d²s. Stretching unit-width slopes by (αx, αy)
+ * gives the anisotropic lobes; the NDF samplers (lobes/) and the quadrature map below use it. */
+#ifndef FACET_SAMPLING_SLOPE_H
+#define FACET_SAMPLING_SLOPE_H
+#include "../common/real.h"
+
+/* m from the slope (ρ cosφ αx, ρ sinφ αy); also returns cos θ_m. */
+FACET_FN v3 m_from_slope(real rho, real phi, real ax, real ay) {
+  const real sx = rho * cos(phi) * ax, sy = rho * sin(phi) * ay;
+  const real inv = rsqrt(R(1.0) + sx * sx + sy * sy);
+  return v3_make(-sx * inv, -sy * inv, inv);
+}
+
+/* The quadrature map, in units of α: φ = 2πu2, and the slope radius ρ ∈ [0, ρ_max(φ)) from u1.
+ * Not any NDF's inverse CDF, so that integrating D over it tests D. Returns m and the Jacobian
+ * dω_m/(du1 du2) in *jac:  dω = cos³θ d²s,  d²s = αx αy ρ dρ dφ,  dφ = 2π du2.
+ * clip cuts ρ, for each φ, to where the integrand can be non-zero, so that the rule never
+ * straddles a discontinuity: SLOPE_CLIP_FACING keeps o·m > 0 (furnace), SLOPE_CLIP_REFLECT
+ * keeps l = reflect(o, m) above the horizon (albedo). With s = ρ (A, B), A = −αx cosφ,
+ * B = −αy sinφ, P = o_x A + o_y B, Q = A² + B²:
+ *   o·m > 0      ⟺ 1 + ρP/o_z > 0          → ρ < o_z / (−P)                  (if P < 0)
+ *   (l)_z > 0    ⟺ o_z Q ρ² − 2Pρ − o_z < 0 → ρ < (P + sqrt(P² + o_z² Q)) / (o_z Q)
+ * The radius maps by ρ = t/(1 − t), t = u1 t_max, t_max = ρ_max/(1 + ρ_max), dρ = t_max du1/(1 − t)²,
+ * except for a cut beyond SLOPE_LOG_MAP_FROM lobe widths: there w = ln(1 + ρ) = u1 ln(1 + ρ_max),
+ * dρ = (1 + ρ) ln(1 + ρ_max) du1. A far cut (up to ~2/(α o_z) lobe widths at grazing o) puts the
+ * integrand's fall to 0 (G → 0 as l reaches the horizon) inside the last 1/ρ_max of the t interval,
+ * past the last node of any rule, where |Q_n − Q_{n/2}| cannot see it; in w its decades are evenly
+ * spaced. The logarithm costs log1p + expm1 per point, so nearer cuts keep the t map. */
+#define SLOPE_LOG_MAP_FROM R(64.0)
+#define SLOPE_CUT_MAX R(1e8)
+#define SLOPE_CLIP_NONE 0
+#define SLOPE_CLIP_FACING 1
+#define SLOPE_CLIP_REFLECT 2
+FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* jac) {
+  const real phi = R(2.0) * FACET_PI * u2;
+  const real A = -ax * cos(phi), B = -ay * sin(phi);
+  const real P = o.x * A + o.y * B, Q = A * A + B * B;
+  const real S = sqrt(P * P + o.z * o.z * Q);
+  /* The larger root in a form without cancellation for either sign of P. */
+  const real rho_reflect = P >= R(0.0) ? (P + S) / (o.z * Q) : o.z / (S - P);
+  const real rho_facing = P < R(0.0) ? o.z / (-P) : R(0.0);
+  const real rho_max = clip == SLOPE_CLIP_REFLECT ? rho_reflect : rho_facing;
+  /* A cut beyond SLOPE_CUT_MAX lobe widths (up to inf when P underflows at θo ~ 1e-33) is no cut:
+   * the lobe's mass out there is < 1e-16, and an infinite span would turn m into NaN. */
+  const int cut = ((clip == SLOPE_CLIP_REFLECT) | ((clip == SLOPE_CLIP_FACING) & (P < R(0.0)))) &
+                  (rho_max < SLOPE_CUT_MAX);
+  real rho, drho;
+  if (cut & (rho_max > SLOPE_LOG_MAP_FROM)) {
+    const real log_span = log1p(rho_max);
+    rho = expm1(u1 * log_span);
+    drho = (R(1.0) + rho) * log_span;
+  } else {
+    const real t_max = cut ? rho_max / (R(1.0) + rho_max) : R(1.0);
+    const real t = u1 * t_max, one_minus = R(1.0) - t;
+    rho = t / one_minus;
+    drho = t_max / (one_minus * one_minus);
+  }
+  const v3 m = m_from_slope(rho, phi, ax, ay);
+  *jac = m.z * m.z * m.z * ax * ay * rho * drho * (R(2.0) * FACET_PI);
+  return m;
+}
+
+#endif

@@ -1,0 +1,131 @@
+/* A G-buffer pixel as the shading kernel sees it: its status, its shading frame, the direction
+ * to the camera and its material, with the pixel's channels applied to the scene's material.
+ * Planes and channels: FACET_PLANE_LIST and FACET_CHANNEL_LIST of shared/model.h. */
+#ifndef FACET_SURFACE_H
+#define FACET_SURFACE_H
+#include "brdf.h"
+#include "specialize.h"
+
+/* The optional channels present: fixed by FACET_CHANNELS in a specialized build. */
+#ifdef FACET_CHANNELS
+#define FACET_HAS_CHANNEL(c) ((FACET_CHANNELS >> (c)) & 1)
+#else
+#define FACET_HAS_CHANNEL(c) ((channels >> (c)) & 1)
+#endif
+
+typedef struct {
+  int status;  /* FACET_STATUS_*: only OK pixels are shaded */
+  v3 P;        /* position (world) */
+  v3 T, B, N;  /* the shading frame (world) */
+  v3 v;        /* towards the camera, in the frame */
+  facet_material mat;
+} facet_surface;
+
+/* An orthonormal basis around a unit n (Duff et al. 2017, "Building an Orthonormal Basis,
+ * Revisited", listing 3): continuous except at n = −z, where it still returns a valid frame. */
+FACET_FN void basis(v3 n, v3* t, v3* b) {
+  const real sign = n.z >= R(0.0) ? R(1.0) : R(-1.0);
+  const real a = R(-1.0) / (sign + n.z);
+  const real c = n.x * n.y * a;
+  *t = v3_make(R(1.0) + sign * n.x * n.x * a, sign * c, -sign * n.x);
+  *b = v3_make(c, sign + n.y * n.y * a, -n.y);
+}
+
+FACET_FN v3 to_local(v3 w, v3 t, v3 b, v3 n) { return v3_make(v3_dot(w, t), v3_dot(w, b), v3_dot(w, n)); }
+
+FACET_FN v3 normalized(v3 w) {
+  const real inv = rsqrt(fmax(v3_dot(w, w), (real)FACET_TINY));
+  return v3_make(w.x * inv, w.y * inv, w.z * inv);
+}
+
+/* A colour from a G-buffer: non-negative and finite (false for NaN). */
+FACET_FN int rgb_ok(float r, float g, float b) { return r >= 0.0f && g >= 0.0f && b >= 0.0f && isfinite(r + g + b); }
+
+/* Pixel i of n. plane_at[k] is the position of plane k in `planes`; an absent plane points at a
+ * present one, so that every read is in bounds (its value is not used). models holds
+ * FACET_MODEL_FIELD_COUNT ints per material id, materials FACET_P_COUNT reals. */
+FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant const int* plane_at, uint n, uint i,
+                                        int channels, __constant const real* materials, __constant const int* models,
+                                        int n_materials, v3 camera) {
+#define AT(k) planes[(size_t)plane_at[FACET_PLANE_##k] * n + i]
+  const int has_rough = FACET_HAS_CHANNEL(FACET_CHANNEL_ROUGHNESS), has_diffuse = FACET_HAS_CHANNEL(FACET_CHANNEL_DIFFUSE);
+  const int has_spec = FACET_HAS_CHANNEL(FACET_CHANNEL_SPECULAR), has_metallic = FACET_HAS_CHANNEL(FACET_CHANNEL_METALLIC);
+  const int has_aniso = FACET_HAS_CHANNEL(FACET_CHANNEL_ANISOTROPY), has_tangent = FACET_HAS_CHANNEL(FACET_CHANNEL_TANGENT);
+  facet_surface s;
+  const float nx = AT(NORMAL_X), ny = AT(NORMAL_Y), nz = AT(NORMAL_Z);
+  const int id = (int)AT(MATERIAL);
+  const int in_table = id > 0 && id < n_materials;
+  const int known = in_table && models[(in_table ? id : 0) * FACET_MODEL_FIELD_COUNT + FACET_MODEL_NDF] >= 0;
+  const real nlen2 = (real)nx * nx + (real)ny * ny + (real)nz * nz;
+  const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
+  /* Bad values: a roughness outside [0, FACET_ROUGHNESS_MAX], a negative or non-finite colour,
+   * a non-finite metallic or anisotropy. Comparisons are false for NaN, so each test fails on it. */
+  const real r_in = has_rough ? (real)AT(ROUGHNESS) : R(0.0);
+  const int values_ok = (r_in >= R(0.0)) & (r_in <= (real)FACET_ROUGHNESS_MAX) &
+                        (!has_diffuse | rgb_ok(AT(DIFFUSE_R), AT(DIFFUSE_G), AT(DIFFUSE_B))) &
+                        (!has_spec | rgb_ok(AT(SPECULAR_R), AT(SPECULAR_G), AT(SPECULAR_B))) &
+                        (!has_metallic | (rgb_ok(AT(BASE_R), AT(BASE_G), AT(BASE_B)) & isfinite(AT(METALLIC)))) &
+                        (!has_aniso | isfinite(AT(ANISOTROPY)));
+  s.status = id == 0     ? FACET_STATUS_BACKGROUND
+             : !known    ? FACET_STATUS_UNKNOWN_MATERIAL
+             : !normal_ok ? FACET_STATUS_BAD_NORMAL
+             : !values_ok ? FACET_STATUS_BAD_VALUE
+                          : FACET_STATUS_OK;
+  const int lit = s.status == FACET_STATUS_OK;
+
+  const real inv_n = rsqrt(lit ? nlen2 : R(1.0));
+  s.N = v3_make(nx * inv_n, ny * inv_n, nz * inv_n);
+  basis(s.N, &s.T, &s.B);
+  if (has_tangent) { /* the tangent channel, made orthogonal to N (Gram-Schmidt) */
+    const v3 t0 = v3_make(AT(TANGENT_X), AT(TANGENT_Y), AT(TANGENT_Z));
+    const real tn = v3_dot(t0, s.N);
+    const v3 t1 = v3_make(t0.x - tn * s.N.x, t0.y - tn * s.N.y, t0.z - tn * s.N.z);
+    if (v3_dot(t1, t1) > R(1e-12)) {
+      s.T = normalized(t1);
+      s.B = v3_make(s.N.y * s.T.z - s.N.z * s.T.y, s.N.z * s.T.x - s.N.x * s.T.z, s.N.x * s.T.y - s.N.y * s.T.x);
+    }
+  }
+  s.P = v3_make(AT(POSITION_X), AT(POSITION_Y), AT(POSITION_Z));
+  s.v = to_local(normalized(v3_make(camera.x - s.P.x, camera.y - s.P.y, camera.z - s.P.z)), s.T, s.B, s.N);
+
+  /* The material: the scene's, with the pixel's channels in place of its values. Every pixel
+   * gets a Lambert term, zero where neither the material nor a channel gives one. */
+  const int mid = lit ? id : 0;
+  __constant const int* model = models + mid * FACET_MODEL_FIELD_COUNT;
+#ifdef FACET_NDF
+  const int ndf = FACET_NDF, masking = FACET_MASKING, fresnel = FACET_FRESNEL;
+#else
+  const int ndf = model[FACET_MODEL_NDF], masking = model[FACET_MODEL_MASKING], fresnel = model[FACET_MODEL_FRESNEL];
+#endif
+  s.mat = facet_material_make(ndf, masking, fresnel, FACET_DIFFUSE_LAMBERT, 0, materials + mid * FACET_P_COUNT);
+  if (model[FACET_MODEL_DIFFUSE] != FACET_DIFFUSE_LAMBERT) s.mat.kd = rgb_splat(R(0.0));
+  const int anisotropic = has_aniso & !FACET_NDF_IS_ISOTROPIC(ndf);
+  if (has_rough | anisotropic) {
+    /* Roughness: α = r² (Blender, Filament, glTF). Anisotropy a in [−1, 1]: αt = α(1 + a),
+     * αb = α(1 − a) (Kulla & Conty 2017). The model derives everything else from the widths. */
+    const real r = lit ? r_in : R(0.0);
+    real ax = has_rough ? r * r : s.mat.lobe.ax, ay = has_rough ? r * r : s.mat.lobe.ay;
+    if (anisotropic) {
+      const real an = clamp((real)AT(ANISOTROPY), R(-1.0), R(1.0)), a0 = sqrt(ax * ay);
+      ax = a0 * (R(1.0) + an);
+      ay = a0 * (R(1.0) - an);
+    }
+    s.mat.lobe = facet_lobe_from_width(ndf, ax, ay);
+  }
+  if (has_spec) s.mat.tint = rgb_make(AT(SPECULAR_R), AT(SPECULAR_G), AT(SPECULAR_B));
+  if (has_diffuse) s.mat.kd = rgb_make(AT(DIFFUSE_R), AT(DIFFUSE_G), AT(DIFFUSE_B));
+  if (has_metallic) {
+    /* Metallic workflow (glTF 2.0, Filament): diffuse = base (1 − m), Schlick's Fresnel with
+     * F0 = 0.04 (1 − m) + base m in place of the material's. */
+    const real mt = clamp((real)AT(METALLIC), R(0.0), R(1.0));
+    const rgb base = rgb_make(AT(BASE_R), AT(BASE_G), AT(BASE_B));
+    s.mat.fresnel = FACET_FRESNEL_SCHLICK;
+    s.mat.f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
+                        R(0.04) * (R(1.0) - mt) + base.b * mt);
+    s.mat.kd = rgb_scale(base, R(1.0) - mt);
+  }
+#undef AT
+  return s;
+}
+
+#endif
