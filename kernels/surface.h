@@ -1,16 +1,16 @@
 /* A G-buffer pixel as the shading kernel sees it: its status, its shading frame, the direction
  * to the camera and its material, with the pixel's channels applied to the scene's material.
- * Planes and channels: FACET_PLANE_LIST and FACET_CHANNEL_LIST of shared/model.h. */
+ * Roles and planes: FACET_ROLE_LIST and FACET_PLANE of shared/model.h. */
 #ifndef FACET_SURFACE_H
 #define FACET_SURFACE_H
 #include "brdf.h"
 #include "specialize.h"
 
-/* The optional channels present: fixed by FACET_CHANNELS in a specialized build. */
+/* The roles present: fixed by FACET_CHANNELS in a specialized build. */
 #ifdef FACET_CHANNELS
-#define FACET_HAS_CHANNEL(c) ((FACET_CHANNELS >> (c)) & 1)
+#define FACET_HAS_ROLE(r) ((FACET_CHANNELS >> FACET_ROLE_##r) & 1)
 #else
-#define FACET_HAS_CHANNEL(c) ((channels >> (c)) & 1)
+#define FACET_HAS_ROLE(r) ((channels >> FACET_ROLE_##r) & 1)
 #endif
 
 typedef struct {
@@ -41,31 +41,31 @@ FACET_FN v3 normalized(v3 w) {
 /* A colour from a G-buffer: non-negative and finite (false for NaN). */
 FACET_FN int rgb_ok(float r, float g, float b) { return r >= 0.0f && g >= 0.0f && b >= 0.0f && isfinite(r + g + b); }
 
-/* Pixel i of n. plane_at[k] is the position of plane k in `planes`; an absent plane points at a
- * present one, so that every read is in bounds (its value is not used). models holds
+/* Pixel i of n. plane_at[FACET_PLANE(role, c)] is the position of that plane in `planes`; an absent
+ * plane points at a present one, so that every read is in bounds (its value is not used). models holds
  * FACET_MODEL_FIELD_COUNT ints per material id, materials FACET_P_COUNT reals. */
 FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant const int* plane_at, uint n, uint i,
                                         int channels, __constant const real* materials, __constant const int* models,
                                         int n_materials, v3 camera) {
-#define AT(k) planes[(size_t)plane_at[FACET_PLANE_##k] * n + i]
-  const int has_rough = FACET_HAS_CHANNEL(FACET_CHANNEL_ROUGHNESS), has_diffuse = FACET_HAS_CHANNEL(FACET_CHANNEL_DIFFUSE);
-  const int has_spec = FACET_HAS_CHANNEL(FACET_CHANNEL_SPECULAR), has_metallic = FACET_HAS_CHANNEL(FACET_CHANNEL_METALLIC);
-  const int has_aniso = FACET_HAS_CHANNEL(FACET_CHANNEL_ANISOTROPY), has_tangent = FACET_HAS_CHANNEL(FACET_CHANNEL_TANGENT);
+#define AT(role, c) planes[(size_t)plane_at[FACET_PLANE(FACET_ROLE_##role, c)] * n + i]
+  const int has_rough = FACET_HAS_ROLE(ROUGHNESS), has_diffuse = FACET_HAS_ROLE(DIFFUSE);
+  const int has_spec = FACET_HAS_ROLE(SPECULAR), has_metallic = FACET_HAS_ROLE(METALLIC);
+  const int has_aniso = FACET_HAS_ROLE(ANISOTROPY), has_tangent = FACET_HAS_ROLE(TANGENT);
   facet_surface s;
-  const float nx = AT(NORMAL_X), ny = AT(NORMAL_Y), nz = AT(NORMAL_Z);
-  const int id = (int)AT(MATERIAL);
+  const float nx = AT(NORMAL, 0), ny = AT(NORMAL, 1), nz = AT(NORMAL, 2);
+  const int id = (int)AT(MATERIAL, 0);
   const int in_table = id > 0 && id < n_materials;
   const int known = in_table && models[(in_table ? id : 0) * FACET_MODEL_FIELD_COUNT + FACET_MODEL_NDF] >= 0;
   const real nlen2 = (real)nx * nx + (real)ny * ny + (real)nz * nz;
   const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
   /* Bad values: a roughness outside [0, FACET_ROUGHNESS_MAX], a negative or non-finite colour,
    * a non-finite metallic or anisotropy. Comparisons are false for NaN, so each test fails on it. */
-  const real r_in = has_rough ? (real)AT(ROUGHNESS) : R(0.0);
+  const real r_in = has_rough ? (real)AT(ROUGHNESS, 0) : R(0.0);
   const int values_ok = (r_in >= R(0.0)) & (r_in <= (real)FACET_ROUGHNESS_MAX) &
-                        (!has_diffuse | rgb_ok(AT(DIFFUSE_R), AT(DIFFUSE_G), AT(DIFFUSE_B))) &
-                        (!has_spec | rgb_ok(AT(SPECULAR_R), AT(SPECULAR_G), AT(SPECULAR_B))) &
-                        (!has_metallic | (rgb_ok(AT(BASE_R), AT(BASE_G), AT(BASE_B)) & isfinite(AT(METALLIC)))) &
-                        (!has_aniso | isfinite(AT(ANISOTROPY)));
+                        (!has_diffuse | rgb_ok(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2))) &
+                        (!has_spec | rgb_ok(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2))) &
+                        (!has_metallic | (rgb_ok(AT(BASE, 0), AT(BASE, 1), AT(BASE, 2)) & isfinite(AT(METALLIC, 0)))) &
+                        (!has_aniso | isfinite(AT(ANISOTROPY, 0)));
   s.status = id == 0     ? FACET_STATUS_BACKGROUND
              : !known    ? FACET_STATUS_UNKNOWN_MATERIAL
              : !normal_ok ? FACET_STATUS_BAD_NORMAL
@@ -77,7 +77,7 @@ FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant
   s.N = v3_make(nx * inv_n, ny * inv_n, nz * inv_n);
   basis(s.N, &s.T, &s.B);
   if (has_tangent) { /* the tangent channel, made orthogonal to N (Gram-Schmidt) */
-    const v3 t0 = v3_make(AT(TANGENT_X), AT(TANGENT_Y), AT(TANGENT_Z));
+    const v3 t0 = v3_make(AT(TANGENT, 0), AT(TANGENT, 1), AT(TANGENT, 2));
     const real tn = v3_dot(t0, s.N);
     const v3 t1 = v3_make(t0.x - tn * s.N.x, t0.y - tn * s.N.y, t0.z - tn * s.N.z);
     if (v3_dot(t1, t1) > R(1e-12)) {
@@ -85,7 +85,7 @@ FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant
       s.B = v3_make(s.N.y * s.T.z - s.N.z * s.T.y, s.N.z * s.T.x - s.N.x * s.T.z, s.N.x * s.T.y - s.N.y * s.T.x);
     }
   }
-  s.P = v3_make(AT(POSITION_X), AT(POSITION_Y), AT(POSITION_Z));
+  s.P = v3_make(AT(POSITION, 0), AT(POSITION, 1), AT(POSITION, 2));
   s.v = to_local(normalized(v3_make(camera.x - s.P.x, camera.y - s.P.y, camera.z - s.P.z)), s.T, s.B, s.N);
 
   /* The material: the scene's, with the pixel's channels in place of its values. Every pixel
@@ -106,19 +106,19 @@ FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant
     const real r = lit ? r_in : R(0.0);
     real ax = has_rough ? r * r : s.mat.lobe.ax, ay = has_rough ? r * r : s.mat.lobe.ay;
     if (anisotropic) {
-      const real an = clamp((real)AT(ANISOTROPY), R(-1.0), R(1.0)), a0 = sqrt(ax * ay);
+      const real an = clamp((real)AT(ANISOTROPY, 0), R(-1.0), R(1.0)), a0 = sqrt(ax * ay);
       ax = a0 * (R(1.0) + an);
       ay = a0 * (R(1.0) - an);
     }
     s.mat.lobe = facet_lobe_from_width(ndf, ax, ay);
   }
-  if (has_spec) s.mat.tint = rgb_make(AT(SPECULAR_R), AT(SPECULAR_G), AT(SPECULAR_B));
-  if (has_diffuse) s.mat.kd = rgb_make(AT(DIFFUSE_R), AT(DIFFUSE_G), AT(DIFFUSE_B));
+  if (has_spec) s.mat.tint = rgb_make(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2));
+  if (has_diffuse) s.mat.kd = rgb_make(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2));
   if (has_metallic) {
     /* Metallic workflow (glTF 2.0, Filament): diffuse = base (1 − m), Schlick's Fresnel with
      * F0 = 0.04 (1 − m) + base m in place of the material's. */
-    const real mt = clamp((real)AT(METALLIC), R(0.0), R(1.0));
-    const rgb base = rgb_make(AT(BASE_R), AT(BASE_G), AT(BASE_B));
+    const real mt = clamp((real)AT(METALLIC, 0), R(0.0), R(1.0));
+    const rgb base = rgb_make(AT(BASE, 0), AT(BASE, 1), AT(BASE, 2));
     s.mat.fresnel = FACET_FRESNEL_SCHLICK;
     s.mat.f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
                         R(0.04) * (R(1.0) - mt) + base.b * mt);

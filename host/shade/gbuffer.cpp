@@ -10,18 +10,9 @@
 namespace facet {
 
 const std::vector<RoleInfo>& roles() {
-  static const std::vector<RoleInfo> r = {{Role::Normal, "normal", 3, true},
-                                          {Role::Position, "position", 3, false},
-                                          {Role::Material, "material", 1, false},
-                                          {Role::Roughness, "roughness", 1, false},
-                                          {Role::DiffuseColor, "diffuse", 3, false},
-                                          {Role::SpecularColor, "specular", 3, false},
-                                          {Role::Depth, "depth", 1, false},
-                                          {Role::View, "view", 3, false},
-                                          {Role::BaseColor, "base", 3, false},
-                                          {Role::Metallic, "metallic", 1, false},
-                                          {Role::Anisotropy, "anisotropy", 1, false},
-                                          {Role::Tangent, "tangent", 3, false}};
+#define FACET_ROLE_INFO_(e, host, s, components) {Role::host, s, components, Role::host == Role::Normal},
+  static const std::vector<RoleInfo> r = {FACET_ROLE_LIST(FACET_ROLE_INFO_)};
+#undef FACET_ROLE_INFO_
   return r;
 }
 

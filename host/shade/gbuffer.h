@@ -7,14 +7,18 @@
 #include <string>
 #include <vector>
 
+extern "C" {
+#include "shared/model.h"
+}
+
 namespace facet {
 
-// Roles and their component counts. normal is required, and position unless depth (with a
-// camera matrix in the scene) or a view direction stands in for it; the others are optional.
-enum class Role {
-  Normal, Position, Material, Roughness, DiffuseColor, SpecularColor, Depth, View,
-  BaseColor, Metallic, Anisotropy, Tangent
-};
+// Roles (FACET_ROLE_LIST of shared/model.h, shared with the shading kernel) and their component
+// counts. normal is required, and position unless depth (with a camera matrix in the scene) or a
+// view direction stands in for it; the others are optional.
+#define FACET_ROLE_HOST_(e, host, s, components) host = FACET_ROLE_##e,
+enum class Role { FACET_ROLE_LIST(FACET_ROLE_HOST_) };
+#undef FACET_ROLE_HOST_
 struct RoleInfo {
   Role role;
   const char* name;  // as --channel ROLE=... and scene files spell it

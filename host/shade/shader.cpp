@@ -1,7 +1,6 @@
 #include "shade/shader.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,50 +12,15 @@ namespace facet {
 
 namespace {
 
-// Where each kernel input plane (FACET_PLANE_LIST) comes from in a G-buffer.
-struct PlaneSource {
-  Role role;
-  int component;
-};
-const std::array<PlaneSource, FACET_PLANE_COUNT>& plane_sources() {
-  static const auto table = [] {
-    std::array<PlaneSource, FACET_PLANE_COUNT> t{};
-    auto set = [&](facet_plane first, Role role, int components) {
-      for (int c = 0; c < components; ++c) t[first + c] = {role, c};
-    };
-    set(FACET_PLANE_NORMAL_X, Role::Normal, 3);
-    set(FACET_PLANE_POSITION_X, Role::Position, 3);
-    set(FACET_PLANE_MATERIAL, Role::Material, 1);
-    set(FACET_PLANE_ROUGHNESS, Role::Roughness, 1);
-    set(FACET_PLANE_DIFFUSE_R, Role::DiffuseColor, 3);
-    set(FACET_PLANE_SPECULAR_R, Role::SpecularColor, 3);
-    set(FACET_PLANE_BASE_R, Role::BaseColor, 3);
-    set(FACET_PLANE_METALLIC, Role::Metallic, 1);
-    set(FACET_PLANE_ANISOTROPY, Role::Anisotropy, 1);
-    set(FACET_PLANE_TANGENT_X, Role::Tangent, 3);
-    return t;
-  }();
-  return table;
-}
-
-struct ChannelInfo {
-  const char* name;
-  Role role;
-};
-#define FACET_CHANNEL_INFO_(e, s, plane) {s, plane_sources()[plane].role},
-const std::vector<ChannelInfo>& channels() {
-  static const std::vector<ChannelInfo> c = {FACET_CHANNEL_LIST(FACET_CHANNEL_INFO_)};
-  return c;
-}
-#undef FACET_CHANNEL_INFO_
-
-// The optional channels a G-buffer has, as the bit set FACET_CHANNELS of kernels/surface.h.
+// The roles a G-buffer has, as the bit set FACET_CHANNELS of kernels/surface.h; `names` lists the
+// optional ones.
 int channel_bits(const GBuffer& g, std::string* names) {
   int bits = 0;
-  for (int c = 0; c < FACET_CHANNEL_COUNT; ++c)
-    if (g.has(channels()[c].role)) {
-      bits |= 1 << c;
-      if (names) *names += std::string(names->empty() ? "" : ", ") + channels()[c].name;
+  for (const RoleInfo& r : roles())
+    if (g.has(r.role)) {
+      bits |= 1 << int(r.role);
+      if (names && r.role != Role::Normal && r.role != Role::Position)
+        *names += std::string(names->empty() ? "" : ", ") + r.name;
     }
   return bits;
 }
@@ -166,17 +130,17 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   }
   const std::vector<float> ones(g.has(Role::Material) ? 0 : n, 1.0f);
   std::vector<const float*> sources;
-  std::vector<cl_int> plane_at(FACET_PLANE_COUNT, 0);  // absent planes read plane 0 (surface.h)
-  for (int p = 0; p < FACET_PLANE_COUNT; ++p) {
-    const PlaneSource& src = plane_sources()[p];
-    const float* data = g.has(src.role)                 ? g.planes.at(src.role)[src.component].data()
-                        : src.role == Role::Position && !stand_in.empty() ? stand_in[src.component].data()
-                        : src.role == Role::Material    ? ones.data()
-                                                        : nullptr;
-    if (!data) continue;
-    plane_at[p] = cl_int(sources.size());
-    sources.push_back(data);
-  }
+  std::vector<cl_int> plane_at(FACET_PLANE_SLOTS, 0);  // absent planes read plane 0 (surface.h)
+  for (const RoleInfo& role : roles())
+    for (int c = 0; c < role.components; ++c) {
+      const float* data = g.has(role.role)                                  ? g.planes.at(role.role)[c].data()
+                          : role.role == Role::Position && !stand_in.empty() ? stand_in[c].data()
+                          : role.role == Role::Material                      ? ones.data()
+                                                                             : nullptr;
+      if (!data) continue;
+      plane_at[FACET_PLANE(int(role.role), c)] = cl_int(sources.size());
+      sources.push_back(data);
+    }
   cl::Buffer planes(rt_.context, CL_MEM_READ_ONLY, sources.size() * n * sizeof(float));
   for (size_t p = 0; p < sources.size(); ++p)
     rt_.queue.enqueueWriteBuffer(planes, CL_FALSE, p * n * sizeof(float), n * sizeof(float), sources[p]);

@@ -24,7 +24,7 @@ typedef float real;
 #define FACET_INV_SQRT_PI R(0.564189583547756286948)
 
 /* A 3-vector of scalars. PoCL vectorizes across work-items; OpenCL's float3 type blocks that
- * (notes/pocl.md), while a struct of scalars is split into registers by the compiler. */
+ * (docs/pocl.md), while a struct of scalars is split into registers by the compiler. */
 typedef struct { real x, y, z; } v3;
 typedef struct { real r, g, b; } rgb;
 
@@ -66,7 +66,7 @@ FACET_FN real exp_scaled(real y) {
 FACET_FN real cos_pow_scaled(real s2, real z, real e) {
   if (s2 <= R(0.5)) return exp_scaled(R(0.5) * e * log1p(-s2));
   const real p = pow(z, e);
-  /* Rare, so a branch: the kernels that use this do not vectorize (exp blocks it, notes/pocl.md). */
+  /* Rare, so a branch: the kernels that use this do not vectorize (exp blocks it, docs/pocl.md). */
   if (p >= (real)FACET_REAL_MIN) return p * FACET_SCALE;
   return exp_scaled(e * log(fmax(z, (real)FACET_REAL_MIN)));
 }

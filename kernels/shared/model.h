@@ -123,23 +123,23 @@ enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT = FACET_P_M
 #define FACET_COS_MIN 1e-9f
 #define FACET_TINY 1e-30f
 
-/* Shading (kernels/shade.cl, kernels/surface.h, host/shade/shader.cpp).
- * Input planes: one buffer of float planes of n pixels; plane_at[k] is the position in it of
- * plane k of this list, or −1 where the G-buffer lacks it. The optional channels are bits of
- * FACET_CHANNELS in FACET_CHANNEL_LIST order (a specialized program knows which are present). */
-#define FACET_PLANE_LIST(X)                                                                     \
-  X(NORMAL_X) X(NORMAL_Y) X(NORMAL_Z) X(POSITION_X) X(POSITION_Y) X(POSITION_Z) X(MATERIAL)     \
-  X(ROUGHNESS) X(DIFFUSE_R) X(DIFFUSE_G) X(DIFFUSE_B) X(SPECULAR_R) X(SPECULAR_G) X(SPECULAR_B) \
-  X(BASE_R) X(BASE_G) X(BASE_B) X(METALLIC) X(ANISOTROPY) X(TANGENT_X) X(TANGENT_Y) X(TANGENT_Z)
-#define FACET_ENUM_PLANE_(e) FACET_PLANE_##e,
-enum facet_plane { FACET_PLANE_LIST(FACET_ENUM_PLANE_) FACET_PLANE_COUNT };
-/* X(ENUM_SUFFIX, "name", first plane) */
-#define FACET_CHANNEL_LIST(X)                                                                   \
-  X(ROUGHNESS, "roughness", FACET_PLANE_ROUGHNESS) X(DIFFUSE, "diffuse", FACET_PLANE_DIFFUSE_R) \
-  X(SPECULAR, "specular", FACET_PLANE_SPECULAR_R) X(METALLIC, "metallic", FACET_PLANE_METALLIC) \
-  X(ANISOTROPY, "anisotropy", FACET_PLANE_ANISOTROPY) X(TANGENT, "tangent", FACET_PLANE_TANGENT_X)
-#define FACET_ENUM_CHANNEL_(e, s, plane) FACET_CHANNEL_##e,
-enum facet_channel { FACET_CHANNEL_LIST(FACET_ENUM_CHANNEL_) FACET_CHANNEL_COUNT };
+/* Shading (kernels/shade.cl, kernels/surface.h, host/shade/). G-buffer roles,
+ * X(ENUM_SUFFIX, HostName, "name", components): the host's Role, and the name that --channel and
+ * scene files use. normal is required; position unless depth (with the scene's camera matrix) or a
+ * view direction stands in for it; the others are optional. The shading kernel reads component c of
+ * a role from its plane table at FACET_PLANE(role, c), and a specialized build knows the roles
+ * present from the bit set FACET_CHANNELS (bit FACET_ROLE_*). */
+#define FACET_ROLE_LIST(X)                                                                      \
+  X(NORMAL, Normal, "normal", 3) X(POSITION, Position, "position", 3)                           \
+  X(MATERIAL, Material, "material", 1) X(ROUGHNESS, Roughness, "roughness", 1)                  \
+  X(DIFFUSE, DiffuseColor, "diffuse", 3) X(SPECULAR, SpecularColor, "specular", 3)              \
+  X(DEPTH, Depth, "depth", 1) X(VIEW, View, "view", 3) X(BASE, BaseColor, "base", 3)            \
+  X(METALLIC, Metallic, "metallic", 1) X(ANISOTROPY, Anisotropy, "anisotropy", 1)               \
+  X(TANGENT, Tangent, "tangent", 3)
+#define FACET_ENUM_ROLE_(e, host, s, components) FACET_ROLE_##e,
+enum facet_role { FACET_ROLE_LIST(FACET_ENUM_ROLE_) FACET_ROLE_COUNT };
+#define FACET_PLANE(role, c) ((role) * 3 + (c))
+#define FACET_PLANE_SLOTS (3 * FACET_ROLE_COUNT)
 
 /* A material record: FACET_P_COUNT reals per material id (index 0: background), and these ints
  * per id; NDF < 0 marks an id the scene does not define. */
