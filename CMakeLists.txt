@@ -42,8 +42,9 @@ add_library(facet_core STATIC
   host/cl/program_cache.cpp
   host/model/material.cpp
   host/model/gaussian_c.cpp
-  host/reference/reference.cpp
-  host/reference/sensitivity.cpp
+  host/truth/brdf.cpp
+  host/truth/reference.cpp
+  host/truth/sensitivity.cpp
   host/eval/evaluator.cpp
   host/eval/slice.cpp
   host/integrate/gauss_legendre.cpp
@@ -51,7 +52,7 @@ add_library(facet_core STATIC
   host/integrate/quantities.cpp
   host/integrate/compensation.cpp
   host/integrate/select.cpp
-  host/reference/integrate_ref.cpp
+  host/truth/integrate_ref.cpp
   host/report/svg_plot.cpp
   host/report/integration_report.cpp
   host/shade/gbuffer.cpp
@@ -59,7 +60,6 @@ add_library(facet_core STATIC
   host/shade/shader.cpp
   host/shade/batch.cpp
   host/shade/demo.cpp
-  host/oracle/oracle.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
   host/io/atomic_file.cpp

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "model/gaussian_c.h"
-#include "reference/reference.h"
+#include "truth/reference.h"
 
 namespace facet::test {
 namespace {

@@ -1,13 +1,13 @@
 // Hemisphere integrals on the device against identities, closed forms and the double
-// reference (nested adaptive Gauss-Kronrod, host/reference/integrate_ref.h).
+// reference (nested adaptive Gauss-Kronrod, host/truth/integrate_ref.h).
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "integrate/compensation.h"
 #include "integrate/quantities.h"
-#include "reference/integrate_ref.h"
-#include "reference/reference.h"
+#include "truth/integrate_ref.h"
+#include "truth/reference.h"
 #include "support/device.h"
 #include "support/grids.h"
 

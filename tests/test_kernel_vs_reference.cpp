@@ -30,13 +30,12 @@ void check_ndf(facet_ndf ndf) {
       double diffuse[3] = {0, 0, 0};
       if (m.diffuse == FACET_DIFFUSE_LAMBERT)
         for (int c = 0; c < 3; ++c) diffuse[c] = m.diffuse_albedo[c] / M_PI;
-      std::vector<TermValues> want(d.size());
-      std::vector<std::array<double, kTermCount>> sens(d.size());
+      std::vector<TermValues> want(d.size()), sens(d.size());
       std::vector<bool> valid(d.size());
       for (size_t i = 0; i < d.size(); ++i) {
         want[i] = reference_terms(m, d.l(i), d.v(i));
         valid[i] = ref::eval(m, d.l(i), d.v(i)).valid;
-        reference_sensitivity(m, d.l(i), d.v(i), sens[i].data());
+        sens[i] = reference_sensitivity(m, d.l(i), d.v(i));
       }
       for (bool specialized : {true, false}) {
         EvalOptions o;
@@ -45,25 +44,25 @@ void check_ndf(facet_ndf ndf) {
         const EvalResult r = evaluator().run(m, d, o);
         for (size_t i = 0; i < d.size(); ++i) {
           const TermValues got = kernel_terms(r, i);
-          const double* s = sens[i].data();
-          // Below the horizon only f is defined (it is 0); the terms are not compared there.
-          for (int k = valid[i] ? 0 : 7; k < kTermCount; ++k) {
-            const double floor = k >= 7 ? f_floor(want[i], k - 7, diffuse[k - 7]) : 0.0;
-            const double ratio =
-                scaled_error(term(got, k), term(want[i], k), floor) / tolerance(term(want[i], k), s[k]);
+          const TermValues& s = sens[i];
+          for (int k = 0; k < kTermCount; ++k) {
+            if (!valid[i] && !truth::defined_below_horizon(facet_term(k))) continue;
+            const int c = k - FACET_TERM_BRDF_R;  // f's channel
+            const double floor = c >= 0 ? f_floor(want[i], c, diffuse[c]) : 0.0;
+            const double ratio = scaled_error(got[k], want[i][k], floor) / tolerance(want[i][k], s[k]);
             ++compared;
             if (ratio > worst[specialized][k].ratio)
               worst[specialized][k] = {ratio, fmt::format("{} wi ({:.9g},{:.9g},{:.9g}) wo ({:.9g},{:.9g},{:.9g}): got {:.9g} want "
                                              "{:.9g} (sensitivity {:.2g})",
                                              describe(m), d.lx[i], d.ly[i], d.lz[i], d.vx[i], d.vy[i], d.vz[i],
-                                             term(got, k), term(want[i], k), s[k])};
+                                             got[k], want[i][k], s[k])};
           }
         }
       }
     }
     for (int sp = 0; sp < 2; ++sp)
       for (int k = 0; k < kTermCount; ++k)
-        EXPECT_LE(worst[sp][k].ratio, 1.0) << (sp ? "specialized " : "generic ") << kTermNames[k]
+        EXPECT_LE(worst[sp][k].ratio, 1.0) << (sp ? "specialized " : "generic ") << term_name(k)
                                            << " worst case: " << worst[sp][k].where;
   }
   EXPECT_GT(compared, 10000u);

@@ -13,7 +13,7 @@
 
 #include "integrate/gauss_legendre.h"
 #include "integrate/integrator.h"
-#include "reference/reference.h"
+#include "truth/reference.h"
 #include "support/device.h"
 
 namespace facet::test {

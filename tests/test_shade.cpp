@@ -13,7 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "io/exr_image.h"
-#include "reference/reference.h"
+#include "truth/reference.h"
 #include "shade/shader.h"
 #include "support/device.h"
 

@@ -8,12 +8,17 @@
 
 #include "check/stability.h"
 #include "check/stiff_integrals.h"
-#include "oracle/oracle.h"
-#include "reference/sensitivity.h"
+#include "truth/bound.h"
+#include "truth/brdf.h"
+#include "truth/sensitivity.h"
 #include "support/device.h"
 
 namespace facet::test {
 namespace {
+
+truth::Terms<truth::mp> truth_at(const Material& m, const Directions& d, size_t i) {
+  return truth::eval<truth::mp>(m, {d.lx[i], d.ly[i], d.lz[i]}, {d.vx[i], d.vy[i], d.vz[i]});
+}
 
 TEST(Stability, ReducedSweepHoldsItsBounds) {
   const CheckReport r = run_check(evaluator(), runtime().info.has_fp64, {});
@@ -50,8 +55,7 @@ TEST(Stability, ConductorFresnelNearOne) {
     const EvalResult r = evaluator().run(m, d, o);
     for (size_t i = 0; i < d.size(); ++i) {
       const double got = r.term(EvalResult::FR, i);
-      const oracle::Terms want = oracle::eval(m, {d.lx[i], d.ly[i], d.lz[i]}, {d.vx[i], d.vy[i], d.vz[i]});
-      const double w = want.F[0].convert_to<double>();
+      const double w = truth_at(m, d, i).F(0).convert_to<double>();
       EXPECT_GE(got, 0.0) << "eta " << eta << " k " << k;
       if (w >= FLT_MIN) EXPECT_LE(std::abs(got - w) / w, 64 * FLT_EPSILON) << "eta " << eta << " k " << k << " pair " << i;
     }
@@ -87,12 +91,12 @@ TEST(Stability, ExponentialLobesKeepFWhereDIsSubnormal) {
       o.precision = p, o.terms = true, o.specialized = false;
       const EvalResult r = evaluator().run(m, d, o);
       for (size_t i = 0; i < d.size(); ++i) {
-        const oracle::Terms want = oracle::eval(m, {d.lx[i], d.ly[i], d.lz[i]}, {d.vx[i], d.vy[i], d.vz[i]});
-        const double D = want.D.convert_to<double>(), f = want.f[0].convert_to<double>();
+        const truth::Terms<truth::mp> want = truth_at(m, d, i);
+        const double D = want.D().convert_to<double>(), f = want.f(0).convert_to<double>();
         if (!(D < tiny && f >= tiny)) continue;
         ++in_window;
         // 64 ulp and the exponential's condition number, facet check's bound for these lobes.
-        const double bound = (64 + 2 * std::abs(std::log(f))) * eps;
+        const double bound = truth::term_bound(eps, 0, std::abs(std::log(f)));
         EXPECT_LE(std::abs(r.f(i, 0) - f) / f, bound)
             << ndf_name(m.ndf) << " alpha " << m.alpha_x << " e " << m.exponent_x << " pair " << i << (dbl ? " double" : " float");
       }
@@ -150,11 +154,10 @@ TEST(Stability, ExponentialLobesKeepFloatAccuracyNearThePeak) {
     const EvalResult r = evaluator().run(mat, d, o);
     for (size_t i = 0; i < d.size(); ++i) {
       const glm::dvec3 l(d.lx[i], d.ly[i], d.lz[i]), v(d.vx[i], d.vy[i], d.vz[i]);
-      const double want = oracle::eval(mat, {l.x, l.y, l.z}, {v.x, v.y, v.z}).D.convert_to<double>();
+      const double want = truth_at(mat, d, i).D().convert_to<double>();
       if (want < 1e-3) continue;  // the peak region only
-      double s[ref::kSensitivityTerms];
-      ref::input_sensitivity(mat, l, v, FLT_EPSILON, s);
-      EXPECT_LE(std::abs(r.term(EvalResult::D, i) - want) / want, 16 * FLT_EPSILON + 4 * s[0])
+      const double s = truth::input_sensitivity(mat, l, v, FLT_EPSILON)[FACET_TERM_D];
+      EXPECT_LE(std::abs(r.term(EvalResult::D, i) - want) / want, 16 * FLT_EPSILON + 4 * s)
           << ndf_name(mat.ndf) << " alpha " << mat.alpha_x << " e " << mat.exponent_x << " pair " << i;
     }
   }

@@ -8,9 +8,10 @@
 #include <fmt/format.h>
 
 #include "model/float_round.h"
-#include "oracle/oracle.h"
-#include "reference/reference.h"
-#include "reference/sensitivity.h"
+#include "truth/bound.h"
+#include "truth/brdf.h"
+#include "truth/sensitivity.h"
+#include "truth/terms.h"
 
 namespace facet {
 
@@ -86,8 +87,6 @@ std::vector<Material> sweep_materials(bool full, const std::string& filter) {
   return out;
 }
 
-const char* const kTerms[] = {"D", "G1(wo)", "G1(wi)", "G", "F", "f"};
-
 struct Acc {
   TermStats s;
   std::vector<double> rels, ulps;
@@ -130,12 +129,13 @@ CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
   std::vector<std::string> order;
   for (const Material& m : mats) {
     const std::string label = model_label(m);
-    std::vector<oracle::Terms> want(pairs.size());
-    std::vector<std::array<double, 10>> sens_f(pairs.size()), sens_d(pairs.size());
+    std::vector<truth::Terms<truth::mp>> want(pairs.size());
+    std::vector<truth::TermArray> sens_f(pairs.size()), sens_d(pairs.size());
     for (size_t i = 0; i < pairs.size(); ++i) {
-      want[i] = oracle::eval(m, {pairs[i].l.x, pairs[i].l.y, pairs[i].l.z}, {pairs[i].v.x, pairs[i].v.y, pairs[i].v.z});
-      ref::input_sensitivity(m, pairs[i].l, pairs[i].v, FLT_EPSILON, sens_f[i].data());
-      ref::input_sensitivity(m, pairs[i].l, pairs[i].v, DBL_EPSILON, sens_d[i].data());
+      const glm::dvec3 &l = pairs[i].l, &v = pairs[i].v;
+      want[i] = truth::eval<truth::mp>(m, {l.x, l.y, l.z}, {v.x, v.y, v.z});
+      sens_f[i] = truth::input_sensitivity(m, l, v, FLT_EPSILON);
+      sens_d[i] = truth::input_sensitivity(m, l, v, DBL_EPSILON);
     }
     for (Precision p : precs) {
       EvalOptions eo;
@@ -147,60 +147,53 @@ CheckReport run_check(Evaluator& ev, bool has_fp64, const CheckOptions& o) {
       const bool dbl = p == Precision::Double;
       const double eps = dbl ? DBL_EPSILON : FLT_EPSILON, tiny = dbl ? DBL_MIN : FLT_MIN;
       const auto& sens = dbl ? sens_d : sens_f;
-      for (int term = 0; term < 6; ++term) {
-        const std::string key = fmt::format("{}|{}|{}", label, kTerms[term], precision_name(p));
+      for (int k = 0; k < FACET_TERM_COUNT; ++k) {
+        const facet_term term = facet_term(k);
+        const std::string group = truth::term_group(term);  // F and f: one row for their three channels
+        const int c = truth::term_channel(term);
+        const std::string key = fmt::format("{}|{}|{}", label, group, precision_name(p));
         if (!acc.count(key)) {
           order.push_back(key);
           TermStats& st = acc[key].s;
-          st.model = label, st.term = kTerms[term], st.precision = precision_name(p);
+          st.model = label, st.term = group, st.precision = precision_name(p);
         }
         Acc& a = acc[key];
-        const int channels = term >= 4 ? 3 : 1;
         for (size_t i = 0; i < pairs.size(); ++i) {
-          if (term < 5 && !want[i].valid) continue;  // below the horizon only f is defined (0)
-          for (int c = 0; c < channels; ++c) {
-            const int plane = term < 4 ? term : term == 4 ? EvalResult::FR + c : -1;
-            const double got = plane >= 0 ? r.term(EvalResult::Plane(plane), i) : r.f(i, c);
-            const oracle::mp& w = term == 0 ? want[i].D : term == 1 ? want[i].G1v : term == 2 ? want[i].G1l
-                                  : term == 3 ? want[i].G : term == 4 ? want[i].F[c] : want[i].f[c];
-            ++a.s.count;
-            if (std::isnan(got)) { ++a.s.nan; continue; }
-            if (std::isinf(got)) { ++a.s.inf; continue; }
-            if (got < 0) ++a.s.negative;
-            const double wd = w.convert_to<double>();
-            if (std::abs(wd) < tiny || !std::isfinite(wd)) continue;  // subnormal truth: not compared
-            const oracle::mp diff = abs(oracle::mp(got) - w);
-            const double rel = (diff / abs(w)).convert_to<double>();
-            const double ulp = diff.convert_to<double>() / ulp_of(wd, dbl);
-            const int sk = term < 4 ? term : term == 4 ? 4 + c : 7 + c;
-            // Exception, for the exp/pow lobes (Beckmann, Gaussian, Blinn-Phong, Ward, Ward-GMD,
-            // Ashikhmin-Shirley) and the f built on them: exp(y) carries the rounding of y times |y|,
-            // and |y| = |ln value|; so values below 1 get 2 |ln value| ε more (D = 1e-82: 378 ε).
-            const bool exp_lobe = m.ndf != FACET_NDF_GGX && (term == 0 || term == 5);
-            const double exp_allow = exp_lobe && std::abs(wd) < 1 ? 2 * std::abs(std::log(std::abs(wd))) * eps : 0.0;
-            const double allowed = 64 * eps + 4 * sens[i][sk] + exp_allow;
-            ++a.s.compared;
-            if (4 * sens[i][sk] > 64 * eps) ++a.s.ill_conditioned;
-            if (rel > allowed) ++a.s.over_bound;
-            if (rel / allowed > a.s.worst_ratio) {
-              a.s.worst_ratio = rel / allowed;
-              a.s.worst_bound = fmt::format(
-                  "{:.3g}x its bound: alpha {}x{} exp {}x{} ior {} f0 {:.9g} eta {:.9g} k {:.9g} wi ({:.9g},{:.9g},{:.9g}) "
-                  "wo ({:.9g},{:.9g},{:.9g}) channel {}: got {:.9g} want {:.12g}, sensitivity {:.3g}",
-                  rel / allowed, m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.f0[c], m.eta[c], m.k[c],
-                  pairs[i].l.x, pairs[i].l.y, pairs[i].l.z, pairs[i].v.x, pairs[i].v.y, pairs[i].v.z, c, got, wd, sens[i][sk]);
-            }
-            a.rels.push_back(rel), a.ulps.push_back(ulp);
-            if (ulp > a.s.max_ulp) {
-              a.s.max_ulp = ulp;
-              a.s.worst = fmt::format("alpha {}x{} exp {}x{} ior {} f0 {:.9g} eta {:.9g} k {:.9g} wi ({:.9g},{:.9g},{:.9g}) "
-                                      "wo ({:.9g},{:.9g},{:.9g}) channel {}: got {:.9g} want {:.12g}",
-                                      m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.f0[c], m.eta[c], m.k[c],
-                                      pairs[i].l.x, pairs[i].l.y,
-                                      pairs[i].l.z, pairs[i].v.x, pairs[i].v.y, pairs[i].v.z, c, got, wd);
-            }
-            a.s.max_rel = std::max(a.s.max_rel, rel);
+          if (!truth::defined_below_horizon(term) && !want[i].valid) continue;
+          const double got = r.term(term, i);
+          const truth::mp& w = want[i][term];
+          ++a.s.count;
+          if (std::isnan(got)) { ++a.s.nan; continue; }
+          if (std::isinf(got)) { ++a.s.inf; continue; }
+          if (got < 0) ++a.s.negative;
+          const double wd = w.convert_to<double>();
+          if (std::abs(wd) < tiny || !std::isfinite(wd)) continue;  // subnormal truth: not compared
+          const truth::mp diff = abs(truth::mp(got) - w);
+          const double rel = (diff / abs(w)).convert_to<double>();
+          const double ulp = diff.convert_to<double>() / ulp_of(wd, dbl);
+          const double s = sens[i][k];
+          const double allowed = truth::term_bound(eps, s, truth::exp_condition(term, m.ndf, wd));
+          ++a.s.compared;
+          if (truth::kSensitivityWeight * s > truth::kRoundingUlps * eps) ++a.s.ill_conditioned;
+          if (rel > allowed) ++a.s.over_bound;
+          if (rel / allowed > a.s.worst_ratio) {
+            a.s.worst_ratio = rel / allowed;
+            a.s.worst_bound = fmt::format(
+                "{:.3g}x its bound: alpha {}x{} exp {}x{} ior {} f0 {:.9g} eta {:.9g} k {:.9g} wi ({:.9g},{:.9g},{:.9g}) "
+                "wo ({:.9g},{:.9g},{:.9g}) channel {}: got {:.9g} want {:.12g}, sensitivity {:.3g}",
+                rel / allowed, m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.f0[c], m.eta[c], m.k[c],
+                pairs[i].l.x, pairs[i].l.y, pairs[i].l.z, pairs[i].v.x, pairs[i].v.y, pairs[i].v.z, c, got, wd, s);
           }
+          a.rels.push_back(rel), a.ulps.push_back(ulp);
+          if (ulp > a.s.max_ulp) {
+            a.s.max_ulp = ulp;
+            a.s.worst = fmt::format("alpha {}x{} exp {}x{} ior {} f0 {:.9g} eta {:.9g} k {:.9g} wi ({:.9g},{:.9g},{:.9g}) "
+                                    "wo ({:.9g},{:.9g},{:.9g}) channel {}: got {:.9g} want {:.12g}",
+                                    m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.f0[c], m.eta[c], m.k[c],
+                                    pairs[i].l.x, pairs[i].l.y,
+                                    pairs[i].l.z, pairs[i].v.x, pairs[i].v.y, pairs[i].v.z, c, got, wd);
+          }
+          a.s.max_rel = std::max(a.s.max_rel, rel);
         }
       }
     }

@@ -1,13 +1,12 @@
 #pragma once
 // The adversarial sweep of `facet check`: every model's terms from the float and double kernels
-// against the MPFR oracle, with error statistics, NaN/Inf/negative counts and the worst input.
+// against the truth at 106-bit MPFR (truth/brdf.h), with error statistics, NaN/Inf/negative counts
+// and the worst input.
 //
-// Bound: a term's error must be within 64 ulp of the kernel's precision plus 4 × its sensitivity
-// (the relative change of the term when l and v move by 2ε per axis: what rounding the inputs
-// alone causes; large for exp(−t) lobes at α ~ 1e-4, for instance). Values the oracle puts below
-// the smallest normal float/double are not compared (OpenCL may flush subnormals). Exception: D
-// and f of the exp/pow lobes (all but GGX) below 1 get 2 |ln value| ulp more, the condition number
-// of exp (D = exp(y) carries y's rounding times |y| = |ln D|). NaN, Inf or a negative value fails.
+// Bound: truth::term_bound (truth/bound.h), 64 ulp of the kernel's precision plus 4 × the term's
+// sensitivity, with the stated exception for the exponential lobes. Values the truth puts below
+// the smallest normal float/double are not compared (OpenCL may flush subnormals). NaN, Inf or a
+// negative value fails.
 #include <string>
 #include <vector>
 

@@ -6,7 +6,7 @@
 
 #include "integrate/quantities.h"
 #include "integrate/verdict.h"
-#include "reference/integrate_ref.h"
+#include "truth/integrate_ref.h"
 
 namespace facet {
 

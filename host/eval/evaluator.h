@@ -16,9 +16,11 @@ struct EvalOptions {
   bool terms = false;       // also return D, G1(v), G1(l), G and F
 };
 
-// Planes of n values each: f_r, f_g, f_b; with terms, D, G1v, G1l, G, F_r, F_g, F_b first.
+// Planes of n values each: f_r, f_g, f_b; with terms, D, G1v, G1l, G, F_r, F_g, F_b first
+// (FACET_TERM_LIST order).
 struct EvalResult {
-  enum Plane { D = 0, G1V, G1L, G, FR, FG, FB, TERM_PLANES };
+  enum Plane { D = FACET_TERM_D, G1V = FACET_TERM_G1V, G1L = FACET_TERM_G1L, G = FACET_TERM_G, FR = FACET_TERM_F_R,
+               FG = FACET_TERM_F_G, FB = FACET_TERM_F_B, TERM_PLANES = FACET_TERM_BRDF_R };
   size_t n = 0;
   bool terms = false;
   std::vector<double> planes;
@@ -28,6 +30,7 @@ struct EvalResult {
     return planes[((terms ? TERM_PLANES : 0) + channel) * n + i];
   }
   double term(Plane p, size_t i) const { return planes[p * n + i]; }
+  double term(facet_term t, size_t i) const { return planes[t * n + i]; }  // with terms
 };
 
 // The program key for a material: specialized keys fix the model IDs through defines.

@@ -1,11 +1,54 @@
 #include "integrate/compensation.h"
 
+#include <array>
 #include <cmath>
 
+#include "eval/evaluator.h"
 #include "integrate/gauss_legendre.h"
-#include "reference/reference.h"
 
 namespace facet {
+
+namespace {
+
+// E_avg = 2 ∫ E(μ) μ dμ of the table as the kernels interpolate it (facet_ms_E): linear in
+// s = sqrt(μ) between the nodes s_k = k/(K − 1). With μ = s², E_avg = 4 ∫ E(s) s³ ds, a polynomial
+// of degree 4 on each segment, which 3 Gauss-Legendre nodes integrate exactly.
+double table_average(const Material& m) {
+  const int K = FACET_MS_TABLE_SIZE;
+  const QuadratureRule r = gauss_legendre01(3);
+  double eavg = 0;
+  for (int k = 0; k + 1 < K; ++k)
+    for (size_t j = 0; j < r.nodes.size(); ++j) {
+      const double t = r.nodes[j], s = (k + t) / (K - 1);
+      const double E = m.ms_table[k] * (1 - t) + m.ms_table[k + 1] * t;
+      eavg += 4 * r.weights[j] / (K - 1) * E * s * s * s;
+    }
+  return eavg;
+}
+
+// F_avg = 2 ∫ F(μ) μ dμ per channel, of the eval kernel's own F: at l = (−s, 0, μ), v = (s, 0, μ)
+// the half vector is n and v·h = μ (Gauss-Legendre, 64 nodes).
+std::array<double, 3> fresnel_average(const Material& m, Integrator& in, const IntegrateOptions& o) {
+  const QuadratureRule r = gauss_legendre01(64);
+  Directions d;
+  for (double mu : r.nodes) {
+    const double s = std::sqrt(1 - mu * mu);
+    d.push({-s, 0, mu}, {s, 0, mu});
+  }
+  EvalOptions eo;
+  eo.precision = o.precision;
+  eo.specialized = false;  // one program for every material
+  eo.terms = true;
+  Evaluator ev(in.runtime(), in.programs());
+  const EvalResult F = ev.run(m, d, eo);
+  std::array<double, 3> favg{};
+  for (int c = 0; c < 3; ++c)
+    for (size_t k = 0; k < r.nodes.size(); ++k)
+      favg[c] += 2 * r.weights[k] * r.nodes[k] * F.term(facet_term(FACET_TERM_F_R + c), k);
+  return favg;
+}
+
+}  // namespace
 
 double add_compensation(Material& m, Integrator& in, const IntegrateOptions& o) {
   Material ss = m;  // the single-scattering lobe, F = 1
@@ -23,32 +66,12 @@ double add_compensation(Material& m, Integrator& in, const IntegrateOptions& o) 
     seconds += e.seconds;
   }
   m.compensate = true;
-  // E_avg of the interpolated table (what the kernels use), so that the compensated albedo
-  // is 1 wherever the table is exact: 2 ∫ E(μ) μ dμ, midpoint rule on a fine grid.
-  const int fine = 1 << 16;
-  double eavg = 0;
-  for (int i = 0; i < fine; ++i) {
-    const double mu = (i + 0.5) / fine;
-    eavg += 2 * ref::ms_table_E(m, mu) * mu / fine;
-  }
+  // E_avg of the interpolated table (what the kernels use), so that the compensated albedo is 1
+  // wherever the table is exact.
+  const double eavg = table_average(m);
   m.ms_eavg = eavg;
-  // F_avg = 2 ∫ F(μ) μ dμ of the material's Fresnel (Gauss-Legendre, 64 nodes, in double).
-  const QuadratureRule r = gauss_legendre01(64);
-  for (int c = 0; c < 3; ++c) {
-    double favg = 0;
-    for (size_t k = 0; k < r.nodes.size(); ++k) {
-      const double mu = r.nodes[k];
-      double F = 1;
-      switch (m.fresnel) {
-      case FACET_FRESNEL_SCHLICK: F = m.f0[c] + (1 - m.f0[c]) * std::pow(1 - mu, 5); break;
-      case FACET_FRESNEL_DIELECTRIC: F = ref::fresnel_dielectric(mu, m.ior); break;
-      case FACET_FRESNEL_CONDUCTOR: F = ref::fresnel_conductor(mu, m.eta[c], m.k[c]); break;
-      default: break;
-      }
-      favg += 2 * r.weights[k] * mu * F;
-    }
-    m.ms_f[c] = favg * favg * eavg / (1 - favg * (1 - eavg));
-  }
+  const std::array<double, 3> favg = fresnel_average(m, in, o);
+  for (int c = 0; c < 3; ++c) m.ms_f[c] = favg[c] * favg[c] * eavg / (1 - favg[c] * (1 - eavg));
   return seconds;
 }
 

@@ -64,6 +64,9 @@ class Integrator {
   // density per solid angle (w = pdf), from the generic float program. For the χ² tests.
   std::vector<glm::dvec4> sample(const Integral& in, facet_sampler s, size_t n, unsigned seed = 1);
 
+  Runtime& runtime() const { return rt_; }
+  ProgramCache& programs() const { return cache_; }
+
  private:
   struct Sums {
     double s[6] = {0, 0, 0, 0, 0, 0};

@@ -10,7 +10,7 @@
 #include "integrate/quantities.h"
 #include "integrate/verdict.h"
 #include "io/atomic_file.h"
-#include "reference/integrate_ref.h"
+#include "truth/integrate_ref.h"
 #include "report/svg_plot.h"
 
 namespace facet {

@@ -115,4 +115,11 @@ enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT = FACET_P_M
 #define FACET_COS_MIN 1e-9f
 #define FACET_TINY 1e-30f
 
+/* The terms facet_eval_terms writes, in plane order (kernels/eval.cl): X(ENUM_SUFFIX, "report name"). */
+#define FACET_TERM_LIST(X)                                                                      \
+  X(D, "D") X(G1V, "G1(wo)") X(G1L, "G1(wi)") X(G, "G")                                         \
+  X(F_R, "F.r") X(F_G, "F.g") X(F_B, "F.b") X(BRDF_R, "f.r") X(BRDF_G, "f.g") X(BRDF_B, "f.b")
+#define FACET_ENUM_TERM_(e, s) FACET_TERM_##e,
+enum facet_term { FACET_TERM_LIST(FACET_ENUM_TERM_) FACET_TERM_COUNT };
+
 #endif

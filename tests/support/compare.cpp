@@ -4,44 +4,35 @@
 #include <cfloat>
 #include <cmath>
 
-#include "reference/sensitivity.h"
+#include "truth/bound.h"
+#include "truth/brdf.h"
+#include "truth/sensitivity.h"
 
 namespace facet::test {
 
-const char* const kTermNames[kTermCount] = {"D", "G1(wo)", "G1(wi)", "G", "F.r", "F.g", "F.b", "f.r", "f.g", "f.b"};
-
 TermValues reference_terms(const Material& m, const glm::dvec3& l, const glm::dvec3& v) {
-  const ref::Terms t = ref::eval(m, l, v);
-  TermValues out{t.D, t.G1v, t.G1l, t.G, {t.F.x, t.F.y, t.F.z}, {t.f.x, t.f.y, t.f.z}};
-  return out;
+  return truth::eval<double>(m, {l.x, l.y, l.z}, {v.x, v.y, v.z}).value;
 }
 
 TermValues kernel_terms(const EvalResult& r, size_t i) {
-  using P = EvalResult;
-  return {r.term(P::D, i),
-          r.term(P::G1V, i),
-          r.term(P::G1L, i),
-          r.term(P::G, i),
-          {r.term(P::FR, i), r.term(P::FG, i), r.term(P::FB, i)},
-          {r.f(i, 0), r.f(i, 1), r.f(i, 2)}};
+  TermValues t;
+  for (int k = 0; k < kTermCount; ++k) t[k] = r.term(facet_term(k), i);
+  return t;
 }
 
-double term(const TermValues& t, int k) { return k < 4 ? (&t.D)[k] : k < 7 ? t.F[k - 4] : t.f[k - 7]; }
-
-void reference_sensitivity(const Material& m, const glm::dvec3& l, const glm::dvec3& v, double s[kTermCount]) {
-  static_assert(int(kTermCount) == int(ref::kSensitivityTerms), "the same ten terms, in the same order");
-  ref::input_sensitivity(m, l, v, FLT_EPSILON, s);
+TermValues reference_sensitivity(const Material& m, const glm::dvec3& l, const glm::dvec3& v) {
+  return truth::input_sensitivity(m, l, v, FLT_EPSILON);
 }
 
 double tolerance(double ref, double sensitivity) {
   // A subnormal true value is only checked to FLT_MIN absolute: OpenCL lets devices flush them.
-  return std::abs(ref) < FLT_MIN ? 1.0 : 64 * FLT_EPSILON + 4 * sensitivity;
+  return std::abs(ref) < FLT_MIN ? 1.0 : truth::term_bound(FLT_EPSILON, sensitivity);
 }
 
 double f_floor(const TermValues& t, int channel, double diffuse) {
-  const double spec = std::abs(t.f[channel] - diffuse);
+  const double spec = std::abs(t[FACET_TERM_BRDF_R + channel] - diffuse);
   double floor = 0;
-  for (double x : {t.D, t.G, t.F[channel]})
+  for (double x : {t[FACET_TERM_D], t[FACET_TERM_G], t[FACET_TERM_F_R + channel]})
     if (x != 0) floor += FLT_MIN * spec / std::abs(x);
   return floor;
 }

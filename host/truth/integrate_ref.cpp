@@ -1,11 +1,11 @@
-#include "reference/integrate_ref.h"
+#include "truth/integrate_ref.h"
 
 #include <cmath>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <glm/geometric.hpp>
 
-#include "reference/reference.h"
+#include "truth/reference.h"
 
 namespace facet::ref {
 

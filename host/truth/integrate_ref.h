@@ -1,7 +1,7 @@
 #pragma once
 // Reference hemisphere integrals in double: nested adaptive Gauss-Kronrod (Boost.Math) over
 // the same slope map as the kernels' quadrature (slope radius ρ in units of the lobe width,
-// φ), on the reference BRDF. Target accuracy 1e-10; the error estimate is Boost's
+// φ), on the truth in double. Target accuracy 1e-10; the error estimate is Boost's
 // (outer error + 2π × the largest inner error: conservative).
 #include <glm/vec3.hpp>
 
