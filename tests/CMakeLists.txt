@@ -16,6 +16,7 @@ function(facet_test name)
 endfunction()
 
 facet_test(test_kernel_vs_reference)
+facet_test(test_truth)
 facet_test(test_closed_forms)
 facet_test(test_properties)
 facet_test(test_specialization)
