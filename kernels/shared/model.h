@@ -173,4 +173,11 @@ enum facet_status { FACET_STATUS_LIST(FACET_ENUM_STATUS_) FACET_STATUS_COUNT };
 #define FACET_ENUM_AOV_(e, s) FACET_AOV_##e,
 enum facet_aov { FACET_AOV_LIST(FACET_ENUM_AOV_) FACET_AOV_COUNT };
 
+/* The terms facet_eval_terms writes, in plane order (kernels/eval.cl): X(ENUM_SUFFIX, "report name"). */
+#define FACET_TERM_LIST(X)                                                                      \
+  X(D, "D") X(G1V, "G1(wo)") X(G1L, "G1(wi)") X(G, "G")                                         \
+  X(F_R, "F.r") X(F_G, "F.g") X(F_B, "F.b") X(BRDF_R, "f.r") X(BRDF_G, "f.g") X(BRDF_B, "f.b")
+#define FACET_ENUM_TERM_(e, s) FACET_TERM_##e,
+enum facet_term { FACET_TERM_LIST(FACET_ENUM_TERM_) FACET_TERM_COUNT };
+
 #endif

@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "reference/reference.h"
+#include "truth/reference.h"
 
 namespace facet::test {
 
