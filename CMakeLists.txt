@@ -62,6 +62,7 @@ add_library(facet_core STATIC
   host/oracle/oracle.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
+  host/core/parse.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp
@@ -77,6 +78,7 @@ target_compile_options(facet_core PRIVATE -Wall -Wextra)
 add_executable(facet
   host/cli/main.cpp
   host/cli/options.cpp
+  host/cli/flag_errors.cpp
   host/cli/cmd_devices.cpp
   host/cli/cmd_eval.cpp
   host/cli/cmd_integrate.cpp

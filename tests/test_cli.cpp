@@ -352,6 +352,16 @@ TEST(Cli, ValidationNamesValueAndRange) {
   expect_error(shade + " --channel roughness=nonexistent", "channel nonexistent (role roughness, from an override) is missing");
   expect_error(shade + " --channel roughness=nonexistent", "found: ViewLayer.Combined.R");
   expect_error(shade + " --channel roughness=", "--channel 'roughness=': a channel name is empty");
+  // The same mistake in a scene file names the scene's field, not a flag the user never typed.
+  scene = nlohmann::json::parse(std::ifstream(data + "material_row.scene.json"));
+  scene["channels"]["overrides"] = {{"normal", "N.X,N.Y"}};
+  const fs::path badov = dir / "badov.json";
+  std::ofstream(badov) << scene.dump();
+  r = facet("shade " + data + "material_row.exr --scene " + badov.string() + " -o " + (dir / "shaded.exr").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("badov.json: channels.overrides.normal: 'N.X,N.Y': role normal takes 3 channel names"),
+            std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("--channel"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
 
+#include "core/field_error.h"
 #include "io/exr_image.h"
 #include "reference/reference.h"
 #include "shade/shader.h"
@@ -286,6 +287,49 @@ TEST(ShadeScene, ErrorsNameTheField) {
   bad("{" + cam + R"("lights": [{"type": "spot"}], "materials": {"1": {"ndf": "ggx"}}})", "lights[0].type");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "channels": {"preset": "maya"}})", "channels");
   bad("{ not json", "not valid JSON");
+}
+
+// Library errors name the scene's field; only the command line words them as flags.
+TEST(ShadeScene, ErrorsNameNoFlag) {
+  const std::string head = R"({"camera": {"position": [0, 0, 5]},
+      "lights": [{"type": "directional", "direction": [0, 0, 1], "irradiance": 1}], )";
+  const auto message = [&](const std::string& rest) {
+    try {
+      parse_scene(head + rest, "badov.json");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string mats = R"("materials": {"1": {"ndf": "ggx"}}, )";
+  for (const auto& [rest, want] : std::vector<std::pair<std::string, std::string>>{
+           {mats + R"("channels": {"overrides": {"normal": "N.X,N.Y"}}})",
+            "badov.json: channels.overrides.normal: 'N.X,N.Y': role normal takes 3 channel names"},
+           {mats + R"("channels": {"overrides": {"roughness": ""}}})",
+            "badov.json: channels.overrides.roughness: '': a channel name is empty"},
+           {mats + R"("channels": {"overrides": {"albedo": "A.R"}}})",
+            "badov.json: channels.overrides.albedo: 'A.R': role 'albedo' is unknown; expected normal, position"},
+           {mats + R"("channels": {"preset": "maya"}})", "badov.json: channels.preset: channel preset 'maya' is unknown"},
+           {R"("materials": {"3": {"ndf": "ggx", "alpha_y": 11}}})",
+            "badov.json: materials.3.alpha_y: 11 is out of range: expected a value in [0, 10]"}}) {
+    const std::string what = message(rest);
+    EXPECT_NE(what.find(want), std::string::npos) << what;
+    EXPECT_EQ(what.find("--"), std::string::npos) << "a flag in a scene-file error: " << what;
+  }
+}
+
+TEST(ShadeScene, LibraryErrorsNameFields) {
+  EXPECT_STREQ(ParameterError("alpha_y", -1, 1.5, limits::alpha).what(),
+               "alpha_y 1.5 is out of range: expected a value in [0, 10]");
+  EXPECT_STREQ(ParameterError("f0", 1, 1.5, limits::f0).what(), "f0[1] 1.5 is out of range: expected a value in [0, 1]");
+  ChannelMap map = channel_preset("generic");
+  try {
+    apply_channel_override(map, "normal=N.X,N.Y");
+    FAIL() << "accepted two names for the normal";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field, "channel override");
+    EXPECT_STREQ(e.what(), "channel override 'normal=N.X,N.Y': role normal takes 3 channel names");
+  }
 }
 
 TEST(ShadeGBuffer, MissingChannelListsWhatWasFound) {

@@ -5,10 +5,9 @@
 #include <fmt/format.h>
 
 #include "cl/kernel_sources.h"
+#include "core/field_error.h"
 
 namespace facet {
-
-const char* precision_name(Precision p) { return p == Precision::Double ? "double" : "float"; }
 
 std::string build_options(const ProgramKey& key) {
   std::string opts = "-cl-std=CL1.2";
@@ -22,8 +21,7 @@ const cl::Program& ProgramCache::get(const ProgramKey& key) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
   if (key.precision == Precision::Double && !rt_.info.has_fp64)
-    throw std::runtime_error(fmt::format("--precision double: device '{}' has no cl_khr_fp64",
-                                         rt_.info.name));
+    throw FieldError("precision", fmt::format("double: device '{}' has no cl_khr_fp64", rt_.info.name));
   const std::string options = build_options(key);
   const std::string source(kernel_source(key.source));
   cl::Program program(rt_.context, source);

@@ -1,7 +1,7 @@
 #pragma once
 // Program variants, built with explicit options and cached for the life of the process.
 // On PoCL, cross-process caching is left to PoCL's own disk cache: asking it for binaries
-// costs an extra compile (notes/pocl.md).
+// costs an extra compile (docs/pocl.md).
 #include <map>
 #include <mutex>
 #include <string>
@@ -9,11 +9,9 @@
 #include <vector>
 
 #include "cl/runtime.h"
+#include "core/precision.h"
 
 namespace facet {
-
-enum class Precision { Float, Double };
-const char* precision_name(Precision p);
 
 // What identifies a program variant: the embedded source, its feature defines (in order),
 // the precision and the device. Specialization is data: a different key, a different program.
@@ -34,7 +32,7 @@ class ProgramCache {
  public:
   explicit ProgramCache(Runtime& rt) : rt_(rt) {}
   // Builds on first use. A failed build throws an error carrying the device, the options and
-  // the build log. Asking for double on a device without cl_khr_fp64 throws too.
+  // the build log. Asking for double on a device without cl_khr_fp64 throws FieldError "precision".
   const cl::Program& get(const ProgramKey& key);
   size_t builds() const { return builds_; }
 

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/field_error.h"
+
 namespace facet {
 
 std::string cl_error_name(cl_int code) {
@@ -72,12 +74,12 @@ std::vector<DeviceInfo> list_devices() {
 
 namespace {
 
-std::invalid_argument bad_device(const std::string& spec, const std::vector<DeviceInfo>& devices) {
+FieldError bad_device(const std::string& spec, const std::vector<DeviceInfo>& devices) {
   std::vector<std::string> list;
   for (const auto& d : devices) list.push_back(fmt::format("{} {} [{}]", d.index, d.name, d.platform_name));
-  return std::invalid_argument(fmt::format(
-      "--device {}: expected a device index 0..{} or part of a device name; {} device{}: {}", spec,
-      devices.size() - 1, devices.size(), devices.size() == 1 ? "" : "s", fmt::join(list, "; ")));
+  return FieldError("device", fmt::format("{}: expected a device index 0..{} or part of a device name; {} device{}: {}",
+                                          spec, devices.size() - 1, devices.size(), devices.size() == 1 ? "" : "s",
+                                          fmt::join(list, "; ")));
 }
 
 // "3" or "-1": meant as an index (so a negative one is an error, not a name to search for).

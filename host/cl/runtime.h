@@ -22,7 +22,7 @@ std::vector<DeviceInfo> list_devices();
 
 // Picks a device: "" = the first CPU device, else the first device; a number = the index in
 // list_devices(); anything else = the first device whose name contains it (case-insensitive).
-// Throws std::invalid_argument listing the devices when spec picks none.
+// Throws FieldError "device" listing the devices when spec picks none.
 DeviceInfo select_device(const std::string& spec);
 
 // A device with its context and an in-order, profiling-enabled queue.
@@ -34,7 +34,7 @@ struct Runtime {
 };
 
 // Seconds between an event's START and END (pure execution: PoCL compiles work-group
-// functions before it stamps START; notes/pocl.md).
+// functions before it stamps START; docs/pocl.md).
 double event_seconds(const cl::Event& e);
 
 // "CL_INVALID_VALUE (-30)" for a code.

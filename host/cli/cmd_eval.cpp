@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "core/parse.h"
 #include "eval/evaluator.h"
 #include "integrate/compensation.h"
 #include "eval/slice.h"
@@ -134,7 +135,7 @@ void run_csv(const EvalArgs& a, const Material& m, const EvalOptions& o, Session
   if (a.output.empty()) throw std::invalid_argument("--csv needs --output FILE.csv for the results");
   const Directions d = read_pairs_csv(a.csv);
   const EvalResult r = s.evaluator.run(m, d, o);
-  write_pairs_csv(a.output, d, r);
+  write_pairs_csv(a.output, d, &r.planes[(r.terms ? EvalResult::TERM_PLANES : 0) * r.n]);
   if (a.json)
     fmt::print("{}\n", nlohmann::json{{"model", material_json(m)}, {"input", a.csv}, {"output", a.output},
                                       {"pairs", r.n}, {"seconds", r.seconds}, {"variant", r.variant}}

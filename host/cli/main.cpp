@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/flag_errors.h"
 
 namespace {
 
@@ -15,9 +16,7 @@ std::string conversion_message(const CLI::App& app, const CLI::ConversionError& 
   const auto eq = what.find(" = ");
   if (what.rfind(prefix, 0) != 0 || eq == std::string::npos) return what;
   const std::string flag = what.substr(prefix.size(), eq - prefix.size()), value = what.substr(eq + 3);
-  const CLI::Option* o = app.get_option_no_throw(flag);
-  for (const CLI::App* sub : app.get_subcommands())
-    if (!o) o = sub->get_option_no_throw(flag);
+  const CLI::Option* o = facet::cli::find_flag(app, flag);
   const std::string type = o ? o->get_type_name() : "";
   return fmt::format("{} '{}' is not a valid {}", flag, value, type == "INT" || type == "UINT" ? "integer" : "number");
 }
@@ -53,7 +52,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;  // --help and --help-all exit 0; CLI11's other codes collapse to 1
   } catch (const std::exception& e) {
-    facet::cli::print_error(e.what());
+    facet::cli::print_error(facet::cli::flag_message(e, app));
     return 1;
   }
   return 0;

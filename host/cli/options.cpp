@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "io/csv_pairs.h"
+#include "core/parse.h"
 #include "model/gaussian_c.h"
 
 namespace facet::cli {
@@ -216,13 +216,8 @@ std::vector<double> parse_theta_list(const std::string& s) {
     for (long i = 0; i < n; ++i) out.push_back(n == 1 ? lo : lo + (hi - lo) * double(i) / double(n - 1));
     return out;
   }
-  // Split by hand: std::getline drops the empty item after a trailing comma ("30,").
-  for (size_t at = 0;;) {
-    const size_t comma = s.find(',', at);
-    out.push_back(number(s.substr(at, comma == std::string::npos ? std::string::npos : comma - at)));
-    if (comma == std::string::npos) return out;
-    at = comma + 1;
-  }
+  for (const auto& item : split(s, ',')) out.push_back(number(item));  // "30," has an empty item
+  return out;
 }
 
 void check_integer_range(const std::string& flag, long long v, long long lo, long long hi) {

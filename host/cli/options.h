@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cl/program_cache.h"
+#include "core/precision.h"
 #include "model/material.h"
 
 namespace facet::cli {
@@ -18,7 +18,8 @@ struct GlobalOptions {
 class MaterialFlags {
  public:
   void add_to(CLI::App& app);
-  // Validated material; throws std::invalid_argument naming the flag.
+  // Validated material; throws std::invalid_argument naming the flag, or a ParameterError on the
+  // field of the flag the user gave (flag_message spells it as that flag).
   Material build() const;
 
  private:

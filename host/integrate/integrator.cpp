@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "cl/buffers.h"
+#include "core/field_error.h"
 #include "integrate/gauss_legendre.h"
 
 namespace facet {
@@ -45,7 +46,7 @@ Estimator parse_estimator(const std::string& name) {
     if (e.name() == name) return e;
     names += (names.empty() ? "" : ", ") + e.name();
   }
-  throw std::invalid_argument(fmt::format("--method '{}' is unknown; expected one of: {}", name, names));
+  throw FieldError("estimator", fmt::format("'{}' is unknown; expected one of: {}", name, names));
 }
 
 ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const IntegrateOptions& o) {
@@ -156,7 +157,7 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
 
 Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o) {
   if (!(tol > 0 && std::isfinite(tol)))
-    throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a finite value > 0", tol));
+    throw FieldError("tolerance", fmt::format("{} is invalid: expected a finite value > 0", tol));
   Integral in = in_raw;
   Estimate est = run(in, Estimator{}, 16 * 16, o);  // Q_16 against Q_8
   est.estimator = "quadrature-adaptive";
@@ -183,10 +184,10 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
   Integral in = in_raw;
   const Material& m = in.material;
   if (FACET_NDF_IS_LOBE(m.ndf) && in.quantity != FACET_QUANTITY_ALBEDO)
-    throw std::invalid_argument(fmt::format("--ndf {} has no microfacet distribution D: only albedo applies to it",
-                                            ndf_name(m.ndf)));
+    throw FieldError("ndf", fmt::format("{} has no microfacet distribution D: only albedo applies to it",
+                                        ndf_name(m.ndf)));
   if (in.quantity == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN)
-    throw std::invalid_argument("--masking kelemen has no single-direction G1: the furnace test does not apply");
+    throw FieldError("masking", "kelemen has no single-direction G1: the furnace test does not apply");
   if ((e.points == FACET_POINTS_GAUSS_LEGENDRE) != (e.sampler == FACET_SAMPLER_SLOPE))
     throw std::invalid_argument(fmt::format("estimator {}: quadrature uses the slope map, MC and RQMC a sampler",
                                             e.name()));
@@ -196,7 +197,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
       throw std::invalid_argument("the outgoing direction must be above the horizon (θo < 90°)");
   }
   if (samples < kMinSamples || samples > kMaxSamples)
-    throw std::invalid_argument(fmt::format("--samples {} is out of range: expected an integer in [{}, {}]", samples,
+    throw FieldError("samples", fmt::format("{} is out of range: expected an integer in [{}, {}]", samples,
                                             kMinSamples, kMaxSamples));
   const bool dbl = o.precision == Precision::Double;
   if (!dbl) {  // the float kernel sees a float direction

@@ -19,7 +19,7 @@ struct Estimator {
   facet_sampler sampler = FACET_SAMPLER_SLOPE;
   std::string name() const;
 };
-Estimator parse_estimator(const std::string& name);  // throws std::invalid_argument
+Estimator parse_estimator(const std::string& name);  // throws FieldError "estimator"
 std::vector<Estimator> all_estimators();
 
 struct Estimate {
@@ -51,9 +51,9 @@ class Integrator {
  public:
   Integrator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
   // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n), in
-  // [kMinSamples, kMaxSamples]. Throws std::invalid_argument for samples out of that range, a
+  // [kMinSamples, kMaxSamples]. Throws FieldError for samples out of that range and for a
   // quantity the model lacks (ndf and furnace of Ward, Ward-GMD and Ashikhmin-Shirley, which have
-  // no D) or an estimator it cannot use.
+  // no D; furnace of Kelemen masking), std::invalid_argument for an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
   // Quadrature refined until |Q_n − Q_{n/2}| <= tol: n = 16, 32, ... up to max_n, each step

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/field_error.h"
+
 namespace facet {
 
 namespace {
@@ -14,7 +16,7 @@ double max_error(const Estimate& e) {
 }  // namespace
 
 Selection select_estimator(Integrator& in, const Integral& what, double tol, const IntegrateOptions& o) {
-  if (!(tol > 0)) throw std::invalid_argument(fmt::format("--tol {} is invalid: expected a value > 0", tol));
+  if (!(tol > 0)) throw FieldError("tolerance", fmt::format("{} is invalid: expected a value > 0", tol));
   Selection s;
   s.tol = tol;
   const size_t cap = size_t(1) << 24;
@@ -57,7 +59,7 @@ nlohmann::json selection_json(const Selection& s) {
 }
 
 std::string selection_text(const Selection& s) {
-  std::string out = fmt::format("--tol {:.1e}: ", s.tol);
+  std::string out = fmt::format("tolerance {:.1e}: ", s.tol);
   out += s.chosen.reached
              ? fmt::format("{} reaches it fastest ({} samples, {:.3f} ms)\n", s.chosen.estimator.name(),
                            s.chosen.samples, s.chosen.seconds * 1e3)

@@ -1,5 +1,5 @@
 #pragma once
-// --tol: run every estimator at growing sample counts until its error estimate reaches the
+// A tolerance: run every estimator at growing sample counts until its error estimate reaches the
 // tolerance, and pick the one that got there in the least device time.
 #include <string>
 #include <vector>

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "eval/directions.h"
-#include "eval/evaluator.h"
 
 namespace facet {
 
@@ -14,14 +13,7 @@ namespace facet {
 Directions read_pairs_csv(const std::filesystem::path& path);
 Directions parse_pairs_csv(const std::string& text, const std::string& name);
 
-// Writes the pairs and their f_r,f_g,f_b (atomically).
-void write_pairs_csv(const std::filesystem::path& path, const Directions& d, const EvalResult& r);
-
-// Parses "x,y,z" (or a single "x" for all three when allow_scalar); throws
-// std::invalid_argument naming `what`.
-glm::dvec3 parse_triple(const std::string& s, const std::string& what, bool allow_scalar);
-
-// Normalizes a direction; throws std::invalid_argument naming `what` if it is zero or not finite.
-glm::dvec3 checked_direction(const glm::dvec3& d, const std::string& what);
+// Writes the pairs and their f_r,f_g,f_b (atomically). f: three planes of d.size() values, r then g then b.
+void write_pairs_csv(const std::filesystem::path& path, const Directions& d, const double* f);
 
 }  // namespace facet

@@ -51,15 +51,12 @@ std::vector<std::string> fresnel_names() {
 
 ParameterError::ParameterError(std::string f, int c, double v, Range r)
     : std::invalid_argument(""), field(std::move(f)), component(c), value(v), range(r) {
-  std::string flag = "--" + field;
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  const std::string where = component >= 0 ? fmt::format(" (channel {})", "rgb"[component]) : "";
-  message_ = fmt::format("{} {}{} is out of range: expected a value in {}", flag, value, where, range_text(range));
+  message_ = fmt::format("{} {}", component >= 0 ? fmt::format("{}[{}]", field, component) : field, problem());
 }
 const char* ParameterError::what() const noexcept { return message_.c_str(); }
 
-std::string ParameterError::problem() const {
-  return fmt::format("{} is out of range: expected a value in {}", value, range_text(range));
+std::string ParameterError::problem(const std::string& after_value) const {
+  return fmt::format("{}{} is out of range: expected a value in {}", value, after_value, range_text(range));
 }
 
 std::string range_text(Range r) { return fmt::format("[{:g}, {:g}]", r.lo, r.hi); }

@@ -70,14 +70,15 @@ constexpr Range albedo{0, 1};  // the Lambert base
 }  // namespace limits
 
 // A parameter outside its range. field: the scene file's spelling ("alpha", "f0"); component:
-// 0..2 for colours, -1 otherwise. what() spells the field as its CLI flag ("--alpha-y").
+// 0..2 for colours, -1 otherwise. what(): "f0[1] 1.5 is out of range: expected a value in [0, 1]".
 struct ParameterError : std::invalid_argument {
   ParameterError(std::string field, int component, double value, Range range);
   std::string field;
   int component;
   double value;
   Range range;
-  std::string problem() const;  // "1.5 is out of range: expected a value in [0, 1]"
+  // "1.5 is out of range: expected a value in [0, 1]", after_value put after the value.
+  std::string problem(const std::string& after_value = "") const;
   const char* what() const noexcept override;
 
  private:

@@ -13,6 +13,9 @@
 
 #include <fmt/format.h>
 
+#include "core/field_error.h"
+#include "core/parse.h"
+
 namespace facet {
 
 namespace fs = std::filesystem;
@@ -42,18 +45,6 @@ std::string substitute(const std::string& pattern, const std::string& number) {
   return pattern.substr(0, a) + number + pattern.substr(b);
 }
 
-std::vector<std::string> split_plus(const std::string& s) {
-  std::vector<std::string> out;
-  size_t at = 0;
-  while (true) {
-    const size_t p = s.find('+', at);
-    out.push_back(s.substr(at, p == std::string::npos ? std::string::npos : p - at));
-    if (p == std::string::npos) break;
-    at = p + 1;
-  }
-  return out;
-}
-
 fs::path output_for(const std::string& output, const fs::path& first_input, const std::string& number, bool single) {
   if (output.find('#') != std::string::npos) return substitute(output, number);
   if (single && !fs::is_directory(output) && fs::path(output).has_extension()) return output;
@@ -64,10 +55,10 @@ fs::path output_for(const std::string& output, const fs::path& first_input, cons
 }  // namespace
 
 std::vector<Frame> expand_frames(const std::vector<std::string>& inputs, const std::string& output) {
-  if (output.empty()) throw std::invalid_argument("--output is required: a folder, a pattern with #s or a file");
+  if (output.empty()) throw FieldError("output", "is required: a folder, a pattern with #s or a file");
   std::vector<Frame> frames;
   for (const std::string& arg : inputs) {
-    const auto parts = split_plus(arg);
+    const auto parts = split(arg, '+');
     const fs::path first(parts[0]);
     std::regex re;
     size_t width = 0;
@@ -126,7 +117,7 @@ std::vector<Frame> shard(const std::vector<Frame>& frames, const std::string& sp
   long i = 0, n = 0;
   if (slash == std::string::npos || !parse_shard_number(spec.substr(0, slash), i) ||
       !parse_shard_number(spec.substr(slash + 1), n) || i >= n)
-    throw std::invalid_argument(fmt::format("--shard '{}': expected I/N, two integers with 0 <= I < N", spec));
+    throw FieldError("shard", fmt::format("'{}': expected I/N, two integers with 0 <= I < N", spec));
   std::vector<Frame> out;
   for (size_t k = 0; k < frames.size(); ++k)
     if (long(k % size_t(n)) == i) out.push_back(frames[k]);

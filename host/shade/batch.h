@@ -22,10 +22,10 @@ struct Frame {
 // the #s standing for the zero-padded frame number); per-pass files joined by '+' ("n.####.exr+
 // p.####.exr"). output: a folder (created; each frame's output is its first input's stem +
 // ".shaded.exr"), a pattern with #s, or a file name for a single frame. Throws naming the
-// argument when nothing matches.
+// argument when nothing matches, and FieldError "output" when output is empty.
 std::vector<Frame> expand_frames(const std::vector<std::string>& inputs, const std::string& output);
 
-// "I/N": keep frames with index % N == I (0 <= I < N). Throws naming --shard on a bad value.
+// "I/N": keep frames with index % N == I (0 <= I < N). Throws FieldError "shard" on a bad value.
 std::vector<Frame> shard(const std::vector<Frame>& frames, const std::string& spec);
 
 // Reads and merges the per-pass files of a frame; all must have the same size.

@@ -7,6 +7,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/field_error.h"
+#include "core/parse.h"
+
 namespace facet {
 
 const std::vector<RoleInfo>& roles() {
@@ -50,34 +53,33 @@ ChannelMap channel_preset(const std::string& name) {
   return m;
 }
 
-void apply_channel_override(ChannelMap& map, const std::string& spec) {
-  const auto eq = spec.find('=');
-  if (eq == std::string::npos)
-    throw std::invalid_argument(fmt::format("--channel '{}': expected ROLE=CHANNEL[,CHANNEL,...]", spec));
-  const std::string role = spec.substr(0, eq);
+void override_channels(ChannelMap& map, const std::string& role, const std::string& channels) {
   for (const auto& r : roles()) {
     if (role != r.name) continue;
-    std::vector<std::string> names;
-    size_t at = eq + 1;
-    while (at <= spec.size()) {
-      const size_t comma = spec.find(',', at);
-      names.push_back(spec.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-      if (comma == std::string::npos) break;
-      at = comma + 1;
-    }
+    const std::vector<std::string> names = split(channels, ',');
     if (int(names.size()) != r.components)
       throw std::invalid_argument(
-          fmt::format("--channel '{}': role {} takes {} channel name(s)", spec, r.name, r.components));
+          fmt::format("role {} takes {} channel name{}", r.name, r.components, r.components == 1 ? "" : "s"));
     if (std::find(names.begin(), names.end(), "") != names.end())
-      throw std::invalid_argument(fmt::format("--channel '{}': a channel name is empty", spec));
+      throw std::invalid_argument("a channel name is empty");
     map.names[r.role] = names;
     map.overridden.insert(r.role);
     return;
   }
   std::vector<std::string> known;
   for (const auto& r : roles()) known.push_back(r.name);
-  throw std::invalid_argument(
-      fmt::format("--channel '{}': role '{}' is unknown; expected {}", spec, role, fmt::join(known, ", ")));
+  throw std::invalid_argument(fmt::format("role '{}' is unknown; expected {}", role, fmt::join(known, ", ")));
+}
+
+void apply_channel_override(ChannelMap& map, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos)
+    throw FieldError("channel override", fmt::format("'{}': expected ROLE=CHANNEL[,CHANNEL,...]", spec));
+  try {
+    override_channels(map, spec.substr(0, eq), spec.substr(eq + 1));
+  } catch (const std::invalid_argument& e) {
+    throw FieldError("channel override", fmt::format("'{}': {}", spec, e.what()));
+  }
 }
 
 namespace {

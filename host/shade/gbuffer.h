@@ -1,5 +1,6 @@
 #pragma once
-// G-buffer channels by role, mapped by name (never by position: notes/exr.md).
+// G-buffer channels by role, mapped by name, never by position: OpenEXR keeps a part's channels
+// sorted by name and readers may reorder them, so a position says nothing about the role.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -17,7 +18,7 @@ enum class Role {
 };
 struct RoleInfo {
   Role role;
-  const char* name;  // as --channel ROLE=... and scene files spell it
+  const char* name;  // as channel overrides and scene files spell it
   int components;
   bool required;
 };
@@ -26,15 +27,18 @@ const std::vector<RoleInfo>& roles();
 // Channel names per role component: a preset, with overrides.
 struct ChannelMap {
   std::map<Role, std::vector<std::string>> names;
-  // Roles whose names came from an override (--channel, a scene's channels.overrides): the
+  // Roles whose names came from an override (the command line, a scene's channels.overrides): the
   // user asked for these channels, so a file without them is an error even for an optional role.
   std::set<Role> overridden;
 };
 // Presets: "blender" (ViewLayer.Normal.X, ...), "generic" (N.X, P.X, material.X, roughness.X,
 // diffuse.R, specular.R), "pbrt" (pbrt-v4's G-buffer film: N.X, P.X, Albedo.R).
 ChannelMap channel_preset(const std::string& name);
-// "roughness=ViewLayer.roughness.X" or "normal=N.X,N.Y,N.Z"; throws std::invalid_argument naming
-// the override.
+// Maps role ("normal") to channels ("N.X,N.Y,N.Z", one name per component); throws
+// std::invalid_argument saying what is wrong ("role normal takes 3 channel names").
+void override_channels(ChannelMap& map, const std::string& role, const std::string& channels);
+// The same from one "ROLE=CHANNEL[,CHANNEL...]" ("roughness=ViewLayer.roughness.X"); throws
+// FieldError "channel override" quoting spec.
 void apply_channel_override(ChannelMap& map, const std::string& spec);
 
 // The planes of one frame, in float, one vector per role component; absent optional roles are empty.

@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "core/parse.h"
 #include "io/exr_image.h"
 #include "io/text_file.h"
 
@@ -65,15 +66,11 @@ struct Ctx {
     for (int i = 0; i < 3; ++i) in_range(p[i], -kFar, kFar, fmt::format("{}[{}]", path, i));
     return p;
   }
-  // A unit vector; scaled by its largest component first so that 1e200 or 1e-200 do not overflow.
   std::array<double, 3> direction(const json& j, const std::string& path) const {
-    auto d = triple(j, path, false);
-    const double big = std::max({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])});
-    if (!(big > 0)) fail(path, "expected a non-zero direction");
-    for (double& v : d) v /= big;
-    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    for (double& v : d) v /= len;
-    return d;
+    const auto d = triple(j, path, false);
+    glm::dvec3 u;
+    if (!unit_direction({d[0], d[1], d[2]}, u)) fail(path, "expected a non-zero direction");
+    return {u.x, u.y, u.z};
   }
   static constexpr double kFar = 1e30;
 };
@@ -215,14 +212,23 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     const json& ch = c.object(j["channels"], "channels");
     c.only(ch, "channels", {"preset", "overrides"});
     if (ch.contains("overrides")) c.object(ch["overrides"], "channels.overrides");
-    try {
-      if (ch.contains("preset")) s.channels = channel_preset(c.string(ch["preset"], "channels.preset"));
-      if (ch.contains("overrides"))
-        for (const auto& [role, names] : ch["overrides"].items())
-          apply_channel_override(s.channels, role + "=" + c.string(names, "channels.overrides." + role));
-    } catch (const std::invalid_argument& e) {
-      c.fail("channels", e.what());
+    if (ch.contains("preset")) {
+      const std::string preset = c.string(ch["preset"], "channels.preset");
+      try {
+        s.channels = channel_preset(preset);
+      } catch (const std::invalid_argument& e) {
+        c.fail("channels.preset", e.what());
+      }
     }
+    if (ch.contains("overrides"))
+      for (const auto& [role, value] : ch["overrides"].items()) {
+        const std::string path = "channels.overrides." + role, names = c.string(value, path);
+        try {
+          override_channels(s.channels, role, names);
+        } catch (const std::invalid_argument& e) {
+          c.fail(path, fmt::format("'{}': {}", names, e.what()));
+        }
+      }
   }
   if (j.contains("output")) {
     const json& out = j["output"];

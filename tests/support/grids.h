@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "eval/directions.h"
-#include "model/float_round.h"
+#include "core/float_round.h"
 #include "model/material.h"
 
 namespace facet::test {
