@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "cl/session.h"
 #include "cpu_brdf.h"
 #include "eval/evaluator.h"
 
@@ -74,12 +75,11 @@ int main(int argc, char** argv) {
     }
   benchmark::Initialize(&argc, argv);
 
-  Runtime rt;
-  ProgramCache cache(rt);
-  Evaluator evaluator(rt, cache);
+  Session session;
+  Evaluator evaluator(session.rt, session.cache);
   const Directions d = random_pairs(n);
-  const DevicePairs pairs(rt, d, Precision::Float);
-  cl::Buffer out(rt.context, CL_MEM_WRITE_ONLY, 3 * n * sizeof(float));
+  const DevicePairs pairs(session.rt, d, Precision::Float);
+  cl::Buffer out(session.rt.context, CL_MEM_WRITE_ONLY, 3 * n * sizeof(float));
 
   std::vector<float> host[6];
   const std::vector<double>* src[6] = {&d.lx, &d.ly, &d.lz, &d.vx, &d.vy, &d.vz};
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
     }
   add_opencl("opencl-generic/" + model_label(ggx), ggx, false);
 
-  fmt::print("device: {}\npairs: {}\n", rt.info.name, n);
+  fmt::print("device: {}\npairs: {}\n", session.rt.info.name, n);
   RateReporter reporter(n);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "cl/session.h"
 #include "integrate/quantities.h"
 
 using namespace facet;
@@ -24,9 +25,8 @@ std::map<std::string, double> g_results;  // name → value, for the summary
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  Runtime rt;
-  ProgramCache cache(rt);
-  Integrator in(rt, cache);
+  Session session;
+  Integrator in(session.rt, session.cache);
   Material m;  // ggx / smith-correlated / schlick, α = 0.25
   const Integral what{FACET_QUANTITY_ALBEDO, m, outgoing(60)};
   const size_t n = size_t(1) << 20;
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     }
   })->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
 
-  fmt::print("device: {}\n", rt.info.name);
+  fmt::print("device: {}\n", session.rt.info.name);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "cl/session.h"
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
 #include "shade/batch.h"
@@ -40,10 +41,9 @@ int main(int argc, char** argv) {
   std::ofstream(scene_path) << demo_scene_json();
   Scene scene = read_scene(scene_path);
 
-  Runtime rt;
-  ProgramCache cache(rt);
-  Shader shader(rt, cache);
-  fmt::print("device: {}\n", rt.info.name);
+  Session session;
+  Shader shader(session.rt, session.cache);
+  fmt::print("device: {}\n", session.rt.info.name);
 
   // Kernel only.
   const GBuffer gb = read_gbuffer(dir / "gbuf.0000.exr", scene.channels);

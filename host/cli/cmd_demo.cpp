@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "cl/session.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
@@ -36,9 +37,8 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     write_atomically(spath, [&](const fs::path& tmp) { std::ofstream(tmp) << demo_scene_json(); });
 
     const Scene scene = read_scene(spath);
-    Runtime rt(global.device);
-    ProgramCache cache(rt);
-    Shader shader(rt, cache);
+    Session session(global.device);
+    Shader shader(session.rt, session.cache);
     BatchOptions o;
     o.force = true;
     const BatchReport r = run_batch(shader, scene, {Frame{{gpath}, opath, gpath.string()}}, o, spath.string());
@@ -50,7 +50,7 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     fmt::print("G-buffer {} ({}x{}, {} channels)\nscene    {} (6 materials: GGX, Beckmann, Ward-GMD; sun + point light)\n",
                gpath.string(), w, h, g.channels.size(), spath.string());
     fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}\n", opath.string(), r.frames.front().seconds * 1e3,
-               rt.info.name, variant, ppath.string());
+               session.rt.info.name, variant, ppath.string());
   });
 }
 

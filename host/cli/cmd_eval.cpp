@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "cl/session.h"
 #include "cli/commands.h"
 #include "core/parse.h"
 #include "eval/evaluator.h"
@@ -26,26 +27,19 @@ struct EvalArgs {
   bool generic = false, fast_math = false, json = false, compensate = false;
 };
 
-struct Session {
-  Runtime rt;
-  ProgramCache cache;
-  Evaluator evaluator;
-  explicit Session(const std::string& device) : rt(device), cache(rt), evaluator(rt, cache) {}
-};
-
 nlohmann::json rgb_json(const EvalResult& r, size_t i, int first_plane) {
   return {r.planes[(first_plane + 0) * r.n + i], r.planes[(first_plane + 1) * r.n + i],
           r.planes[(first_plane + 2) * r.n + i]};
 }
 
-void run_pair(const EvalArgs& a, const Material& m, const EvalOptions& o, Session& s, bool verbose) {
+void run_pair(const EvalArgs& a, const Material& m, const EvalOptions& o, Evaluator& ev, bool verbose) {
   if (a.wi.empty() || a.wo.empty()) throw std::invalid_argument("--wi and --wo must be given together");
   Directions d;
   d.push(checked_direction(parse_triple(a.wi, "--wi", false), "--wi"),
          checked_direction(parse_triple(a.wo, "--wo", false), "--wo"));
   EvalOptions terms = o;
   terms.terms = true;
-  const EvalResult r = s.evaluator.run(m, d, terms);
+  const EvalResult r = ev.run(m, d, terms);
   using P = EvalResult;
   if (a.json) {
     nlohmann::json j{{"model", material_json(m)},
@@ -88,13 +82,14 @@ nlohmann::json stats_json(const EvalResult& r) {
   return {{"channels", channels}, {"non_finite", bad}};
 }
 
-void run_slice(const EvalArgs& a, const Material& m, const EvalOptions& o, Session& s, bool verbose) {
+void run_slice(const EvalArgs& a, const Material& m, const EvalOptions& o, Session& s, Evaluator& ev,
+               bool verbose) {
   check_integer_range("--size", a.size, 1, 8192);
   check_degrees("--phi-d", a.phi_d, -360, 360);
   check_degrees("--phi-h", a.phi_h, -360, 360);
   const int size = int(a.size);
   const Directions d = slice_directions(size, size, a.phi_d * M_PI / 180, a.phi_h * M_PI / 180);
-  const EvalResult r = s.evaluator.run(m, d, o);
+  const EvalResult r = ev.run(m, d, o);
   Image img;
   img.width = img.height = size;
   img.channels = {"R", "G", "B"};
@@ -131,10 +126,10 @@ void run_slice(const EvalArgs& a, const Material& m, const EvalOptions& o, Sessi
   fmt::print("non-finite values: {}\nwrote    {}\n", stats["non_finite"].get<size_t>(), a.slice);
 }
 
-void run_csv(const EvalArgs& a, const Material& m, const EvalOptions& o, Session& s) {
+void run_csv(const EvalArgs& a, const Material& m, const EvalOptions& o, Evaluator& ev) {
   if (a.output.empty()) throw std::invalid_argument("--csv needs --output FILE.csv for the results");
   const Directions d = read_pairs_csv(a.csv);
-  const EvalResult r = s.evaluator.run(m, d, o);
+  const EvalResult r = ev.run(m, d, o);
   write_pairs_csv(a.output, d, &r.planes[(r.terms ? EvalResult::TERM_PLANES : 0) * r.n]);
   if (a.json)
     fmt::print("{}\n", nlohmann::json{{"model", material_json(m)}, {"input", a.csv}, {"output", a.output},
@@ -177,14 +172,15 @@ void register_eval(CLI::App& app, GlobalOptions& global) {
     o.specialized = !a->generic;
     o.fast_math = a->fast_math;
     Session s(global.device);
+    Evaluator ev(s.rt, s.cache);
     if (a->compensate) {
       Integrator in(s.rt, s.cache);
       add_compensation(m, in);
     }
     if (global.verbose && !a->json) fmt::print("device   {} [{}]\n", s.rt.info.name, s.rt.info.platform_name);
-    if (!a->slice.empty()) run_slice(*a, m, o, s, global.verbose);
-    else if (!a->csv.empty()) run_csv(*a, m, o, s);
-    else run_pair(*a, m, o, s, global.verbose);
+    if (!a->slice.empty()) run_slice(*a, m, o, s, ev, global.verbose);
+    else if (!a->csv.empty()) run_csv(*a, m, o, ev);
+    else run_pair(*a, m, o, ev, global.verbose);
   });
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cl/session.h"
 #include "cli/commands.h"
 #include "shade/batch.h"
 
@@ -48,9 +49,8 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     const std::string compression = a->compression.empty() ? scene.output.compression : a->compression;
     std::vector<Frame> frames = expand_frames(a->inputs, a->output);
     if (!a->shard.empty()) frames = shard(frames, a->shard);
-    Runtime rt(global.device);
-    ProgramCache cache(rt);
-    Shader shader(rt, cache);
+    Session session(global.device);
+    Shader shader(session.rt, session.cache);
     BatchOptions o;
     // Command-line flags win over the scene file's output options.
     o.shade.aovs = a->aov || scene.output.aov;
@@ -61,7 +61,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     o.progress = !a->json && isatty(STDERR_FILENO);
     std::string variant;
     shade_program_key(scene, o.shade, &variant);
-    if (global.verbose && !a->json) fmt::print("kernel   {}\ndevice   {}\nframes   {}\n", variant, rt.info.name, frames.size());
+    if (global.verbose && !a->json) fmt::print("kernel   {}\ndevice   {}\nframes   {}\n", variant, session.rt.info.name, frames.size());
     const BatchReport r = run_batch(shader, scene, frames, o, a->scene);
     if (a->json) {
       nlohmann::json fs = nlohmann::json::array();

@@ -1,14 +1,12 @@
 #include "support/device.h"
 
 namespace facet::test {
-Runtime& runtime() {
-  static Runtime rt("");
-  return rt;
+Session& session() {
+  static Session s;
+  return s;
 }
-ProgramCache& programs() {
-  static ProgramCache cache(runtime());
-  return cache;
-}
+Runtime& runtime() { return session().rt; }
+ProgramCache& programs() { return session().cache; }
 Evaluator& evaluator() {
   static Evaluator e(runtime(), programs());
   return e;

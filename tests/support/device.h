@@ -1,9 +1,10 @@
 #pragma once
-// One OpenCL runtime, program cache and evaluator per test process.
-#include "cl/program_cache.h"
+// One device session and evaluator per test process.
+#include "cl/session.h"
 #include "eval/evaluator.h"
 
 namespace facet::test {
+Session& session();
 Runtime& runtime();
 ProgramCache& programs();
 Evaluator& evaluator();
