@@ -62,6 +62,7 @@ add_library(facet_core STATIC
   host/oracle/oracle.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
+  host/check/check_report.cpp
   host/core/parse.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp

@@ -1,16 +1,12 @@
 // facet check: the adversarial stability sweep against the MPFR oracle, with bounds.
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "check/stability.h"
-#include "check/stiff_integrals.h"
+#include "check/check_report.h"
 #include "cli/commands.h"
-#include "io/atomic_file.h"
 
 namespace facet::cli {
 
@@ -67,67 +63,21 @@ void register_check(CLI::App& app, GlobalOptions& global) {
     if (a->precision != "float" && a->precision != "double" && a->precision != "both")
       throw std::invalid_argument(fmt::format("--precision '{}' is unknown; expected float, double or both", a->precision));
     check_model_filter(a->model, a->full);
-    Runtime rt(global.device);
-    ProgramCache cache(rt);
-    Evaluator ev(rt, cache);
     CheckOptions o;
     o.full = a->full;
     o.model_filter = a->model;
     o.float_kernel = a->precision != "double";
     o.double_kernel = a->precision != "float";
-    const CheckReport r = run_check(ev, rt.info.has_fp64, o);
-    if (r.rows.empty()) throw std::invalid_argument(fmt::format("--model '{}' matches no model", a->model));
-    std::vector<StiffIntegralRow> integrals;
-    if (!a->no_integrals) {
-      Integrator in(rt, cache);
-      integrals = run_stiff_integrals(in, rt.info.has_fp64,
-                                      {a->full, a->model, o.float_kernel, o.double_kernel});
-    }
-    bool integrals_pass = true;
-    for (const auto& row : integrals) integrals_pass = integrals_pass && row.pass();
-    const bool pass = r.pass() && integrals_pass;
-    auto j = check_json(r);
-    j["integrals"] = stiff_integrals_json(integrals);
-    j["integrals_rule"] = "binding (quadrature, adaptive quadrature): |error| <= 4 x error estimate + rounding floor "
-                          "(2e-6 float, 1e-9 double) + the truth's error, and estimate <= 1e-2; MC and RQMC reported";
-    j["pass"] = pass;
-    const std::string table = check_table(r);
-    const std::string itable = integrals.empty() ? "" : stiff_integrals_table(integrals);
-    if (!a->report.empty()) {
-      namespace fs = std::filesystem;
-      fs::create_directories(a->report);
-      write_atomically(fs::path(a->report) / "check.json", [&](const fs::path& t) { std::ofstream(t) << j.dump(2); });
-      write_atomically(fs::path(a->report) / "check.md", [&](const fs::path& t) {
-        std::ofstream md(t);
-        md << "# facet check\n\n" << (pass ? "All bounds hold." : "**Some bounds fail.**") << " "
-           << r.evaluations << " kernel evaluations in " << fmt::format("{:.1f}", r.seconds) << " s.\n\n"
-           << "Bound: " << j["bound"].get<std::string>() << ".\n\n```\n" << table << "```\n\n## Worst inputs\n\n";
-        for (const auto& row : r.rows)
-          if (!row.worst.empty()) md << "- " << row.model << " " << row.term << " " << row.precision << ": " << row.worst << "\n";
-        md << "\n## Closest to (or past) the bound\n\n";
-        for (const auto& row : r.rows)
-          if (!row.worst_bound.empty())
-            md << "- " << (row.pass() ? "" : "**FAIL** ") << row.model << " " << row.term << " " << row.precision << ": "
-               << row.worst_bound << "\n";
-        if (!integrals.empty())
-          md << "\n## Integrals on stiff lobes\n\nRule: " << j["integrals_rule"].get<std::string>()
-             << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference. '!' marks an "
-             << "estimate that misses its stated error.\n\n```\n" << stiff_integrals_summary(integrals)
-             << "```\n\nEvery estimate:\n\n```\n" << itable << "```\n";
-      });
-    }
-    if (a->json) fmt::print("{}\n", j.dump(2));
-    else {
-      fmt::print("{}{} kernel evaluations in {:.1f} s: {}\n", table, r.evaluations, r.seconds,
-                 r.pass() ? "all bounds hold" : "SOME BOUNDS FAIL");
-      if (!integrals.empty())
-        fmt::print("\n{}{} estimates of stiff integrals: {}\n", stiff_integrals_summary(integrals), integrals.size(),
-                   integrals_pass ? "every binding estimator reaches its stated error" : "SOME BINDING ESTIMATORS FAIL");
-    }
+    Session session(global.device);
+    const CheckOutcome c = run_full_check(session, o, !a->no_integrals);
+    if (c.terms.rows.empty()) throw std::invalid_argument(fmt::format("--model '{}' matches no model", a->model));
+    if (!a->report.empty()) write_check_report(a->report, c);
+    if (a->json) fmt::print("{}\n", check_outcome_json(c).dump(2));
+    else fmt::print("{}", check_summary(c));
     if (!a->report.empty() && !a->json)
       fmt::print("report: {0}/check.md, {0}/check.json\n", a->report);
     std::fflush(stdout);
-    if (!pass) throw std::runtime_error("facet check: bounds failed (see the rows marked FAIL)");
+    if (!c.pass()) throw std::runtime_error("facet check: bounds failed (see the rows marked FAIL)");
   });
 }
 

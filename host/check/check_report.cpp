@@ -1,0 +1,83 @@
+#include "check/check_report.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "io/atomic_file.h"
+
+namespace facet {
+
+namespace {
+const char* const kIntegralsRule =
+    "binding (quadrature, adaptive quadrature): |error| <= 4 x error estimate + rounding floor "
+    "(2e-6 float, 1e-9 double) + the truth's error, and estimate <= 1e-2; MC and RQMC reported";
+}  // namespace
+
+bool CheckOutcome::integrals_pass() const {
+  for (const auto& row : integrals)
+    if (!row.pass()) return false;
+  return true;
+}
+
+CheckOutcome run_full_check(Session& s, const CheckOptions& o, bool integrals) {
+  CheckOutcome c;
+  Evaluator ev(s.rt, s.cache);
+  c.terms = run_check(ev, s.rt.info.has_fp64, o);
+  if (integrals && !c.terms.rows.empty()) {
+    Integrator in(s.rt, s.cache);
+    c.integrals = run_stiff_integrals(in, s.rt.info.has_fp64, {o.full, o.model_filter, o.float_kernel, o.double_kernel});
+  }
+  return c;
+}
+
+nlohmann::json check_outcome_json(const CheckOutcome& c) {
+  auto j = check_json(c.terms);
+  j["integrals"] = stiff_integrals_json(c.integrals);
+  j["integrals_rule"] = kIntegralsRule;
+  j["pass"] = c.pass();
+  return j;
+}
+
+std::string check_markdown(const CheckOutcome& c) {
+  const CheckReport& r = c.terms;
+  std::ostringstream md;
+  md << "# facet check\n\n" << (c.pass() ? "All bounds hold." : "**Some bounds fail.**") << " " << r.evaluations
+     << " kernel evaluations in " << fmt::format("{:.1f}", r.seconds) << " s.\n\n"
+     << "Bound: " << check_json(r)["bound"].get<std::string>() << ".\n\n```\n" << check_table(r)
+     << "```\n\n## Worst inputs\n\n";
+  for (const auto& row : r.rows)
+    if (!row.worst.empty()) md << "- " << row.model << " " << row.term << " " << row.precision << ": " << row.worst << "\n";
+  md << "\n## Closest to (or past) the bound\n\n";
+  for (const auto& row : r.rows)
+    if (!row.worst_bound.empty())
+      md << "- " << (row.pass() ? "" : "**FAIL** ") << row.model << " " << row.term << " " << row.precision << ": "
+         << row.worst_bound << "\n";
+  if (!c.integrals.empty())
+    md << "\n## Integrals on stiff lobes\n\nRule: " << kIntegralsRule
+       << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference. '!' marks an "
+       << "estimate that misses its stated error.\n\n```\n" << stiff_integrals_summary(c.integrals)
+       << "```\n\nEvery estimate:\n\n```\n" << stiff_integrals_table(c.integrals) << "```\n";
+  return md.str();
+}
+
+std::string check_summary(const CheckOutcome& c) {
+  const CheckReport& r = c.terms;
+  std::string s = fmt::format("{}{} kernel evaluations in {:.1f} s: {}\n", check_table(r), r.evaluations, r.seconds,
+                              r.pass() ? "all bounds hold" : "SOME BOUNDS FAIL");
+  if (!c.integrals.empty())
+    s += fmt::format("\n{}{} estimates of stiff integrals: {}\n", stiff_integrals_summary(c.integrals),
+                     c.integrals.size(),
+                     c.integrals_pass() ? "every binding estimator reaches its stated error" : "SOME BINDING ESTIMATORS FAIL");
+  return s;
+}
+
+void write_check_report(const std::filesystem::path& dir, const CheckOutcome& c) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  write_atomically(dir / "check.json", [&](const fs::path& t) { std::ofstream(t) << check_outcome_json(c).dump(2); });
+  write_atomically(dir / "check.md", [&](const fs::path& t) { std::ofstream(t) << check_markdown(c); });
+}
+
+}  // namespace facet

@@ -1,0 +1,33 @@
+#pragma once
+// `facet check` as a whole: the term sweep and the stiff-lobe integrals on one device, their
+// verdict, and the report (check.json, check.md) and terminal summary.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "check/stability.h"
+#include "check/stiff_integrals.h"
+#include "cl/session.h"
+
+namespace facet {
+
+struct CheckOutcome {
+  CheckReport terms;
+  std::vector<StiffIntegralRow> integrals;  // empty when skipped
+  bool integrals_pass() const;
+  bool pass() const { return terms.pass() && integrals_pass(); }
+};
+
+// The sweep, then (when integrals) the stiff integrals with the same model filter and precisions.
+CheckOutcome run_full_check(Session& s, const CheckOptions& o, bool integrals);
+
+nlohmann::json check_outcome_json(const CheckOutcome& c);  // check_json plus the integrals and "pass"
+std::string check_markdown(const CheckOutcome& c);         // check.md
+std::string check_summary(const CheckOutcome& c);          // what the terminal shows
+
+// Writes dir/check.json and dir/check.md (atomically), creating dir.
+void write_check_report(const std::filesystem::path& dir, const CheckOutcome& c);
+
+}  // namespace facet
