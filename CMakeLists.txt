@@ -51,9 +51,11 @@ add_library(facet_core STATIC
   host/integrate/quantities.cpp
   host/integrate/compensation.cpp
   host/integrate/select.cpp
+  host/integrate/request.cpp
   host/reference/integrate_ref.cpp
   host/report/svg_plot.cpp
   host/report/integration_report.cpp
+  host/report/integrate_output.cpp
   host/shade/gbuffer.cpp
   host/shade/scene.cpp
   host/shade/shader.cpp

@@ -1,10 +1,28 @@
 #include "integrate/quantities.h"
 
 #include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "integrate/gauss_legendre.h"
 
 namespace facet {
+
+namespace {
+#define FACET_NAME_(e, s) s,
+const char* const kQuantityNames[] = {FACET_QUANTITY_LIST(FACET_NAME_)};
+#undef FACET_NAME_
+}  // namespace
+
+const char* quantity_name(facet_quantity q) { return kQuantityNames[q]; }
+std::vector<std::string> quantity_names() { return {std::begin(kQuantityNames), std::end(kQuantityNames)}; }
+facet_quantity parse_quantity(const std::string& s) {
+  for (int q = 0; q < FACET_QUANTITY_COUNT; ++q)
+    if (s == kQuantityNames[q]) return facet_quantity(q);
+  throw std::invalid_argument(fmt::format("'{}' is unknown; expected one of: {}", s, fmt::join(kQuantityNames, ", ")));
+}
 
 glm::dvec3 outgoing(double theta_deg) {
   const double t = theta_deg * M_PI / 180;

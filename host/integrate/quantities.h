@@ -25,6 +25,12 @@ struct Effort {
 // One integral at the effort: adaptive quadrature when effort.tol > 0, else a fixed run.
 Estimate estimate(Integrator& in, const Integral& what, const Effort& effort);
 
+// The kernel quantities by name, from FACET_QUANTITY_LIST of shared/model.h: "ndf", "furnace",
+// "albedo". parse_quantity throws std::invalid_argument "'x' is unknown; expected one of: ...".
+const char* quantity_name(facet_quantity q);
+facet_quantity parse_quantity(const std::string& s);
+std::vector<std::string> quantity_names();
+
 glm::dvec3 outgoing(double theta_deg);  // (sin θ, 0, cos θ)
 
 std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,

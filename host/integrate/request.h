@@ -1,0 +1,38 @@
+#pragma once
+// What `facet integrate` computes: a kernel quantity (ndf, furnace, albedo) at each θo, or one
+// built on the albedo: avg-albedo (E_avg) or table (E(μ, α)).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "integrate/quantities.h"
+#include "integrate/select.h"
+
+namespace facet {
+
+struct IntegrateRequest {
+  std::string quantity;            // quantity_names(), "avg-albedo" or "table"
+  Material material;
+  std::vector<double> thetas{0};   // θo in degrees: furnace and albedo
+  Effort effort;
+  // > 0: ndf, furnace and albedo pick the fastest estimator whose error estimate reaches it (at
+  // the last θo); avg-albedo and table refine each quadrature until it does.
+  double tol = 0;
+  int mu_size = 32, alpha_size = 32;  // table
+};
+
+// The quantities a request takes; check_request_quantity throws FieldError "quantity" for another.
+std::vector<std::string> request_quantities();
+void check_request_quantity(const std::string& quantity);
+
+struct IntegrateOutcome {
+  IntegrateRequest request;            // as run: with the selection's estimator and samples, or effort.tol
+  std::optional<Selection> selection;  // tol > 0 for ndf, furnace, albedo
+  std::vector<Point> points;           // ndf, avg-albedo: one; furnace, albedo: one per θo
+  std::optional<AlbedoTable> table;    // table
+  bool rgb() const { return request.quantity != "ndf" && request.quantity != "furnace"; }
+};
+
+IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r);
+
+}  // namespace facet
