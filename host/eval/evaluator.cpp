@@ -52,7 +52,7 @@ cl::Event Evaluator::launch(const Material& m, const DevicePairs& pairs, cl::Buf
   kernel.setArg(10, int(m.fresnel));
   kernel.setArg(11, int(m.diffuse));
   kernel.setArg(12, cl_uint(pairs.n));
-  // 128 work-items along x: PoCL vectorizes across a work-group (notes/pocl.md).
+  // 128 work-items along x: PoCL vectorizes across a work-group (docs/pocl.md).
   const size_t local = std::min<size_t>(128, rt_.info.max_work_group);
   const size_t global = (pairs.n + local - 1) / local * local;
   cl::Event ev;
