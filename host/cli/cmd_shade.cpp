@@ -78,7 +78,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       for (const auto& f : r.frames)
         if (f.status != "shaded" || !f.message.empty())
           fmt::print(stderr, "facet: {}: {} {}: {}\n", f.status == "failed" ? "error" : "warning", f.name, f.status,
-                     f.message);
+                     f.message + (f.status == "skipped" ? " (use --force)" : ""));
       fmt::print("{} shaded, {} skipped, {} failed in {:.2f} s ({})\n", r.shaded, r.skipped, r.failed, r.wall_seconds,
                  variant);
     }

@@ -170,7 +170,7 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     if (!o.force && up_to_date(f, scene_path)) {
       FrameReport skipped;
       skipped.name = f.name, skipped.output = f.output.string(), skipped.status = "skipped";
-      skipped.message = "output is newer than its inputs (use --force)";
+      skipped.message = "output is newer than its inputs";
       report.frames.push_back(skipped);
       ++report.skipped;
     } else {
