@@ -11,7 +11,7 @@ namespace facet {
 
 std::vector<std::string> request_quantities() {
   std::vector<std::string> names = quantity_names();
-  names.insert(names.end(), {"avg-albedo", "table"});
+  names.insert(names.end(), {kAverageAlbedo, kAlbedoTable});
   return names;
 }
 
@@ -27,16 +27,16 @@ IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r) {
   out.request = r;
   Effort& effort = out.request.effort;
   const Material& m = r.material;
-  const bool tabulated = r.quantity == "avg-albedo" || r.quantity == "table";
-  if (tabulated) effort.tol = r.tol;
-  if (r.quantity == "avg-albedo") {
+  if (r.quantity == kAverageAlbedo || r.quantity == kAlbedoTable) effort.tol = r.tol;
+  if (r.quantity == kAverageAlbedo) {
     Point p;
     p.e = average_albedo(in, m, effort);
     out.points.push_back(p);
-  } else if (r.quantity == "table") {
+  } else if (r.quantity == kAlbedoTable) {
     out.table = albedo_table(in, m, r.mu_size, r.alpha_size, effort);
   } else {
     const facet_quantity q = parse_quantity(r.quantity);
+    out.kernel_quantity = q;
     if (r.tol > 0) {
       out.selection = select_estimator(in, {q, m, outgoing(r.thetas.back())}, r.tol, effort.options);
       effort.estimator = out.selection->chosen.estimator;

@@ -10,8 +10,12 @@
 
 namespace facet {
 
+// The two quantities built on the albedo, by name.
+constexpr const char* kAverageAlbedo = "avg-albedo";
+constexpr const char* kAlbedoTable = "table";
+
 struct IntegrateRequest {
-  std::string quantity;            // quantity_names(), "avg-albedo" or "table"
+  std::string quantity;            // quantity_names(), kAverageAlbedo or kAlbedoTable
   Material material;
   std::vector<double> thetas{0};   // θo in degrees: furnace and albedo
   Effort effort;
@@ -30,7 +34,9 @@ struct IntegrateOutcome {
   std::optional<Selection> selection;  // tol > 0 for ndf, furnace, albedo
   std::vector<Point> points;           // ndf, avg-albedo: one; furnace, albedo: one per θo
   std::optional<AlbedoTable> table;    // table
-  bool rgb() const { return request.quantity != "ndf" && request.quantity != "furnace"; }
+  std::optional<facet_quantity> kernel_quantity;  // ndf, furnace, albedo
+  // Per channel: everything built on the albedo (ndf and furnace have one value).
+  bool rgb() const { return !kernel_quantity || *kernel_quantity == FACET_QUANTITY_ALBEDO; }
 };
 
 IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r);

@@ -80,7 +80,7 @@ std::string integrate_text(const IntegrateOutcome& o, const std::string& output)
       s += fmt::format("  r {:.4f}  alpha {:.6f}  E_avg {}\n", av.roughness, av.alpha, estimate_text(av.e));
   } else if (o.points.size() == 1) {
     s += fmt::format("{} {}: {}\n", r.quantity, model_label(m), estimate_text(o.points[0].e));
-    if (r.quantity == "ndf" && m.ndf == FACET_NDF_GAUSSIAN)
+    if (o.kernel_quantity == FACET_QUANTITY_NDF && m.ndf == FACET_NDF_GAUSSIAN)
       s += fmt::format("gaussian c = {:.12g} (computed so that this integral is 1)\n", pack_params(m)[FACET_P_GAUSS_C]);
   } else {
     s += fmt::format("{} {}\n", r.quantity, model_label(m));
