@@ -53,9 +53,11 @@ add_library(facet_core STATIC
   host/integrate/quantities.cpp
   host/integrate/compensation.cpp
   host/integrate/select.cpp
+  host/integrate/request.cpp
   host/truth/integrate_ref.cpp
   host/report/svg_plot.cpp
   host/report/integration_report.cpp
+  host/report/integrate_output.cpp
   host/shade/gbuffer.cpp
   host/shade/scene.cpp
   host/shade/shader.cpp
@@ -63,6 +65,8 @@ add_library(facet_core STATIC
   host/shade/demo.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
+  host/check/check_report.cpp
+  host/core/parse.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
   host/io/exr_image.cpp
@@ -78,6 +82,7 @@ target_compile_options(facet_core PRIVATE -Wall -Wextra)
 add_executable(facet
   host/cli/main.cpp
   host/cli/options.cpp
+  host/cli/flag_errors.cpp
   host/cli/cmd_devices.cpp
   host/cli/cmd_eval.cpp
   host/cli/cmd_integrate.cpp

@@ -5,8 +5,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "io/csv_pairs.h"
+#include "core/parse.h"
 #include "model/gaussian_c.h"
+#include "model/resolved.h"
 
 namespace facet::cli {
 
@@ -144,7 +145,7 @@ nlohmann::json material_json(const Material& m) {
   case FACET_NDF_ASHIKHMIN_SHIRLEY: j["nu"] = m.exponent_x; j["nv"] = m.exponent_y; break;
   case FACET_NDF_GAUSSIAN:
     j["alpha"] = m.alpha_x;
-    j["gaussian_c"] = pack_params(m)[FACET_P_GAUSS_C];
+    j["gaussian_c"] = resolve(m).gaussian_c;
     break;
   default: j["alpha"] = m.alpha_x; j["alpha_y"] = m.alpha_y;
   }
@@ -216,13 +217,8 @@ std::vector<double> parse_theta_list(const std::string& s) {
     for (long i = 0; i < n; ++i) out.push_back(n == 1 ? lo : lo + (hi - lo) * double(i) / double(n - 1));
     return out;
   }
-  // Split by hand: std::getline drops the empty item after a trailing comma ("30,").
-  for (size_t at = 0;;) {
-    const size_t comma = s.find(',', at);
-    out.push_back(number(s.substr(at, comma == std::string::npos ? std::string::npos : comma - at)));
-    if (comma == std::string::npos) return out;
-    at = comma + 1;
-  }
+  for (const auto& item : split(s, ',')) out.push_back(number(item));  // "30," has an empty item
+  return out;
 }
 
 void check_integer_range(const std::string& flag, long long v, long long lo, long long hi) {

@@ -59,6 +59,4 @@ std::vector<std::pair<std::string, std::string>> model_defines(const Material& m
           {"FACET_COMPENSATE", m.compensate ? "1" : "0"}};
 }
 
-std::array<double, FACET_P_COUNT> pack_params(const Material& m) { return resolve(m).params; }
-
 }  // namespace facet

@@ -25,9 +25,6 @@ struct ResolvedMaterial {
 // Validates m (throws ParameterError or std::invalid_argument, as validate does) and resolves it.
 ResolvedMaterial resolve(const Material& m);
 
-// resolve(m).params: the parameter array the kernels read.
-std::array<double, FACET_P_COUNT> pack_params(const Material& m);
-
 // The defines that specialize a program to m's models (kernels/specialize.h): FACET_NDF, FACET_MASKING,
 // FACET_FRESNEL, FACET_DIFFUSE and FACET_COMPENSATE.
 std::vector<std::pair<std::string, std::string>> model_defines(const Material& m);
