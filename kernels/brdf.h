@@ -8,7 +8,7 @@
  * kernel arguments. Both run this same code. */
 #ifndef FACET_BRDF_H
 #define FACET_BRDF_H
-#include "common/real.h"
+#include "real.h"
 #include "fresnel.h"
 #include "lobe.h"
 #include "masking.h"

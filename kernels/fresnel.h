@@ -1,7 +1,7 @@
 /* Fresnel reflectance F(c), c = v·h = l·h, per RGB channel. Every form tends to 1 at grazing. */
 #ifndef FACET_FRESNEL_H
 #define FACET_FRESNEL_H
-#include "common/real.h"
+#include "real.h"
 #include "shared/model.h"
 
 /* Schlick 1994, eq. 15:  F = F0 + (1 − F0)(1 − c)⁵. */

@@ -92,6 +92,25 @@ TEST(ShadeModels, RoughnessChannelReplacesTheMaterialWidth) {
   }
 }
 
+// A roughness channel that holds r everywhere shades what a material of width α = r² does without
+// the channel: the kernel's per-pixel derivation (exponents, the Gaussian's c by its own quadrature)
+// agrees with the host's resolution of the material to float rounding.
+TEST(ShadeModels, RoughnessChannelMatchesTheMaterialOfThatWidth) {
+  Shader shader(runtime(), programs());
+  const double r = 0.5, alpha = r * r;
+  for (facet_ndf ndf : all_models()) {
+    const bool exponent = ndf == FACET_NDF_BLINN_PHONG || ndf == FACET_NDF_ASHIKHMIN_SHIRLEY;
+    const Scene material = one_material(ndf, exponent ? 2 / (alpha * alpha) - 2 : alpha);
+    GBuffer with = random_row(64, r, r, false, 17);
+    GBuffer without = with;
+    without.planes.erase(Role::Roughness);
+    const ShadeResult a = shader.shade(material, with, {}), b = shader.shade(material, without, {});
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+      EXPECT_NEAR(a.rgba[i], b.rgba[i], 1e-5 * std::max(1e-3f, std::abs(b.rgba[i])))
+          << ndf_name(ndf) << " value " << i;
+  }
+}
+
 // The material the reference evaluates for a pixel of width α = r² and anisotropy a: the model's
 // widths (the α → 0 policy for every model, the exponent lobes' FACET_EXPONENT_ALPHA_MIN), the
 // exponents by Walter's e = 2/α² − 2, the Gaussian's m (its c is the reference's own).

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "model/float_round.h"
+#include "core/float_round.h"
 #include "truth/bound.h"
 #include "truth/brdf.h"
 #include "truth/sensitivity.h"

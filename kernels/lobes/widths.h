@@ -3,7 +3,7 @@
  * parameters from here, so a width means the same thing wherever it comes from. */
 #ifndef FACET_LOBES_WIDTHS_H
 #define FACET_LOBES_WIDTHS_H
-#include "../common/real.h"
+#include "../real.h"
 #include "../shared/model.h"
 
 typedef struct {

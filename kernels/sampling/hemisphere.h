@@ -1,7 +1,7 @@
 /* Uniform and cosine-weighted directions on the upper hemisphere (pbrt-v4, sampling.h). */
 #ifndef FACET_SAMPLING_HEMISPHERE_H
 #define FACET_SAMPLING_HEMISPHERE_H
-#include "../common/real.h"
+#include "../real.h"
 
 /* pdf 1/(2π). */
 FACET_FN v3 sample_uniform_hemisphere(real u1, real u2) {

@@ -3,7 +3,7 @@
  * unbiased replicate, so independent shifts give a standard error). */
 #ifndef FACET_SAMPLING_SEQUENCES_H
 #define FACET_SAMPLING_SEQUENCES_H
-#include "../common/real.h"
+#include "../real.h"
 
 /* PCG hash (Jarzynski & Olano 2020, "Hash Functions for GPU Rendering"). */
 FACET_FN uint pcg_hash(uint v) {

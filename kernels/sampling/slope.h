@@ -3,7 +3,7 @@
  * gives the anisotropic lobes; the NDF samplers (lobes/) and the quadrature map below use it. */
 #ifndef FACET_SAMPLING_SLOPE_H
 #define FACET_SAMPLING_SLOPE_H
-#include "../common/real.h"
+#include "../real.h"
 
 /* m from the slope (ρ cosφ αx, ρ sinφ αy); also returns cos θ_m. */
 FACET_FN v3 m_from_slope(real rho, real phi, real ax, real ay) {

@@ -1,7 +1,7 @@
 /* Precision: one kernel source builds in float (default) or double (-DFACET_DOUBLE=1).
  * R(x) writes a literal in the working precision so that float kernels never touch double. */
-#ifndef FACET_COMMON_REAL_H
-#define FACET_COMMON_REAL_H
+#ifndef FACET_REAL_H
+#define FACET_REAL_H
 
 #if defined(FACET_DOUBLE) && FACET_DOUBLE
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
