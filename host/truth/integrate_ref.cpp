@@ -5,6 +5,7 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <glm/geometric.hpp>
 
+#include "model/resolved.h"
 #include "truth/reference.h"
 
 namespace facet::ref {
@@ -17,19 +18,6 @@ namespace {
 constexpr double kTol = 1e-10;
 using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
 
-// The lobe widths the slope map uses (as kernels/integrate.cl's map_alpha).
-void map_alphas(const Material& m, double& ax, double& ay) {
-  const double amin = FACET_ALPHA_MIN;
-  switch (m.ndf) {
-  case FACET_NDF_BLINN_PHONG: ax = ay = std::sqrt(2 / (m.exponent_x + 2)); break;
-  case FACET_NDF_ASHIKHMIN_SHIRLEY:
-    ax = std::sqrt(2 / (m.exponent_x + 2)), ay = std::sqrt(2 / (m.exponent_y + 2));
-    break;
-  case FACET_NDF_GAUSSIAN: ax = ay = std::max(m.alpha_x, amin); break;
-  default: ax = std::max(m.alpha_x, amin), ay = std::max(m.alpha_y, amin);
-  }
-}
-
 enum class Clip { None, Facing, Reflect };
 
 // ∫₀^{2π} dφ ∫ dρ  g(m(ρ, φ)) · dω_m/(dρ dφ), with dω = cos³θ αx αy ρ dρ dφ. The slope radius is
@@ -41,8 +29,10 @@ enum class Clip { None, Facing, Reflect };
 // uncut radius is integrated in t ∈ [0, 1).
 template <typename G>
 Integral over_m(const Material& mat, const glm::dvec3& o, Clip clip, G g) {
-  double ax, ay;
-  map_alphas(mat, ax, ay);
+  // The slope map is in units of the widths the kernels' map uses (the resolved widths), so that a
+  // lobe of any width costs the same; it is a parametrization, not a formula under test.
+  const ResolvedMaterial widths = resolve(mat);
+  const double ax = widths.alpha_x, ay = widths.alpha_y;
   double err_outer = 0, err_inner_max = 0;
   auto outer = [&](double phi) {
     const double A = -ax * std::cos(phi), B = -ay * std::sin(phi);
