@@ -17,14 +17,17 @@
 
 typedef struct {
   int ndf, masking, fresnel, diffuse, compensate;
-  facet_lobe lobe; /* widths and the width-dependent constants */
-  rgb f0;          /* Schlick's reflectance at normal incidence */
-  rgb kd;          /* Lambert albedo ρd */
-  rgb tint;        /* multiplies the specular lobe */
-  __constant const real* p; /* the packed record: IOR, conductor η + ik, compensation */
+  facet_lobe lobe;          /* widths and the width-dependent constants */
+  __constant const real* p; /* the packed record (layout FACET_P_* of shared/model.h) */
+  /* A pixel's own values in place of the record's (shading): Schlick's F0 and the Lambert albedo
+   * when own_f0, own_kd; the tint multiplies the specular lobe. The record's are read where they
+   * are used: read up front, PoCL keeps them live across the whole work-item body as gathers, 13%
+   * of GGX's eval throughput (bench_eval). */
+  int own_f0, own_kd;
+  rgb f0, kd, tint;
 } facet_material;
 
-/* A material from its packed record (layout FACET_P_* of shared/model.h). */
+/* A material from its packed record. */
 FACET_FN facet_material facet_material_make(int ndf, int masking, int fresnel, int diffuse, int compensate,
                                             __constant const real* p) {
   facet_material m;
@@ -34,11 +37,18 @@ FACET_FN facet_material facet_material_make(int ndf, int masking, int fresnel, i
   m.diffuse = diffuse;
   m.compensate = compensate;
   m.lobe = facet_lobe_from_params(p);
-  m.f0 = rgb_make(p[FACET_P_F0_R], p[FACET_P_F0_G], p[FACET_P_F0_B]);
-  m.kd = rgb_make(p[FACET_P_DIFFUSE_R], p[FACET_P_DIFFUSE_G], p[FACET_P_DIFFUSE_B]);
-  m.tint = rgb_splat(R(1.0));
   m.p = p;
+  m.own_f0 = m.own_kd = 0;
+  m.f0 = m.kd = rgb_splat(R(0.0));
+  m.tint = rgb_splat(R(1.0));
   return m;
+}
+
+FACET_FN rgb facet_f0(facet_material m) {
+  return m.own_f0 ? m.f0 : rgb_make(m.p[FACET_P_F0_R], m.p[FACET_P_F0_G], m.p[FACET_P_F0_B]);
+}
+FACET_FN rgb facet_kd(facet_material m) {
+  return m.own_kd ? m.kd : rgb_make(m.p[FACET_P_DIFFUSE_R], m.p[FACET_P_DIFFUSE_G], m.p[FACET_P_DIFFUSE_B]);
 }
 
 typedef struct {
@@ -54,8 +64,10 @@ typedef struct {
 FACET_FN rgb facet_fresnel(facet_material m, real c) {
   __constant const real* p = m.p;
   switch (FACET_USES_FRESNEL(m.fresnel) ? m.fresnel : FACET_FRESNEL_NONE) {
-  case FACET_FRESNEL_SCHLICK:
-    return rgb_make(fresnel_schlick(c, m.f0.r), fresnel_schlick(c, m.f0.g), fresnel_schlick(c, m.f0.b));
+  case FACET_FRESNEL_SCHLICK: {
+    const rgb f0 = facet_f0(m);
+    return rgb_make(fresnel_schlick(c, f0.r), fresnel_schlick(c, f0.g), fresnel_schlick(c, f0.b));
+  }
   case FACET_FRESNEL_DIELECTRIC: return rgb_splat(fresnel_dielectric(c, p[FACET_P_IOR]));
   case FACET_FRESNEL_CONDUCTOR:
     return rgb_make(fresnel_conductor(c, p[FACET_P_ETA_R], p[FACET_P_K_R]),
@@ -80,7 +92,7 @@ FACET_FN real facet_ms_E(__constant const real* p, real mu) {
 FACET_FN rgb facet_broad(facet_material m, real nl, real nv) {
   __constant const real* p = m.p;
   rgb f = rgb_splat(R(0.0));
-  if (m.diffuse == FACET_DIFFUSE_LAMBERT) f = rgb_scale(m.kd, FACET_INV_PI);
+  if (m.diffuse == FACET_DIFFUSE_LAMBERT) f = rgb_scale(facet_kd(m), FACET_INV_PI);
   if (m.compensate) {
     const real ms = (R(1.0) - facet_ms_E(p, nl)) * (R(1.0) - facet_ms_E(p, nv)) * FACET_INV_PI /
                     fmax(R(1.0) - p[FACET_P_MS_EAVG], R(1e-6));

@@ -21,7 +21,7 @@ __kernel void facet_eval(__global const real* lx, __global const real* ly, __glo
   out[2 * n + i] = t.f.b;
 }
 
-/* out holds 10 planes of n: D, G1(v), G1(l), G, F_r, F_g, F_b, f_r, f_g, f_b. */
+/* out holds FACET_TERM_COUNT planes of n, in FACET_TERM_LIST order (shared/model.h). */
 __kernel void facet_eval_terms(__global const real* lx, __global const real* ly,
                                __global const real* lz, __global const real* vx,
                                __global const real* vy, __global const real* vz,
@@ -30,14 +30,14 @@ __kernel void facet_eval_terms(__global const real* lx, __global const real* ly,
   const uint i = get_global_id(0);
   if (i >= n) return;
   const facet_terms t = FACET_EVAL_AT(i);
-  out[i] = t.D;
-  out[n + i] = t.g1v;
-  out[2 * n + i] = t.g1l;
-  out[3 * n + i] = t.G;
-  out[4 * n + i] = t.F.r;
-  out[5 * n + i] = t.F.g;
-  out[6 * n + i] = t.F.b;
-  out[7 * n + i] = t.f.r;
-  out[8 * n + i] = t.f.g;
-  out[9 * n + i] = t.f.b;
+  out[FACET_TERM_D * n + i] = t.D;
+  out[FACET_TERM_G1V * n + i] = t.g1v;
+  out[FACET_TERM_G1L * n + i] = t.g1l;
+  out[FACET_TERM_G * n + i] = t.G;
+  out[FACET_TERM_F_R * n + i] = t.F.r;
+  out[FACET_TERM_F_G * n + i] = t.F.g;
+  out[FACET_TERM_F_B * n + i] = t.F.b;
+  out[FACET_TERM_BRDF_R * n + i] = t.f.r;
+  out[FACET_TERM_BRDF_G * n + i] = t.f.g;
+  out[FACET_TERM_BRDF_B * n + i] = t.f.b;
 }

@@ -54,8 +54,16 @@ __kernel void facet_shade(__global const float* planes, __constant int* plane_at
   out[3 * n + i] = lit ? 1.0f : 0.0f;
   status[i] = (uchar)s.status;
   if (aov_planes > 0) {
-    const float vals[FACET_AOV_COUNT] = {(float)Ld.r, (float)Ld.g, (float)Ld.b, (float)Ls.r, (float)Ls.g,
-                                         (float)Ls.b, (float)sumD, (float)sumG, (float)sumF};
+    float vals[FACET_AOV_COUNT];
+    vals[FACET_AOV_DIFFUSE_R] = (float)Ld.r;
+    vals[FACET_AOV_DIFFUSE_G] = (float)Ld.g;
+    vals[FACET_AOV_DIFFUSE_B] = (float)Ld.b;
+    vals[FACET_AOV_SPECULAR_R] = (float)Ls.r;
+    vals[FACET_AOV_SPECULAR_G] = (float)Ls.g;
+    vals[FACET_AOV_SPECULAR_B] = (float)Ls.b;
+    vals[FACET_AOV_D] = (float)sumD;
+    vals[FACET_AOV_G] = (float)sumG;
+    vals[FACET_AOV_F] = (float)sumF;
     for (int k = 0; k < FACET_AOV_COUNT; ++k) aov[k * n + i] = lit ? vals[k] : 0.0f;
   }
 }

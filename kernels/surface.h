@@ -98,7 +98,7 @@ FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant
   const int ndf = model[FACET_MODEL_NDF], masking = model[FACET_MODEL_MASKING], fresnel = model[FACET_MODEL_FRESNEL];
 #endif
   s.mat = facet_material_make(ndf, masking, fresnel, FACET_DIFFUSE_LAMBERT, 0, materials + mid * FACET_P_COUNT);
-  if (model[FACET_MODEL_DIFFUSE] != FACET_DIFFUSE_LAMBERT) s.mat.kd = rgb_splat(R(0.0));
+  s.mat.own_kd = model[FACET_MODEL_DIFFUSE] != FACET_DIFFUSE_LAMBERT; /* then kd = 0 */
   const int anisotropic = has_aniso & !FACET_NDF_IS_ISOTROPIC(ndf);
   if (has_rough | anisotropic) {
     /* Roughness: α = r² (Blender, Filament, glTF). Anisotropy a in [−1, 1]: αt = α(1 + a),
@@ -113,13 +113,17 @@ FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant
     s.mat.lobe = facet_lobe_from_width(ndf, ax, ay);
   }
   if (has_spec) s.mat.tint = rgb_make(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2));
-  if (has_diffuse) s.mat.kd = rgb_make(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2));
+  if (has_diffuse) {
+    s.mat.own_kd = 1;
+    s.mat.kd = rgb_make(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2));
+  }
   if (has_metallic) {
     /* Metallic workflow (glTF 2.0, Filament): diffuse = base (1 − m), Schlick's Fresnel with
      * F0 = 0.04 (1 − m) + base m in place of the material's. */
     const real mt = clamp((real)AT(METALLIC, 0), R(0.0), R(1.0));
     const rgb base = rgb_make(AT(BASE, 0), AT(BASE, 1), AT(BASE, 2));
     s.mat.fresnel = FACET_FRESNEL_SCHLICK;
+    s.mat.own_f0 = s.mat.own_kd = 1;
     s.mat.f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
                         R(0.04) * (R(1.0) - mt) + base.b * mt);
     s.mat.kd = rgb_scale(base, R(1.0) - mt);
