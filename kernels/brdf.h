@@ -101,15 +101,15 @@ FACET_FN rgb facet_broad(facet_material m, real nl, real nv) {
   return f;
 }
 
-/* facet_brdf_half and facet_brdf are inlined where they are called: a facet_material passed by
- * value to a call that is not inlined yet is stored field by field, and PoCL's SLP pass fuses those
- * stores with the adjacent parameter loads into vector loads whose extractelement keeps the
- * work-item loop from vectorizing (docs/pocl.md). */
+/* facet_brdf_half and facet_brdf are inlined where they are called (FACET_INLINE): a material
+ * passed by value to a call that is not inlined yet is stored field by field, and PoCL's SLP pass
+ * fuses those stores with the adjacent parameter loads into vector loads whose extractelement
+ * keeps the work-item loop from vectorizing (docs/pocl.md). */
 
 /* The BRDF given its half vector: h = normalize(l + v), vh = v·h, len2 = |l + v|². Integrators
  * that draw h call this directly: recomputing h from l + v in float tilts it by ~ε/|l + v|, which
  * at grazing angles and α ~ 1e-4 is a visible fraction of the lobe width. */
-__attribute__((always_inline)) FACET_FN facet_terms facet_brdf_half(facet_material m, v3 l, v3 v, v3 h, real vh, real len2) {
+FACET_INLINE facet_terms facet_brdf_half(facet_material m, v3 l, v3 v, v3 h, real vh, real len2) {
   facet_terms t;
   const int valid = l.z > (real)FACET_COS_MIN && v.z > (real)FACET_COS_MIN;
   /* Clamped cosines keep every lane finite; invalid lanes are zeroed at the end. */
@@ -146,7 +146,7 @@ __attribute__((always_inline)) FACET_FN facet_terms facet_brdf_half(facet_materi
   return t;
 }
 
-__attribute__((always_inline)) FACET_FN facet_terms facet_brdf(facet_material m, v3 l, v3 v) {
+FACET_INLINE facet_terms facet_brdf(facet_material m, v3 l, v3 v) {
   const real nl = fmax(l.z, (real)FACET_COS_MIN);
   const real nv = fmax(v.z, (real)FACET_COS_MIN);
   /* l + v, with its z from the clamped cosines so that |l + v| > 0 even for v = −l. */

@@ -19,6 +19,17 @@
 #define FACET_SAMPLER_ID sampler
 #endif
 
+/* The record's widths clamped once more (a no-op on resolved widths). An empirical codegen choice:
+ * PoCL does not vectorize this kernel, and with the clamp its scalar code runs the uniform and
+ * cosine samplers 7% faster (32 against 30 Msamples/s, bench_integrate); in eval the same clamp
+ * costs GGX 7%, so it lives here only. */
+FACET_FN facet_lobe integrate_lobe(__constant const real* p) {
+  facet_lobe a = facet_lobe_from_params(p);
+  a.ax = width_clamp(a.ax);
+  a.ay = width_clamp(a.ay);
+  return a;
+}
+
 /* A direction in the integration domain (m for NDF and FURNACE, l for ALBEDO) from the point
  * (u1, u2), and 1 / its density per solid angle in *inv_pdf (0 where it has none). */
 FACET_FN v3 draw(int sampler, int ndf, facet_lobe a, int quantity, real u1, real u2, v3 o, real* inv_pdf,
@@ -99,9 +110,10 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     u2 = unit_from_bits(pcg_hash((2u * idx + 1u) ^ pcg_hash(seed + 1u)));
   }
 
-  const facet_material mat = facet_material_make(ndf_id, masking_id, fresnel_id, diffuse_id, compensate_id, params);
   real inv_pdf;
   v3 drawn_m;
+  facet_material mat = facet_material_make(ndf_id, masking_id, fresnel_id, diffuse_id, compensate_id, params);
+  mat.lobe = integrate_lobe(params);
   const v3 d = draw(sampler_id, ndf_id, mat.lobe, quantity_id, u1, u2, o, &inv_pdf, &drawn_m);
 
   rgb c;

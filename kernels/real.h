@@ -13,6 +13,9 @@ typedef float real;
 #endif
 
 #define FACET_FN static inline
+/* For functions that take or return structs on the hot path: inlined before PoCL's SLP pass runs,
+ * so that no struct is stored field by field across a call (docs/pocl.md). */
+#define FACET_INLINE __attribute__((always_inline)) static inline
 
 #define FACET_PI R(3.14159265358979323846)
 #define FACET_INV_PI R(0.318309886183790671538)

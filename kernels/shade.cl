@@ -24,8 +24,13 @@ __kernel void facet_shade(__global const float* planes, __constant int* plane_at
                           __global float* out, __global uchar* status, int aov_planes, __global float* aov) {
   const uint i = get_global_id(0);
   if (i >= n) return;
-  const facet_surface s = facet_surface_at(planes, plane_at, n, i, channels, materials, models, n_materials,
-                                           v3_make(cx, cy, cz));
+  facet_pixel px;
+  px.planes = planes;
+  px.plane_at = plane_at;
+  px.n = n;
+  px.i = i;
+  px.channels = channels;
+  const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
   const int lit = s.status == FACET_STATUS_OK;
   rgb Ld = rgb_splat(R(0.0)), Ls = rgb_splat(R(0.0));
   real sumD = R(0.0), sumG = R(0.0), sumF = R(0.0);

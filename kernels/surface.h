@@ -6,11 +6,11 @@
 #include "brdf.h"
 #include "specialize.h"
 
-/* The roles present: fixed by FACET_CHANNELS in a specialized build. */
+/* The roles present: fixed by FACET_CHANNELS in a specialized build, else the run-time bits. */
 #ifdef FACET_CHANNELS
-#define FACET_HAS_ROLE(r) ((FACET_CHANNELS >> FACET_ROLE_##r) & 1)
+#define FACET_HAS_ROLE(r, bits) ((FACET_CHANNELS >> FACET_ROLE_##r) & 1)
 #else
-#define FACET_HAS_ROLE(r) ((channels >> FACET_ROLE_##r) & 1)
+#define FACET_HAS_ROLE(r, bits) (((bits) >> FACET_ROLE_##r) & 1)
 #endif
 
 typedef struct {
@@ -41,95 +41,116 @@ FACET_FN v3 normalized(v3 w) {
 /* A colour from a G-buffer: non-negative and finite (false for NaN). */
 FACET_FN int rgb_ok(float r, float g, float b) { return r >= 0.0f && g >= 0.0f && b >= 0.0f && isfinite(r + g + b); }
 
-/* Pixel i of n. plane_at[FACET_PLANE(role, c)] is the position of that plane in `planes`; an absent
- * plane points at a present one, so that every read is in bounds (its value is not used). models holds
- * FACET_MODEL_FIELD_COUNT ints per material id, materials FACET_P_COUNT reals. */
-FACET_FN facet_surface facet_surface_at(__global const float* planes, __constant const int* plane_at, uint n, uint i,
-                                        int channels, __constant const real* materials, __constant const int* models,
-                                        int n_materials, v3 camera) {
-#define AT(role, c) planes[(size_t)plane_at[FACET_PLANE(FACET_ROLE_##role, c)] * n + i]
-  const int has_rough = FACET_HAS_ROLE(ROUGHNESS), has_diffuse = FACET_HAS_ROLE(DIFFUSE);
-  const int has_spec = FACET_HAS_ROLE(SPECULAR), has_metallic = FACET_HAS_ROLE(METALLIC);
-  const int has_aniso = FACET_HAS_ROLE(ANISOTROPY), has_tangent = FACET_HAS_ROLE(TANGENT);
-  facet_surface s;
-  const float nx = AT(NORMAL, 0), ny = AT(NORMAL, 1), nz = AT(NORMAL, 2);
-  const int id = (int)AT(MATERIAL, 0);
-  const int in_table = id > 0 && id < n_materials;
-  const int known = in_table && models[(in_table ? id : 0) * FACET_MODEL_FIELD_COUNT + FACET_MODEL_NDF] >= 0;
-  const real nlen2 = (real)nx * nx + (real)ny * ny + (real)nz * nz;
-  const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
-  /* Bad values: a roughness outside [0, FACET_ROUGHNESS_MAX], a negative or non-finite colour,
-   * a non-finite metallic or anisotropy. Comparisons are false for NaN, so each test fails on it. */
-  const real r_in = has_rough ? (real)AT(ROUGHNESS, 0) : R(0.0);
-  const int values_ok = (r_in >= R(0.0)) & (r_in <= (real)FACET_ROUGHNESS_MAX) &
-                        (!has_diffuse | rgb_ok(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2))) &
-                        (!has_spec | rgb_ok(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2))) &
-                        (!has_metallic | (rgb_ok(AT(BASE, 0), AT(BASE, 1), AT(BASE, 2)) & isfinite(AT(METALLIC, 0)))) &
-                        (!has_aniso | isfinite(AT(ANISOTROPY, 0)));
-  s.status = id == 0     ? FACET_STATUS_BACKGROUND
-             : !known    ? FACET_STATUS_UNKNOWN_MATERIAL
-             : !normal_ok ? FACET_STATUS_BAD_NORMAL
-             : !values_ok ? FACET_STATUS_BAD_VALUE
-                          : FACET_STATUS_OK;
-  const int lit = s.status == FACET_STATUS_OK;
+/* Where pixel i of n reads its channels: plane_at[FACET_PLANE(role, c)] is the position of that
+ * plane in `planes`; an absent plane points at a present one, so that every read is in bounds (its
+ * value is not used). */
+typedef struct {
+  __global const float* planes;
+  __constant const int* plane_at;
+  uint n, i;
+  int channels; /* the roles present (generic build) */
+} facet_pixel;
+#define AT(role, c) px.planes[(size_t)px.plane_at[FACET_PLANE(FACET_ROLE_##role, c)] * px.n + px.i]
+#define HAS(role) FACET_HAS_ROLE(role, px.channels)
 
-  const real inv_n = rsqrt(lit ? nlen2 : R(1.0));
-  s.N = v3_make(nx * inv_n, ny * inv_n, nz * inv_n);
-  basis(s.N, &s.T, &s.B);
-  if (has_tangent) { /* the tangent channel, made orthogonal to N (Gram-Schmidt) */
-    const v3 t0 = v3_make(AT(TANGENT, 0), AT(TANGENT, 1), AT(TANGENT, 2));
-    const real tn = v3_dot(t0, s.N);
-    const v3 t1 = v3_make(t0.x - tn * s.N.x, t0.y - tn * s.N.y, t0.z - tn * s.N.z);
+/* Bad values: a roughness outside [0, FACET_ROUGHNESS_MAX], a negative or non-finite colour, a
+ * non-finite metallic or anisotropy. Comparisons are false for NaN, so each test fails on it. */
+FACET_INLINE int pixel_values_ok(facet_pixel px) {
+  const real r = HAS(ROUGHNESS) ? (real)AT(ROUGHNESS, 0) : R(0.0);
+  return (r >= R(0.0)) & (r <= (real)FACET_ROUGHNESS_MAX) &
+         (!HAS(DIFFUSE) | rgb_ok(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2))) &
+         (!HAS(SPECULAR) | rgb_ok(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2))) &
+         (!HAS(METALLIC) | (rgb_ok(AT(BASE, 0), AT(BASE, 1), AT(BASE, 2)) & isfinite(AT(METALLIC, 0)))) &
+         (!HAS(ANISOTROPY) | isfinite(AT(ANISOTROPY, 0)));
+}
+
+/* The frame from the normal (|n|² = nlen2 > 0), and the tangent channel made orthogonal to it
+ * (Gram-Schmidt) where there is one. */
+FACET_INLINE void pixel_frame(facet_pixel px, real nlen2, facet_surface* s) {
+  const real inv_n = rsqrt(nlen2);
+  s->N = v3_make(AT(NORMAL, 0) * inv_n, AT(NORMAL, 1) * inv_n, AT(NORMAL, 2) * inv_n);
+  basis(s->N, &s->T, &s->B);
+  if (HAS(TANGENT)) {
+    const v3 t0 = v3_make(AT(TANGENT, 0), AT(TANGENT, 1), AT(TANGENT, 2)), N = s->N;
+    const real tn = v3_dot(t0, N);
+    const v3 t1 = v3_make(t0.x - tn * N.x, t0.y - tn * N.y, t0.z - tn * N.z);
     if (v3_dot(t1, t1) > R(1e-12)) {
-      s.T = normalized(t1);
-      s.B = v3_make(s.N.y * s.T.z - s.N.z * s.T.y, s.N.z * s.T.x - s.N.x * s.T.z, s.N.x * s.T.y - s.N.y * s.T.x);
+      const v3 T = normalized(t1);
+      s->T = T;
+      s->B = v3_make(N.y * T.z - N.z * T.y, N.z * T.x - N.x * T.z, N.x * T.y - N.y * T.x);
     }
   }
-  s.P = v3_make(AT(POSITION, 0), AT(POSITION, 1), AT(POSITION, 2));
-  s.v = to_local(normalized(v3_make(camera.x - s.P.x, camera.y - s.P.y, camera.z - s.P.z)), s.T, s.B, s.N);
+}
 
-  /* The material: the scene's, with the pixel's channels in place of its values. Every pixel
-   * gets a Lambert term, zero where neither the material nor a channel gives one. */
-  const int mid = lit ? id : 0;
+/* The scene's material of id mid with the pixel's channels in place of its values. Every pixel
+ * gets a Lambert term, zero where neither the material nor a channel gives one. */
+FACET_INLINE facet_material pixel_material(facet_pixel px, int mid, int lit, __constant const real* materials,
+                                           __constant const int* models) {
   __constant const int* model = models + mid * FACET_MODEL_FIELD_COUNT;
 #ifdef FACET_NDF
   const int ndf = FACET_NDF, masking = FACET_MASKING, fresnel = FACET_FRESNEL;
 #else
   const int ndf = model[FACET_MODEL_NDF], masking = model[FACET_MODEL_MASKING], fresnel = model[FACET_MODEL_FRESNEL];
 #endif
-  s.mat = facet_material_make(ndf, masking, fresnel, FACET_DIFFUSE_LAMBERT, 0, materials + mid * FACET_P_COUNT);
-  s.mat.own_kd = model[FACET_MODEL_DIFFUSE] != FACET_DIFFUSE_LAMBERT; /* then kd = 0 */
-  const int anisotropic = has_aniso & !FACET_NDF_IS_ISOTROPIC(ndf);
-  if (has_rough | anisotropic) {
+  facet_material m = facet_material_make(ndf, masking, fresnel, FACET_DIFFUSE_LAMBERT, 0, materials + mid * FACET_P_COUNT);
+  m.own_kd = model[FACET_MODEL_DIFFUSE] != FACET_DIFFUSE_LAMBERT; /* then kd = 0 */
+  const int anisotropic = HAS(ANISOTROPY) & !FACET_NDF_IS_ISOTROPIC(ndf);
+  if (HAS(ROUGHNESS) | anisotropic) {
     /* Roughness: α = r² (Blender, Filament, glTF). Anisotropy a in [−1, 1]: αt = α(1 + a),
      * αb = α(1 − a) (Kulla & Conty 2017). The model derives everything else from the widths. */
-    const real r = lit ? r_in : R(0.0);
-    real ax = has_rough ? r * r : s.mat.lobe.ax, ay = has_rough ? r * r : s.mat.lobe.ay;
+    const real r = HAS(ROUGHNESS) & lit ? (real)AT(ROUGHNESS, 0) : R(0.0);
+    real ax = HAS(ROUGHNESS) ? r * r : m.lobe.ax, ay = HAS(ROUGHNESS) ? r * r : m.lobe.ay;
     if (anisotropic) {
       const real an = clamp((real)AT(ANISOTROPY, 0), R(-1.0), R(1.0)), a0 = sqrt(ax * ay);
       ax = a0 * (R(1.0) + an);
       ay = a0 * (R(1.0) - an);
     }
-    s.mat.lobe = facet_lobe_from_width(ndf, ax, ay);
+    m.lobe = facet_lobe_from_width(ndf, ax, ay);
   }
-  if (has_spec) s.mat.tint = rgb_make(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2));
-  if (has_diffuse) {
-    s.mat.own_kd = 1;
-    s.mat.kd = rgb_make(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2));
+  if (HAS(SPECULAR)) m.tint = rgb_make(AT(SPECULAR, 0), AT(SPECULAR, 1), AT(SPECULAR, 2));
+  if (HAS(DIFFUSE)) {
+    m.own_kd = 1;
+    m.kd = rgb_make(AT(DIFFUSE, 0), AT(DIFFUSE, 1), AT(DIFFUSE, 2));
   }
-  if (has_metallic) {
+  if (HAS(METALLIC)) {
     /* Metallic workflow (glTF 2.0, Filament): diffuse = base (1 − m), Schlick's Fresnel with
      * F0 = 0.04 (1 − m) + base m in place of the material's. */
     const real mt = clamp((real)AT(METALLIC, 0), R(0.0), R(1.0));
     const rgb base = rgb_make(AT(BASE, 0), AT(BASE, 1), AT(BASE, 2));
-    s.mat.fresnel = FACET_FRESNEL_SCHLICK;
-    s.mat.own_f0 = s.mat.own_kd = 1;
-    s.mat.f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
-                        R(0.04) * (R(1.0) - mt) + base.b * mt);
-    s.mat.kd = rgb_scale(base, R(1.0) - mt);
+    m.fresnel = FACET_FRESNEL_SCHLICK;
+    m.own_f0 = m.own_kd = 1;
+    m.f0 = rgb_make(R(0.04) * (R(1.0) - mt) + base.r * mt, R(0.04) * (R(1.0) - mt) + base.g * mt,
+                    R(0.04) * (R(1.0) - mt) + base.b * mt);
+    m.kd = rgb_scale(base, R(1.0) - mt);
   }
-#undef AT
+  return m;
+}
+
+/* Pixel px: models holds FACET_MODEL_FIELD_COUNT ints per material id, materials FACET_P_COUNT reals
+ * (id 0, the background, is never shaded). Rejected pixels get material 0 and a unit normal, so that
+ * every lane stays finite; their status says why. */
+FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const real* materials,
+                                            __constant const int* models, int n_materials, v3 camera) {
+  facet_surface s;
+  const int id = (int)AT(MATERIAL, 0);
+  const int in_table = id > 0 && id < n_materials;
+  const int known = in_table && models[(in_table ? id : 0) * FACET_MODEL_FIELD_COUNT + FACET_MODEL_NDF] >= 0;
+  const real nx = AT(NORMAL, 0), ny = AT(NORMAL, 1), nz = AT(NORMAL, 2);
+  const real nlen2 = nx * nx + ny * ny + nz * nz;
+  const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
+  s.status = id == 0                 ? FACET_STATUS_BACKGROUND
+             : !known                ? FACET_STATUS_UNKNOWN_MATERIAL
+             : !normal_ok            ? FACET_STATUS_BAD_NORMAL
+             : !pixel_values_ok(px) ? FACET_STATUS_BAD_VALUE
+                                     : FACET_STATUS_OK;
+  const int lit = s.status == FACET_STATUS_OK;
+  pixel_frame(px, lit ? nlen2 : R(1.0), &s);
+  s.P = v3_make(AT(POSITION, 0), AT(POSITION, 1), AT(POSITION, 2));
+  s.v = to_local(normalized(v3_make(camera.x - s.P.x, camera.y - s.P.y, camera.z - s.P.z)), s.T, s.B, s.N);
+  s.mat = pixel_material(px, lit ? id : 0, lit, materials, models);
   return s;
 }
+#undef AT
+#undef HAS
 
 #endif

@@ -108,6 +108,61 @@ std::vector<std::vector<float>> stand_in_positions(const Scene& scene, const GBu
   return P;
 }
 
+// The kernel's input planes (FACET_PLANE of shared/model.h): the G-buffer's, stand-in positions
+// when it has none, and material 1 everywhere when it has no material channel. plane_at gets each
+// plane's position in the returned list; absent planes read plane 0 (kernels/surface.h).
+struct InputPlanes {
+  std::vector<std::vector<float>> stand_in;
+  std::vector<float> ones;
+  std::vector<const float*> sources;
+  std::vector<cl_int> plane_at = std::vector<cl_int>(FACET_PLANE_SLOTS, 0);
+};
+void gather_planes(const Scene& scene, const GBuffer& g, InputPlanes& in) {
+  if (!g.has(Role::Position)) {
+    if (!g.has(Role::Depth) && !g.has(Role::View))
+      throw std::runtime_error("the G-buffer has no positions, depth or view direction");
+    in.stand_in = stand_in_positions(scene, g);
+  }
+  if (!g.has(Role::Material)) in.ones.assign(g.pixels(), 1.0f);
+  for (const RoleInfo& role : roles())
+    for (int c = 0; c < role.components; ++c) {
+      const float* data = g.has(role.role)                                     ? g.planes.at(role.role)[c].data()
+                          : role.role == Role::Position && !in.stand_in.empty() ? in.stand_in[c].data()
+                          : role.role == Role::Material                         ? in.ones.data()
+                                                                                : nullptr;
+      if (!data) continue;
+      in.plane_at[FACET_PLANE(int(role.role), c)] = cl_int(in.sources.size());
+      in.sources.push_back(data);
+    }
+}
+
+// The material records of the scene's ids (FACET_P_COUNT reals and FACET_MODEL_FIELD_COUNT ints per
+// id, NDF −1 for an id the scene does not define).
+void material_records(const Scene& scene, std::vector<float>& params, std::vector<cl_int>& models) {
+  const size_t ids = size_t(scene.materials.rbegin()->first) + 1;
+  params.assign(ids * FACET_P_COUNT, 0.0f);
+  models.assign(ids * FACET_MODEL_FIELD_COUNT, -1);
+  for (const auto& [id, m] : scene.materials) {
+    const auto p = resolve(m).params;
+    std::copy(p.begin(), p.end(), params.begin() + size_t(id) * FACET_P_COUNT);
+    cl_int* rec = &models[size_t(id) * FACET_MODEL_FIELD_COUNT];
+    rec[FACET_MODEL_NDF] = m.ndf, rec[FACET_MODEL_MASKING] = m.masking, rec[FACET_MODEL_FRESNEL] = m.fresnel;
+    rec[FACET_MODEL_DIFFUSE] = m.diffuse;
+  }
+}
+
+// The light records (FACET_LIGHT_FIELD_LIST); one zero when there are none (no empty buffers).
+std::vector<float> light_records(const Scene& scene) {
+  std::vector<float> lights(std::max<size_t>(1, scene.lights.size() * FACET_LIGHT_FIELD_COUNT), 0.0f);
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    float* rec = &lights[i * FACET_LIGHT_FIELD_COUNT];
+    rec[FACET_LIGHT_F_TYPE] = float(l.type);
+    for (int c = 0; c < 3; ++c) rec[FACET_LIGHT_F_VX + c] = float(l.vec[c]), rec[FACET_LIGHT_F_R + c] = float(l.rgb[c]);
+  }
+  return lights;
+}
+
 }  // namespace
 
 ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
@@ -116,69 +171,36 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   ShadeResult r;
   r.width = g.width, r.height = g.height;
   const size_t n = g.pixels();
-  const ProgramKey key = shade_program_key(scene, o, &r.variant, &g);
-  const cl::Program& program = cache_.get(key);
+  const cl::Program& program = cache_.get(shade_program_key(scene, o, &r.variant, &g));
   cl::Kernel k(program, "facet_shade");
 
-  // The input planes, in one buffer: the G-buffer's, stand-in positions when it has none, and
-  // material 1 everywhere when it has no material channel.
-  std::vector<std::vector<float>> stand_in;
-  if (!g.has(Role::Position)) {
-    if (!g.has(Role::Depth) && !g.has(Role::View))
-      throw std::runtime_error("the G-buffer has no positions, depth or view direction");
-    stand_in = stand_in_positions(scene, g);
-  }
-  const std::vector<float> ones(g.has(Role::Material) ? 0 : n, 1.0f);
-  std::vector<const float*> sources;
-  std::vector<cl_int> plane_at(FACET_PLANE_SLOTS, 0);  // absent planes read plane 0 (surface.h)
-  for (const RoleInfo& role : roles())
-    for (int c = 0; c < role.components; ++c) {
-      const float* data = g.has(role.role)                                  ? g.planes.at(role.role)[c].data()
-                          : role.role == Role::Position && !stand_in.empty() ? stand_in[c].data()
-                          : role.role == Role::Material                      ? ones.data()
-                                                                             : nullptr;
-      if (!data) continue;
-      plane_at[FACET_PLANE(int(role.role), c)] = cl_int(sources.size());
-      sources.push_back(data);
-    }
-  cl::Buffer planes(rt_.context, CL_MEM_READ_ONLY, sources.size() * n * sizeof(float));
-  for (size_t p = 0; p < sources.size(); ++p)
-    rt_.queue.enqueueWriteBuffer(planes, CL_FALSE, p * n * sizeof(float), n * sizeof(float), sources[p]);
-
-  const int max_id = scene.materials.rbegin()->first;
-  std::vector<float> materials(size_t(max_id + 1) * FACET_P_COUNT, 0.0f);
-  std::vector<cl_int> models(size_t(max_id + 1) * FACET_MODEL_FIELD_COUNT, -1);
-  for (const auto& [id, m] : scene.materials) {
-    const auto p = resolve(m).params;
-    std::copy(p.begin(), p.end(), materials.begin() + size_t(id) * FACET_P_COUNT);
-    cl_int* rec = &models[size_t(id) * FACET_MODEL_FIELD_COUNT];
-    rec[FACET_MODEL_NDF] = m.ndf, rec[FACET_MODEL_MASKING] = m.masking, rec[FACET_MODEL_FRESNEL] = m.fresnel;
-    rec[FACET_MODEL_DIFFUSE] = m.diffuse;
-  }
-  std::vector<float> lights(scene.lights.size() * FACET_LIGHT_FIELD_COUNT);
-  for (size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light& l = scene.lights[i];
-    float* rec = &lights[i * FACET_LIGHT_FIELD_COUNT];
-    rec[FACET_LIGHT_F_TYPE] = float(l.type);
-    for (int c = 0; c < 3; ++c) rec[FACET_LIGHT_F_VX + c] = float(l.vec[c]), rec[FACET_LIGHT_F_R + c] = float(l.rgb[c]);
-  }
-  if (lights.empty()) lights.push_back(0.0f);  // OpenCL has no empty buffers
+  InputPlanes in;
+  gather_planes(scene, g, in);
+  cl::Buffer planes(rt_.context, CL_MEM_READ_ONLY, in.sources.size() * n * sizeof(float));
+  for (size_t p = 0; p < in.sources.size(); ++p)
+    rt_.queue.enqueueWriteBuffer(planes, CL_FALSE, p * n * sizeof(float), n * sizeof(float), in.sources[p]);
+  std::vector<float> materials;
+  std::vector<cl_int> models;
+  material_records(scene, materials, models);
+  const std::vector<float> lights = light_records(scene);
   auto input = [&](const auto& v) {
     return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]),
                       const_cast<void*>(static_cast<const void*>(v.data())));
   };
-  const cl::Buffer plane_buf = input(plane_at), mbuf = input(materials), mod = input(models), lbuf = input(lights);
+  // Kept alive until the kernel ran: setArg does not retain them.
+  const cl::Buffer plane_at = input(in.plane_at), mbuf = input(materials), mod = input(models), lbuf = input(lights);
   const int aov_planes = o.aovs ? FACET_AOV_COUNT : 0;
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
   cl::Buffer status(rt_.context, CL_MEM_WRITE_ONLY, n);
   cl::Buffer aov(rt_.context, CL_MEM_WRITE_ONLY, std::max(1, aov_planes) * n * sizeof(float));
+  // The arguments of kernels/shade.cl's facet_shade, in order.
   int a = 0;
   k.setArg(a++, planes);
-  k.setArg(a++, plane_buf);
+  k.setArg(a++, plane_at);
   k.setArg(a++, cl_int(channel_bits(g, nullptr)));
   k.setArg(a++, mbuf);
   k.setArg(a++, mod);
-  k.setArg(a++, cl_int(max_id + 1));
+  k.setArg(a++, cl_int(models.size() / FACET_MODEL_FIELD_COUNT));
   k.setArg(a++, lbuf);
   k.setArg(a++, cl_int(scene.lights.size()));
   for (double c : scene.camera) k.setArg(a++, float(c));
