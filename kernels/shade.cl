@@ -24,12 +24,7 @@ __kernel void facet_shade(__global const float* planes, __constant int* plane_at
                           __global float* out, __global uchar* status, int aov_planes, __global float* aov) {
   const uint i = get_global_id(0);
   if (i >= n) return;
-  facet_pixel px;
-  px.planes = planes;
-  px.plane_at = plane_at;
-  px.n = n;
-  px.i = i;
-  px.channels = channels;
+  const facet_pixel px = {planes, plane_at, n, i, channels};
   const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
   const int lit = s.status == FACET_STATUS_OK;
   rgb Ld = rgb_splat(R(0.0)), Ls = rgb_splat(R(0.0));
