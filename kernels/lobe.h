@@ -9,6 +9,7 @@
 #include "lobes/gaussian.h"
 #include "lobes/ggx.h"
 #include "lobes/ward.h"
+#include "lobes/ward_duer.h"
 #include "lobes/ward_gmd.h"
 #include "specialize.h"
 
@@ -26,7 +27,7 @@ FACET_FN facet_lobe facet_lobe_from_width(int ndf, real ax, real ay) {
   if (FACET_IS_(ndf, GAUSSIAN)) return gaussian_from_width(ax);
   if (FACET_IS_(ndf, BLINN_PHONG)) return blinn_phong_from_width(ax);
   if (FACET_IS_(ndf, ASHIKHMIN_SHIRLEY)) return ashikhmin_shirley_from_width(ax, ay);
-  if (FACET_IS_(ndf, WARD) || FACET_IS_(ndf, WARD_GMD)) return ward_from_width(ax, ay);
+  if (FACET_IS_(ndf, WARD) || FACET_IS_(ndf, WARD_GMD) || FACET_IS_(ndf, WARD_DUER)) return ward_from_width(ax, ay);
   if (FACET_IS_(ndf, BECKMANN)) return beckmann_from_width(ax, ay);
   return ggx_from_width(ax, ay);
 }
@@ -47,6 +48,7 @@ FACET_FN real facet_D(int ndf, facet_lobe a, v3 h) { return facet_D_scaled(ndf, 
 FACET_FN real facet_complete_lobe(int ndf, facet_lobe a, v3 h, real len2, real nl, real nv, real vh) {
   if (FACET_IS_(ndf, WARD)) return ward_lobe(h, nl, nv, a.ax, a.ay);
   if (FACET_IS_(ndf, WARD_GMD)) return ward_gmd_lobe(h, len2, a.ax, a.ay);
+  if (FACET_IS_(ndf, WARD_DUER)) return ward_duer_lobe(h, nl, nv, a.ax, a.ay);
   if (FACET_IS_(ndf, ASHIKHMIN_SHIRLEY)) return ashikhmin_shirley_lobe(h, vh, nl, nv, a.ex, a.ey);
   return R(0.0);
 }

@@ -14,12 +14,12 @@ FACET_FN facet_masking_terms masking_make(real g1v, real g1l, real g) {
 /* Cook & Torrance 1982, eq. 3 (the V-cavity, Blinn 1977): G1(w) = min(1, 2 (n·m)(n·w)/(w·m)). */
 FACET_FN real vcavity_G1(real nm, real nw, real wm) { return fmin(R(1.0), R(2.0) * nm * nw / wm); }
 
-/* Schlick 1994, eq. 19: G1 = μ / (μ (1 − k) + k), k = α sqrt(2/π) (fitted to Beckmann's Smith G1).
+/* Schlick 1994, eq. 19: G1 = μ / (μ (1 − k) + k). Schlick's k = α sqrt(2/π) is fitted to Beckmann's
+ * Smith G1; Karis 2013 ("Real Shading in Unreal Engine 4", p. 3) takes k = α/2 to fit GGX's.
  * Anisotropic widths enter through α = sqrt(αx αy). */
-FACET_FN real schlick_smith_G1(real mu, facet_lobe a) {
-  const real k = sqrt(a.ax * a.ay) * R(0.797884560802865355879); /* sqrt(2/π) */
-  return mu / (mu * (R(1.0) - k) + k);
-}
+FACET_FN real schlick_G1(real mu, real k) { return mu / (mu * (R(1.0) - k) + k); }
+FACET_FN real schlick_smith_k(facet_lobe a) { return sqrt(a.ax * a.ay) * R(0.797884560802865355879); /* sqrt(2/π) */ }
+FACET_FN real schlick_smith_ggx_k(facet_lobe a) { return R(0.5) * sqrt(a.ax * a.ay); }
 
 /* G1(w) for the microfacet normal m, nm = n·m, wm = w·m (> 0). Kelemen has no G1 (1). */
 FACET_FN real facet_G1(int masking, int ndf, facet_lobe a, v3 w, real nm, real wm) {
@@ -29,7 +29,8 @@ FACET_FN real facet_G1(int masking, int ndf, facet_lobe a, v3 w, real nm, real w
   case FACET_MASKING_SMITH:
   case FACET_MASKING_SMITH_CORRELATED: return facet_smith_G1(ndf, a, w);
   case FACET_MASKING_SMITH_WALTER: return R(1.0) / (R(1.0) + beckmann_lambda_walter(w, a.ax, a.ay));
-  case FACET_MASKING_SCHLICK_SMITH: return schlick_smith_G1(w.z, a);
+  case FACET_MASKING_SCHLICK_SMITH: return schlick_G1(w.z, schlick_smith_k(a));
+  case FACET_MASKING_SCHLICK_SMITH_GGX: return schlick_G1(w.z, schlick_smith_ggx_k(a));
   default: return R(1.0);
   }
 }

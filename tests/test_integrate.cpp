@@ -89,6 +89,27 @@ TEST(Integrate, FurnaceDiffersForApproximationsAndMismatchedLambda) {
   EXPECT_GT(std::abs(furnace(mat(FACET_NDF_GGX, FACET_MASKING_SMITH_WALTER, 0.5), 70) - 1), 1e-2);
   // Walter's rational fit of Beckmann's own Λ is close, but measurably not exact.
   EXPECT_GT(std::abs(furnace(mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH_WALTER, 0.5), 80) - 1), 1e-4);
+  // Karis's k = α/2 is fitted to GGX: on GGX it is closer to 1 than Schlick's Beckmann fit, and still
+  // not exact (0.91 against 0.76 at α = 0.5, θo = 70°).
+  const double beckmann_k = furnace(mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH, 0.5), 70);
+  const double ggx_k = furnace(mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH_GGX, 0.5), 70);
+  EXPECT_LT(std::abs(ggx_k - 1), std::abs(beckmann_k - 1));
+  EXPECT_GT(std::abs(ggx_k - 1), 1e-2);
+}
+
+// Dür 2006's normalization of Ward's lobe (n·l n·v in place of its square root) reflects less than
+// it receives at normal incidence and more at grazing, where its albedo grows as 1/n·v; quadrature
+// and the reference agree on both.
+TEST(Integrate, WardDuerAlbedoExceedsOneAtGrazing) {
+  const Material m = mat(FACET_NDF_WARD_DUER, FACET_MASKING_NONE, 0.3);
+  const auto albedo = [&](double t) {
+    const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, m, outgoing(t)}, kQuadrature, 256 * 256);
+    EXPECT_NEAR(e.value[0], ref::integrate_albedo(m, outgoing(t)).value, 1e-5 * std::max(1.0, e.value[0]) + 4 * e.error_estimate[0])
+        << "theta " << t;
+    return e.value[0];
+  };
+  EXPECT_LT(albedo(0), 1);
+  EXPECT_GT(albedo(89), 2);
 }
 
 // At normal incidence with G = F = 1, E = ∫ D/(4 n·v) (n·l)... = ∫_{θm < 45°} D (n·m) dω_m,
@@ -131,6 +152,11 @@ std::vector<Case> reference_cases() {
   c.push_back({m, 60});
   m = mat(FACET_NDF_GAUSSIAN, FACET_MASKING_SCHLICK_SMITH, 0.25);
   c.push_back({m, 85});
+  m = mat(FACET_NDF_WARD_DUER, FACET_MASKING_NONE, 0.3, 0.1);
+  c.push_back({m, 40});
+  m = mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH_GGX, 0.4);
+  m.fresnel = FACET_FRESNEL_SCHLICK;
+  c.push_back({m, 65});
   return c;
 }
 

@@ -19,7 +19,8 @@
   X(BLINN_PHONG, "blinn-phong")                                                                 \
   X(WARD, "ward")                                                                               \
   X(WARD_GMD, "ward-gmd")                                                                       \
-  X(ASHIKHMIN_SHIRLEY, "ashikhmin-shirley")
+  X(ASHIKHMIN_SHIRLEY, "ashikhmin-shirley")                                                     \
+  X(WARD_DUER, "ward-duer")
 
 #define FACET_MASKING_LIST(X)                                                                   \
   X(NONE, "none")                                                                               \
@@ -29,7 +30,8 @@
   X(SMITH_WALTER, "smith-walter")                                                               \
   X(SMITH_CORRELATED, "smith-correlated")                                                       \
   X(SCHLICK_SMITH, "schlick-smith")                                                             \
-  X(KELEMEN, "kelemen")
+  X(KELEMEN, "kelemen")                                                                         \
+  X(SCHLICK_SMITH_GGX, "schlick-smith-ggx")
 
 #define FACET_FRESNEL_LIST(X)                                                                   \
   X(NONE, "none")                                                                               \
@@ -50,10 +52,11 @@ enum facet_masking { FACET_MASKING_LIST(FACET_ENUM_MASKING_) FACET_MASKING_COUNT
 enum facet_fresnel { FACET_FRESNEL_LIST(FACET_ENUM_FRESNEL_) FACET_FRESNEL_COUNT };
 enum facet_diffuse { FACET_DIFFUSE_LIST(FACET_ENUM_DIFFUSE_) FACET_DIFFUSE_COUNT };
 
-/* Ward, Ward-GMD and Ashikhmin-Shirley are complete specular lobes with their own geometric
- * factor: they take no masking term (masking must be NONE). The others are microfacet NDFs. */
+/* Ward, Ward-GMD, Ward-Dür and Ashikhmin-Shirley are complete specular lobes with their own
+ * geometric factor: they take no masking term (masking must be NONE). The others are microfacet NDFs. */
 #define FACET_NDF_IS_LOBE(ndf)                                                                  \
-  ((ndf) == FACET_NDF_WARD || (ndf) == FACET_NDF_WARD_GMD || (ndf) == FACET_NDF_ASHIKHMIN_SHIRLEY)
+  ((ndf) == FACET_NDF_WARD || (ndf) == FACET_NDF_WARD_GMD || (ndf) == FACET_NDF_ASHIKHMIN_SHIRLEY ||  \
+   (ndf) == FACET_NDF_WARD_DUER)
 /* The isotropic models take one width, αx (a per-pixel anisotropy does not apply to them). */
 #define FACET_NDF_IS_ISOTROPIC(ndf) ((ndf) == FACET_NDF_GAUSSIAN || (ndf) == FACET_NDF_BLINN_PHONG)
 
