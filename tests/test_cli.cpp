@@ -183,6 +183,39 @@ TEST(Cli, IntegrateTableWritesExrAndCsv) {
   EXPECT_EQ(img.height, 3);
   EXPECT_EQ(img.channels, (std::vector<std::string>{"E", "E_error"}));
   EXPECT_TRUE(fs::exists(prefix.string() + ".csv"));
+  EXPECT_EQ(j["nodes"], "centers");
+  EXPECT_NEAR(j["values"][0]["mu"].get<double>(), 0.125, 1e-12);  // (0 + ½)/4
+}
+
+// End-point nodes, the layout of Cycles' table_ggx_E: μ = i/(n − 1) and r = j/(n − 1), clamped to
+// 1e-4; stated in the JSON, the CSV and the EXR metadata.
+TEST(Cli, IntegrateTableEndPointNodes) {
+  const fs::path prefix = temp_dir() / "table_ends";
+  const CliRun r = facet("integrate table --fresnel none --mu-size 3 --alpha-size 2 --nodes end-points --tol 1e-4 -o " +
+                         prefix.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["nodes"], "end-points");
+  ASSERT_EQ(j["values"].size(), 6u);
+  const double mus[] = {1e-4, 0.5, 1.0}, roughness[] = {1e-4, 1.0};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(j["values"][k]["mu"].get<double>(), mus[k % 3], 1e-12) << k;
+    EXPECT_NEAR(j["values"][k]["alpha"].get<double>(), roughness[k / 3] * roughness[k / 3], 1e-12) << k;
+  }
+  // The narrowest lobe reflects everything at μ = 1 (E(1) = 1/(1 + α²) for GGX with G = F = 1, and
+  // Smith's G is ~1 there), the widest loses energy.
+  EXPECT_NEAR(j["values"][2]["value"].get<double>(), 1.0, 1e-4);
+  EXPECT_LT(j["values"][5]["value"].get<double>(), 0.9);
+  std::ifstream csv(prefix.string() + ".csv");
+  std::string first;
+  std::getline(csv, first);
+  EXPECT_NE(first.find("end points"), std::string::npos) << first;
+  const Image img = read_exr(prefix.string() + ".exr");
+  bool stated = false;
+  for (const auto& [k, v] : img.meta) stated = stated || (k == "facet:table_nodes" && v == "end-points");
+  EXPECT_TRUE(stated);
+  EXPECT_NE(facet("integrate table --nodes corners").status, 0);
+  EXPECT_NE(facet("integrate table --nodes end-points --alpha-size 1").status, 0);
 }
 
 TEST(Cli, IntegrateReportParses) {

@@ -19,7 +19,7 @@ namespace {
 
 struct IntegrateArgs {
   MaterialFlags material;
-  std::string quantity, theta = "0", method = "quadrature", precision = "float", output, report;
+  std::string quantity, theta = "0", method = "quadrature", precision = "float", output, report, nodes = "centers";
   std::string samples = "65536";  // text: CLI11 would wrap -1 into a size_t
   double tol = 0;
   long long mu_size = 32, alpha_size = 32;
@@ -49,6 +49,9 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
                   "avg-albedo, table: refine each quadrature until its error estimate reaches it");
   cmd->add_option("--mu-size", a->mu_size, "table: μ cells, 2 to 1024 (default 32)");
   cmd->add_option("--alpha-size", a->alpha_size, "table: roughness cells, 1 to 1024 (default 32), α = r²");
+  cmd->add_option("--nodes", a->nodes,
+                  "table: centers (μ, r at cell centres, default) or end-points (i/(n − 1), clamped to 1e-4, "
+                  "the layout of Cycles' table_ggx_E)");
   cmd->add_option("--output,-o", a->output, "table: write PREFIX.exr and PREFIX.csv");
   cmd->add_option("--report", a->report, "Write an integration report (report.json, report.html) to this folder");
   cmd->add_option("--precision", a->precision, "float (default) or double");
@@ -62,6 +65,14 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     r.effort.samples = parse_integer("--samples", a->samples, kMinSamples, kMaxSamples);
     check_integer_range("--mu-size", a->mu_size, 2, 1024);
     check_integer_range("--alpha-size", a->alpha_size, 1, 1024);
+    TableNodes nodes;
+    try {
+      nodes = parse_table_nodes(a->nodes);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("--nodes {}", e.what()));
+    }
+    if (nodes == TableNodes::EndPoints && a->alpha_size < 2)
+      throw std::invalid_argument(fmt::format("--nodes end-points needs --alpha-size of at least 2, not {}", a->alpha_size));
     check_request_quantity(a->quantity);
     r.quantity = a->quantity;
     r.material = a->material.build();
@@ -72,7 +83,7 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     r.effort.options.specialized = !a->generic;
     r.thetas = parse_theta_list(a->theta);
     r.tol = a->tol;
-    r.mu_size = int(a->mu_size), r.alpha_size = int(a->alpha_size);
+    r.mu_size = int(a->mu_size), r.alpha_size = int(a->alpha_size), r.table_nodes = nodes;
     if (a->compensate) add_compensation(r.material, in, r.effort.options);
     if (!a->report.empty()) {
       fmt::print("{}", write_integration_report(a->report, r.material, in, r.effort.options, a->json));

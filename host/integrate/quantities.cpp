@@ -1,5 +1,6 @@
 #include "integrate/quantities.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -79,16 +80,37 @@ Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort,
   return total;
 }
 
-AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_alpha, const Effort& effort) {
+const char* table_nodes_name(TableNodes t) { return t == TableNodes::EndPoints ? "end-points" : "centers"; }
+
+TableNodes parse_table_nodes(const std::string& s) {
+  for (TableNodes t : {TableNodes::Centers, TableNodes::EndPoints})
+    if (s == table_nodes_name(t)) return t;
+  throw std::invalid_argument(fmt::format("'{}' is unknown; expected centers or end-points", s));
+}
+
+std::string table_nodes_formula(TableNodes t) {
+  return t == TableNodes::EndPoints
+             ? "end points: mu_i = clamp(i/(n_mu - 1), 1e-4, 1), r_j = clamp(j/(n_alpha - 1), 1e-4, 1), alpha = r^2"
+             : "cell centres: mu_i = (i + 0.5)/n_mu, r_j = (j + 0.5)/n_alpha, alpha = r^2";
+}
+
+double table_node(int i, int n, TableNodes t) {
+  if (t == TableNodes::Centers) return (i + 0.5) / n;
+  if (n < 2) throw std::invalid_argument(fmt::format("end-point nodes need at least 2 per axis, not {}", n));
+  return std::clamp(double(i) / (n - 1), 1e-4, 1.0);
+}
+
+AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_alpha, const Effort& effort,
+                         TableNodes nodes) {
   AlbedoTable t;
-  t.n_mu = n_mu, t.n_alpha = n_alpha;
+  t.n_mu = n_mu, t.n_alpha = n_alpha, t.nodes = nodes;
   for (int j = 0; j < n_alpha; ++j) {
     Material m = base;
-    const double r = (j + 0.5) / n_alpha;
+    const double r = table_node(j, n_alpha, nodes);
     m.alpha_x = m.alpha_y = r * r;
     for (int i = 0; i < n_mu; ++i) {
       Point p;
-      p.mu = (i + 0.5) / n_mu;
+      p.mu = table_node(i, n_mu, nodes);
       p.theta_deg = std::acos(p.mu) * 180 / M_PI;
       p.roughness = r, p.alpha = r * r;
       p.e = estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - p.mu * p.mu), 0, p.mu}}, effort);

@@ -40,12 +40,23 @@ std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, co
 // the propagated errors of the E(μ) estimates).
 Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu = 16);
 
+// Where a table's nodes sit on [0, 1], for μ and for the roughness r (α = r²): at the cell centres,
+// x_i = (i + ½)/n; or at the end points, x_i = i/(n − 1) clamped to [1e-4, 1], the layout of Cycles'
+// precomputed tables (table_ggx_E), so that a table can be compared with theirs node by node.
+enum class TableNodes { Centers, EndPoints };
+const char* table_nodes_name(TableNodes t);              // "centers", "end-points"
+TableNodes parse_table_nodes(const std::string& s);      // throws std::invalid_argument
+std::string table_nodes_formula(TableNodes t);           // for the CSV and EXR metadata
+double table_node(int i, int n, TableNodes t);           // end points need n >= 2
+
 struct AlbedoTable {
-  int n_mu = 32, n_alpha = 32;   // μ_i = (i + ½)/n_mu, r_j = (j + ½)/n_alpha, α = r²
+  int n_mu = 32, n_alpha = 32;   // μ_i = table_node(i, n_mu), r_j = table_node(j, n_alpha), α = r²
+  TableNodes nodes = TableNodes::Centers;
   std::vector<Point> cells;      // row-major: j (roughness) major, i (μ) minor
   std::vector<Point> averages;   // E_avg per roughness
   double seconds = 0;
 };
-AlbedoTable albedo_table(Integrator& in, const Material& m, int n_mu, int n_alpha, const Effort& effort);
+AlbedoTable albedo_table(Integrator& in, const Material& m, int n_mu, int n_alpha, const Effort& effort,
+                         TableNodes nodes = TableNodes::Centers);
 
 }  // namespace facet

@@ -33,7 +33,7 @@ IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r) {
     p.e = average_albedo(in, m, effort);
     out.points.push_back(p);
   } else if (r.quantity == kAlbedoTable) {
-    out.table = albedo_table(in, m, r.mu_size, r.alpha_size, effort);
+    out.table = albedo_table(in, m, r.mu_size, r.alpha_size, effort, r.table_nodes);
   } else {
     const facet_quantity q = parse_quantity(r.quantity);
     out.kernel_quantity = q;

@@ -23,6 +23,7 @@ struct IntegrateRequest {
   // the last θo); avg-albedo and table refine each quadrature until it does.
   double tol = 0;
   int mu_size = 32, alpha_size = 32;  // table
+  TableNodes table_nodes = TableNodes::Centers;
 };
 
 // The quantities a request takes; check_request_quantity throws FieldError "quantity" for another.

@@ -52,6 +52,7 @@ nlohmann::json integrate_json(const IntegrateOutcome& o) {
     nlohmann::json values = nlohmann::json::array(), avgs = nlohmann::json::array();
     for (const auto& c : t.cells) values.push_back(point_json(c, true)), samples += c.e.samples;
     for (const auto& c : t.averages) avgs.push_back(point_json(c, true)), samples += c.e.samples;
+    j["nodes"] = table_nodes_name(t.nodes);
     j.update({{"value", nullptr}, {"error_estimate", nullptr}, {"samples", samples}, {"seconds", t.seconds},
               {"estimator", r.effort.tol > 0 ? "quadrature-adaptive" : r.effort.estimator.name()}, {"values", values},
               {"averages", avgs}});
@@ -75,8 +76,8 @@ std::string integrate_text(const IntegrateOutcome& o, const std::string& output)
   std::string s = o.selection ? selection_text(*o.selection) : "";
   if (o.table) {
     const AlbedoTable& t = *o.table;
-    s += fmt::format("table {}x{} of E(mu, alpha) for {}: {:.3f} s on the device{}\n", t.n_mu, t.n_alpha,
-                     model_label(m), t.seconds, output.empty() ? "" : ", wrote " + output + ".exr/.csv");
+    s += fmt::format("table {}x{} of E(mu, alpha) for {} ({} nodes): {:.3f} s on the device{}\n", t.n_mu, t.n_alpha,
+                     model_label(m), table_nodes_name(t.nodes), t.seconds, output.empty() ? "" : ", wrote " + output + ".exr/.csv");
     for (const auto& av : t.averages)
       s += fmt::format("  r {:.4f}  alpha {:.6f}  E_avg {}\n", av.roughness, av.alpha, estimate_text(av.e));
   } else if (o.points.size() == 1) {
@@ -93,6 +94,7 @@ std::string integrate_text(const IntegrateOutcome& o, const std::string& output)
 void write_albedo_table(const std::string& prefix, const AlbedoTable& t) {
   write_atomically(prefix + ".csv", [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp);
+    out << "# nodes: " << table_nodes_formula(t.nodes) << "\n";
     out << "mu,roughness,alpha,E,error_estimate,samples,seconds\n";
     for (const auto& c : t.cells)
       out << fmt::format("{:.9g},{:.9g},{:.9g},{:.12g},{:.3g},{},{:.6g}\n", c.mu, c.roughness, c.alpha, c.e.value[0],
@@ -107,7 +109,8 @@ void write_albedo_table(const std::string& prefix, const AlbedoTable& t) {
   img.width = t.n_mu, img.height = t.n_alpha;
   img.channels = {"E", "E_error"};
   for (const auto& c : t.cells) img.pixels.push_back(float(c.e.value[0])), img.pixels.push_back(float(c.e.error_estimate[0]));
-  img.meta = {{"facet:table", "E(mu, alpha): x = mu_i = (i + 0.5)/width, y = roughness r_j = (j + 0.5)/height, alpha = r^2"}};
+  img.meta = {{"facet:table", "E(mu, alpha): x = mu_i, y = roughness r_j; " + table_nodes_formula(t.nodes)},
+              {"facet:table_nodes", table_nodes_name(t.nodes)}};
   write_exr(prefix + ".exr", img);
 }
 
