@@ -22,7 +22,7 @@ enum class Clip { None, Facing, Reflect };
 
 // ∫₀^{2π} dφ ∫ dρ  g(m(ρ, φ)) · dω_m/(dρ dφ), with dω = cos³θ αx αy ρ dρ dφ. The slope radius is
 // cut at ρ_max(φ) where o·m <= 0 (Facing) or where reflect(o, m) falls below the horizon (Reflect),
-// as kernels/sampling/microfacet.h derives, so that the integrand has no discontinuity inside the
+// as kernels/sampling/slope.h derives, so that the integrand has no discontinuity inside the
 // domain. A finite cut is integrated in w = ln(1 + ρ): at grazing o, ρ_max reaches 1e6 lobe widths
 // for m tilted towards o, and in w the tail's decades are evenly spaced (a map linear in t = ρ/(1+ρ)
 // leaves it inside the last 1e-6 of the interval, beyond Gauss-Kronrod's recursion depth). An
