@@ -1,5 +1,5 @@
 /* The full BRDF  f(l, v) = diffuse + D G F / (4 n·l n·v)  (Cook & Torrance 1982; Walter 2007,
- * eq. 20), and the complete lobes of Ward, Ward-GMD and Ashikhmin-Shirley times F.
+ * eq. 20), and the complete lobes (FACET_NDF_IS_LOBE: Ward, Ward-GMD, Ward-Dür, Ashikhmin-Shirley) times F.
  * Returns f, not f·cosθ. Conventions and policies: shared/model.h.
  *
  * A facet_material holds the model IDs and the resolved parameters. A specialized program makes
@@ -52,7 +52,7 @@ FACET_FN rgb facet_kd(facet_material m) {
 }
 
 typedef struct {
-  real D;        /* D(h); for Ward, Ward-GMD and Ashikhmin-Shirley, their whole lobe without F */
+  real D;        /* D(h); for the complete lobes (FACET_NDF_IS_LOBE), their whole lobe without F */
   real g1v, g1l; /* single-direction masking terms (1 where the masking has none) */
   real G;        /* G(l, v) */
   rgb F;         /* F(v·h) */

@@ -52,7 +52,7 @@ class Integrator {
   Integrator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
   // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n), in
   // [kMinSamples, kMaxSamples]. Throws FieldError for samples out of that range and for a
-  // quantity the model lacks (ndf and furnace of Ward, Ward-GMD and Ashikhmin-Shirley, which have
+  // quantity the model lacks (ndf and furnace of the FACET_NDF_IS_LOBE models, which have
   // no D; furnace of Kelemen masking), std::invalid_argument for an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 

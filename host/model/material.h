@@ -90,7 +90,7 @@ void check_range(double v, Range r, const std::string& field, int component = -1
 
 // Checks every parameter against its range (also those the chosen model does not read) and
 // throws ParameterError; throws std::invalid_argument for a masking term on a model that has its
-// own (Ward, Ward-GMD, Ashikhmin-Shirley).
+// own (FACET_NDF_IS_LOBE: Ward and its variants, Ashikhmin-Shirley).
 void validate(const Material& m);
 
 // Blinn-Phong's exponent for a Beckmann-equivalent width, e = 2/α² − 2 (Walter 2007, sec. 5.2);

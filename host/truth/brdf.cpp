@@ -141,7 +141,7 @@ double gaussian_c(double m) {
   return last_c;
 }
 
-// The whole lobe of Ward, Ward-GMD and Ashikhmin-Shirley (without F).
+// The whole lobe of the models that are not microfacet NDFs (FACET_NDF_IS_LOBE), without F.
 template <typename T>
 T lobe(const Material& m, const Vec3<T>& H, const Vec3<T>& h, const T& nl, const T& nv, const T& vh) {
   const Widths<T> a = ndf_widths<T>(m);

@@ -15,7 +15,7 @@ namespace facet::truth {
 template <typename T>
 struct Terms {
   // FACET_TERM_LIST order. D is the whole lobe (without F) for Ward, Ward-GMD and
-  // Ashikhmin-Shirley; G1 is 1 where the masking has none; f is the BRDF (not times cos θ), 0
+  // Ashikhmin-Shirley, Ward-Dür; G1 is 1 where the masking has none; f is the BRDF (not times cos θ), 0
   // below the horizon.
   std::array<T, FACET_TERM_COUNT> value;
   bool valid = false;  // both directions above the horizon (n·ω > FACET_COS_MIN)

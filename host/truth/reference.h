@@ -7,7 +7,7 @@
 namespace facet::ref {
 
 struct Terms {
-  double D = 0;             // D(h); the whole lobe (without F) for Ward, Ward-GMD, Ashikhmin-Shirley
+  double D = 0;             // D(h); the whole lobe (without F) for the complete lobes (FACET_NDF_IS_LOBE)
   double G1v = 1, G1l = 1;  // single-direction masking (1 where the masking has none)
   double G = 1;
   glm::dvec3 F{1.0};
