@@ -50,6 +50,7 @@ add_library(facet_core STATIC
   host/eval/slice.cpp
   host/integrate/gauss_legendre.cpp
   host/integrate/integrator.cpp
+  host/integrate/coverage.cpp
   host/integrate/quantities.cpp
   host/integrate/compensation.cpp
   host/integrate/select.cpp
@@ -65,6 +66,7 @@ add_library(facet_core STATIC
   host/shade/demo.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
+  host/check/tolerance_sweep.cpp
   host/check/check_report.cpp
   host/core/parse.cpp
   host/io/atomic_file.cpp

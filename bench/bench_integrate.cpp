@@ -2,8 +2,9 @@
 //   build/bench_integrate [--benchmark_filter=REGEX]
 // - Samples per second of every estimator (albedo of GGX + height-correlated Smith + Schlick,
 //   α = 0.25, θo = 60°, 2^20 samples; device time of the integration and reduction kernels).
-// - The 32×32 E(μ, α) table (plus E_avg per α) to an error estimate of 1e-5 by adaptive
-//   quadrature: wall time in this process (programs already built) and device time.
+// - The 32×32 E(μ, α) table (plus E_avg per α) to a tolerance of 1e-5 and of 1e-6 (select.h: every
+//   value on its own, each confirmed by an independent estimate): wall time in this process
+//   (programs already built) and device time.
 // - For comparison in the same run, the way Cycles regenerates its table: Monte Carlo with 1e6
 //   samples per cell, here mc-ndf on the same device, timed on one row of 32 cells and scaled to 32
 //   rows. Ratios are printed at the end.
@@ -48,20 +49,26 @@ int main(int argc, char** argv) {
 
   Material table_m = m;
   table_m.fresnel = FACET_FRESNEL_NONE;
-  benchmark::RegisterBenchmark("table/32x32-quadrature-to-1e-5", [&](benchmark::State& s) {
-    Effort eff;
-    eff.tol = 1e-5;
-    in.run_to_tolerance({FACET_QUANTITY_ALBEDO, table_m, outgoing(45)}, 1e-5);  // warm-up
-    for (auto _ : s) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const AlbedoTable t = albedo_table(in, table_m, 32, 32, eff);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      double worst = 0;
-      for (const auto& c : t.cells) worst = std::max(worst, c.e.error_estimate[0]);
-      g_results["table wall s"] = wall, g_results["table device s"] = t.seconds, g_results["table worst cell error"] = worst;
-      s.SetIterationTime(wall);
-    }
-  })->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+  for (double tol : {1e-5, 1e-6}) {
+    const std::string key = fmt::format("{:.0e}", tol);
+    benchmark::RegisterBenchmark(("table/32x32-to-" + key).c_str(), [&, tol, key](benchmark::State& s) {
+      Effort eff;
+      eff.tol = tol;
+      albedo_table(in, table_m, 2, 2, eff);  // warm-up: every program the table uses
+      for (auto _ : s) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const AlbedoTable t = albedo_table(in, table_m, 32, 32, eff);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        double worst = 0;
+        int short_of = 0;
+        for (const auto& c : t.cells) worst = std::max(worst, c.e.error_estimate[0]), short_of += !c.tolerance->reached;
+        for (const auto& c : t.averages) worst = std::max(worst, c.e.error_estimate[0]), short_of += !c.tolerance->reached;
+        g_results["table wall s " + key] = wall, g_results["table device s " + key] = t.seconds;
+        g_results["table worst error " + key] = worst, g_results["table short " + key] = short_of;
+        s.SetIterationTime(wall);
+      }
+    })->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+  }
 
   benchmark::RegisterBenchmark("table/one-row-mc-ndf-1e6-per-cell", [&](benchmark::State& s) {
     const Estimator mc{FACET_POINTS_RANDOM, FACET_SAMPLER_NDF};
@@ -91,17 +98,19 @@ int main(int argc, char** argv) {
   for (const auto& [k, v] : g_results)
     if (k.rfind("samples/s ", 0) == 0)
       fmt::print("  {:<16} {:8.1f} Msamples/s  {:5.2f}x\n", k.substr(10), v * 1e-6, quad > 0 ? v / quad : 0);
-  if (g_results.count("table wall s")) {
-    fmt::print("32x32 E(mu, alpha) table + E_avg to 1e-5: {:.3f} s wall ({:.3f} s device), worst cell error estimate "
-               "{:.1e}; floor 2 s: {}\n",
-               g_results["table wall s"], g_results["table device s"], g_results["table worst cell error"],
-               g_results["table wall s"] < 2 ? "met" : "NOT met");
-    if (g_results.count("mc row wall s")) {
-      const double mc_table = 32 * g_results["mc row wall s"];
-      fmt::print("Monte Carlo table at 1e6 samples per cell (Cycles' approach), from one row x 32: {:.1f} s, worst cell "
-                 "error estimate {:.1e}; quadrature is {:.0f}x faster\n",
-                 mc_table, g_results["mc row worst cell error"], mc_table / g_results["table wall s"]);
-    }
+  for (const auto& [key, floor] : {std::pair<std::string, double>{"1e-05", 2.0}, {"1e-06", 2.5}}) {
+    if (!g_results.count("table wall s " + key)) continue;
+    fmt::print("32x32 E(mu, alpha) table + E_avg to {}: {:.3f} s wall ({:.3f} s device, checks included), worst "
+               "error estimate {:.1e}, {} values short of it; floor {} s: {}\n",
+               key, g_results["table wall s " + key], g_results["table device s " + key],
+               g_results["table worst error " + key], g_results["table short " + key], floor,
+               g_results["table wall s " + key] <= floor ? "met" : "NOT met");
+  }
+  if (g_results.count("mc row wall s") && g_results.count("table wall s 1e-05")) {
+    const double mc_table = 32 * g_results["mc row wall s"];
+    fmt::print("Monte Carlo table at 1e6 samples per cell (Cycles' approach), from one row x 32: {:.1f} s, worst cell "
+               "error estimate {:.1e}; the table to 1e-5 is {:.0f}x faster\n",
+               mc_table, g_results["mc row worst cell error"], mc_table / g_results["table wall s 1e-05"]);
   }
   return 0;
 }

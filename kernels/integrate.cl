@@ -82,14 +82,18 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
   if (lid < 6) partials[get_group_id(0) * 6 + lid] = scratch[lid * n];
 }
 
-/* Points `first` .. `first + count` of the rule or sequence. qnodes holds the Gauss-Legendre
- * rule on [0,1]: qn abscissae, then qn weights; point i is (node i / qn, node i % qn). */
+/* Segments of `stride` work-items (a whole number of work-groups), each over points 0 .. count
+ * of the rule or sequence: one launch for all the replicates of RQMC, each with its own seed
+ * seed + k·0x9e3779b9 (segment k), and facet_reduce sums each segment on its own. qnodes holds
+ * the Gauss-Legendre rule on [0,1]: qn abscissae, then qn weights; point i is (node i / qn,
+ * node i % qn). */
 __kernel void facet_integrate(__constant real* params, int ndf, int masking, int fresnel, int diffuse,
                               int quantity, int points, int sampler, real ox, real oy, real oz,
-                              __global const real* qnodes, uint qn, uint seed, uint first, uint count,
+                              __global const real* qnodes, uint qn, uint seed, uint count, uint stride,
                               __local real* scratch, __global real* partials) {
   const uint i = get_global_id(0);
-  const uint idx = first + i;
+  const uint segment = i / stride, idx = i - segment * stride;
+  seed += segment * 0x9e3779b9u;
   const v3 o = v3_make(ox, oy, oz);
   /* Locals, so that a specialized build compares constants without clang's warnings. */
   const int ndf_id = FACET_NDF_ID, masking_id = FACET_MASKING_ID, fresnel_id = FACET_FRESNEL_ID;
@@ -145,7 +149,7 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
       c = rgb_add(c, rgb_scale(b, ok ? FACET_PI * w : R(0.0)));
     }
   }
-  if (i >= count) c = rgb_splat(R(0.0));
+  if (idx >= count) c = rgb_splat(R(0.0));
   group_reduce(scratch, c, partials);
 }
 

@@ -17,6 +17,15 @@ typedef float real;
  * so that no struct is stored field by field across a call (docs/pocl.md). */
 #define FACET_INLINE __attribute__((always_inline)) static inline
 
+/* A fault for the tests alone (tests/test_tolerance.cpp): with FACET_INJECT_D_SCALE defined,
+ * GGX's and Beckmann's D are off by that factor, a normalization bug that their own NDF samplers
+ * cannot see (their pdf is D·cos) and `integrate ndf --tol` must catch. */
+#ifdef FACET_INJECT_D_SCALE
+#define FACET_D_FAULT(d) ((d) * (real)FACET_INJECT_D_SCALE)
+#else
+#define FACET_D_FAULT(d) (d)
+#endif
+
 #define FACET_PI R(3.14159265358979323846)
 #define FACET_INV_PI R(0.318309886183790671538)
 #if defined(FACET_DOUBLE) && FACET_DOUBLE

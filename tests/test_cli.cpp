@@ -158,10 +158,29 @@ TEST(Cli, IntegrateJsonContract) {
   r = facet("integrate albedo --theta 45 --tol 1e-4 --json");
   ASSERT_EQ(r.status, 0) << r.out;
   j = nlohmann::json::parse(r.out);
-  EXPECT_TRUE(j["selection"]["reached"].get<bool>());
-  EXPECT_EQ(j["selection"]["trials"].size(), 9u);
-  EXPECT_EQ(j["estimator"], j["selection"]["chosen"]);
+  EXPECT_TRUE(j["tolerance"]["reached"].get<bool>());
+  EXPECT_EQ(j["tolerance"]["values_short_of_it"], 0);
+  const auto& detail = j["tolerance_detail"];
+  EXPECT_TRUE(detail["reached"].get<bool>());
+  EXPECT_EQ(detail["check"], "rqmc-slope");
+  EXPECT_GE(detail["trials"].size(), 10u);  // the quadrature, the other 9 estimators, the check, the return
+  EXPECT_EQ(detail["trials"].back()["estimator"], j["estimator"]);
   EXPECT_LE(j["error_estimate"].get<double>(), 1e-4);
+  EXPECT_GE(detail["seconds"].get<double>(), j["seconds"].get<double>());
+}
+
+// Where the tolerance is out of reach (below float's rounding), the output says so: the JSON's
+// fields, a line on stderr and exit status 3, with the error that was reached.
+TEST(Cli, IntegrateToleranceNotReachedExitsThree) {
+  const CliRun r = facet("integrate albedo --fresnel none --theta 30 --tol 1e-9 --json");
+  EXPECT_EQ(r.status, 3) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
+  EXPECT_FALSE(j["tolerance"]["reached"].get<bool>());
+  EXPECT_EQ(j["tolerance"]["values_short_of_it"], 1);
+  const double reached = j["tolerance"]["worst_error_reached"].get<double>();
+  EXPECT_GT(reached, 1e-9);
+  EXPECT_EQ(j["error_estimate"].get<double>(), reached);
+  EXPECT_NE(r.out.find("--tol 1e-09 not reached for 1 of the values"), std::string::npos) << r.out;
 }
 
 TEST(Cli, IntegrateTableWritesExrAndCsv) {

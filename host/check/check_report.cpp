@@ -28,6 +28,11 @@ CheckOutcome run_full_check(Session& s, const CheckOptions& o, bool integrals) {
   if (integrals && !c.terms.rows.empty()) {
     Integrator in(s.rt, s.cache);
     c.integrals = run_stiff_integrals(in, s.rt.info.has_fp64, {o.full, o.model_filter, o.float_kernel, o.double_kernel});
+    if (o.float_kernel) {
+      IntegrateOptions generic;
+      generic.specialized = false;  // one program for every model
+      c.tolerance = run_tolerance_sweep(in, o.full ? 2000 : 200, 1e-6, generic, 1, o.model_filter);
+    }
   }
   return c;
 }
@@ -36,6 +41,7 @@ nlohmann::json check_outcome_json(const CheckOutcome& c) {
   auto j = check_json(c.terms);
   j["integrals"] = stiff_integrals_json(c.integrals);
   j["integrals_rule"] = kIntegralsRule;
+  if (c.tolerance) j["tolerance_sweep"] = tolerance_sweep_json(*c.tolerance);
   j["pass"] = c.pass();
   return j;
 }
@@ -59,6 +65,7 @@ std::string check_markdown(const CheckOutcome& c) {
        << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference. '!' marks an "
        << "estimate that misses its stated error.\n\n```\n" << stiff_integrals_summary(c.integrals)
        << "```\n\nEvery estimate:\n\n```\n" << stiff_integrals_table(c.integrals) << "```\n";
+  if (c.tolerance) md << "\n## --tol on random cases\n\n```\n" << tolerance_sweep_summary(*c.tolerance) << "```\n";
   return md.str();
 }
 
@@ -70,6 +77,12 @@ std::string check_summary(const CheckOutcome& c) {
     s += fmt::format("\n{}{} estimates of stiff integrals: {}\n", stiff_integrals_summary(c.integrals),
                      c.integrals.size(),
                      c.integrals_pass() ? "every binding estimator reaches its stated error" : "SOME BINDING ESTIMATORS FAIL");
+  if (c.tolerance) {
+    const std::string summary = tolerance_sweep_summary(*c.tolerance);
+    s += "\n" + summary.substr(0, summary.find('\n') + 1);
+    for (const auto& t : c.tolerance->cases)
+      if (t.wrong) s += fmt::format("  WRONG {}: {:.10f} ± {:.2e}, reference {:.10f}\n", t.label, t.value, t.error_estimate, t.reference);
+  }
   return s;
 }
 

@@ -2,6 +2,7 @@
 // `facet check` as a whole: the term sweep and the stiff-lobe integrals on one device, their
 // verdict, and the report (check.json, check.md) and terminal summary.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "check/stability.h"
 #include "check/stiff_integrals.h"
+#include "check/tolerance_sweep.h"
 #include "cl/session.h"
 
 namespace facet {
@@ -16,11 +18,13 @@ namespace facet {
 struct CheckOutcome {
   CheckReport terms;
   std::vector<StiffIntegralRow> integrals;  // empty when skipped
+  std::optional<ToleranceSweep> tolerance;  // with the integrals: --tol 1e-6 on random cases
   bool integrals_pass() const;
-  bool pass() const { return terms.pass() && integrals_pass(); }
+  bool pass() const { return terms.pass() && integrals_pass() && (!tolerance || tolerance->wrong() == 0); }
 };
 
-// The sweep, then (when integrals) the stiff integrals with the same model filter and precisions.
+// The sweep, then (when integrals) the stiff integrals with the same model filter and precisions,
+// and the --tol sweep (float; 200 cases, 2000 with full).
 CheckOutcome run_full_check(Session& s, const CheckOptions& o, bool integrals);
 
 nlohmann::json check_outcome_json(const CheckOutcome& c);  // check_json plus the integrals and "pass"

@@ -37,16 +37,16 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("quantity", a->quantity, fmt::format("{}", fmt::join(request_quantities(), " | ")))->required();
   a->material.add_to(*cmd);
   cmd->add_option("--theta", a->theta, "θo in degrees: one value, a list 0,30,60, or a range a:b:n (default 0)");
-  cmd->add_option("--method", a->method,
-                  "Estimator: quadrature (default), mc-uniform, mc-cosine, mc-ndf, mc-vndf, rqmc-uniform, "
-                  "rqmc-cosine, rqmc-ndf, rqmc-vndf");
+  std::vector<std::string> estimators;
+  for (const Estimator& e : all_estimators()) estimators.push_back(e.name());
+  cmd->add_option("--method", a->method, fmt::format("Estimator: {} (default quadrature)", fmt::join(estimators, ", ")));
   cmd->add_option("--samples", a->samples,
                   fmt::format("Samples per integral, {} to {} (quadrature: nodes of the finer rule; default 65536)",
                               kMinSamples, kMaxSamples))
       ->type_name("UINT");
   cmd->add_option("--tol", a->tol,
-                  "ndf, furnace, albedo: pick the fastest estimator whose error estimate reaches this tolerance; "
-                  "avg-albedo, table: refine each quadrature until its error estimate reaches it");
+                  "Every value to this error: adaptive quadrature, confirmed by an independent RQMC estimate "
+                  "(exit status 3, with the error reached, where it is not met)");
   cmd->add_option("--mu-size", a->mu_size, "table: μ cells, 2 to 1024 (default 32)");
   cmd->add_option("--alpha-size", a->alpha_size, "table: roughness cells, 1 to 1024 (default 32), α = r²");
   cmd->add_option("--nodes", a->nodes,
@@ -95,6 +95,15 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     j["model"] = material_json(r.material);
     if (a->json) fmt::print("{}\n", j.dump(2));
     else fmt::print("{}", integrate_text(o, a->output));
+    const auto short_of = short_of_tolerance(o);
+    if (!short_of.empty()) {
+      double worst = 0;
+      for (const Point* p : short_of) worst = std::max(worst, p->tolerance->error_reached);
+      std::fflush(stdout);
+      fmt::print(stderr, "facet integrate: --tol {:g} not reached for {} of the values: error reached up to {:.2e}\n",
+                 r.tol, short_of.size(), worst);
+      global.exit_status = 3;
+    }
   });
 }
 

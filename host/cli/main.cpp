@@ -55,5 +55,5 @@ int main(int argc, char** argv) {
     facet::cli::print_error(facet::cli::flag_message(e, app));
     return 1;
   }
-  return 0;
+  return global.exit_status;
 }

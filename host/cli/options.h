@@ -12,6 +12,7 @@ namespace facet::cli {
 struct GlobalOptions {
   std::string device;  // --device
   bool verbose = false;
+  int exit_status = 0;  // what main returns when no exception escapes: 3 = a tolerance not reached
 };
 
 // The model flags of `facet eval` (and every later command that takes a BRDF).

@@ -5,6 +5,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace facet {
 
 QuadratureRule gauss_legendre01(int n) {
@@ -40,9 +42,14 @@ const std::vector<double>& gauss_legendre01_packed(int n) {
   std::lock_guard<std::mutex> lock(mutex);
   auto it = rules.find(n);
   if (it == rules.end()) {
-    const QuadratureRule r = gauss_legendre01(n);
-    std::vector<double> packed = r.nodes;
-    packed.insert(packed.end(), r.weights.begin(), r.weights.end());
+    if (n < 2 || n % 2) throw std::invalid_argument(fmt::format("a two-panel rule needs an even n, not {}", n));
+    const QuadratureRule r = gauss_legendre01(n / 2);
+    std::vector<double> packed(2 * size_t(n));
+    for (int panel = 0; panel < 2; ++panel)
+      for (int i = 0; i < n / 2; ++i) {
+        packed[size_t(panel * n / 2 + i)] = 0.5 * (panel + r.nodes[size_t(i)]);
+        packed[size_t(n + panel * n / 2 + i)] = 0.5 * r.weights[size_t(i)];
+      }
     it = rules.emplace(n, std::move(packed)).first;
   }
   return it->second;

@@ -19,12 +19,6 @@ const char* const kPointNames[] = {FACET_POINTS_LIST(FACET_NAME_)};
 const char* const kSamplerNames[] = {FACET_SAMPLER_LIST(FACET_NAME_)};
 #undef FACET_NAME_
 
-uint32_t mix_seed(uint32_t a, uint32_t b) {  // splitmix-style, for replicate seeds
-  uint64_t z = (uint64_t(a) << 32 | b) + 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return uint32_t(z ^ (z >> 31));
-}
 }  // namespace
 
 std::string Estimator::name() const {
@@ -35,7 +29,8 @@ std::string Estimator::name() const {
 std::vector<Estimator> all_estimators() {
   std::vector<Estimator> out{{}};
   for (facet_points p : {FACET_POINTS_RANDOM, FACET_POINTS_SOBOL})
-    for (facet_sampler s : {FACET_SAMPLER_UNIFORM, FACET_SAMPLER_COSINE, FACET_SAMPLER_NDF, FACET_SAMPLER_VNDF})
+    for (facet_sampler s : {FACET_SAMPLER_UNIFORM, FACET_SAMPLER_COSINE, FACET_SAMPLER_NDF, FACET_SAMPLER_VNDF,
+                            FACET_SAMPLER_SLOPE})
       out.push_back({p, s});
   return out;
 }
@@ -59,6 +54,7 @@ ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const I
                                            {"FACET_POINTS", std::to_string(e.points)},
                                            {"FACET_SAMPLER", std::to_string(e.sampler)}});
   }
+  key.defines.insert(key.defines.end(), o.defines.begin(), o.defines.end());
   return key;
 }
 
@@ -76,9 +72,10 @@ size_t pow2_at_most(size_t v) {
 }
 }  // namespace
 
-Integrator::Sums Integrator::launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
-                                    const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count,
-                                    const IntegrateOptions& o, double& seconds) {
+std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
+                                                 const std::vector<double>& gl, unsigned qn, unsigned seed,
+                                                 size_t count, unsigned segments, const IntegrateOptions& o,
+                                                 Estimate& est) {
   const bool dbl = o.precision == Precision::Double;
   const size_t real_size = dbl ? sizeof(double) : sizeof(float);
   const cl::Program& program = cache_.get(integrate_program_key(in, e, o));
@@ -86,11 +83,11 @@ Integrator::Sums Integrator::launch(const Integral& in, const ResolvedMaterial& 
   cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
   cl::Buffer nodes = upload(rt_, gl, o.precision);
   const size_t local = std::min<size_t>(128, pow2_at_most(rt_.info.max_work_group));
-  const size_t groups = (count + local - 1) / local;
-  if (count > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
-    throw std::logic_error(fmt::format("a launch of {} points overflows the kernel's uint index", count));
-  cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * real_size);
-  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * real_size);
+  const size_t groups = (count + local - 1) / local, stride = groups * local;
+  if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
+    throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
+  cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * segments * real_size);
+  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * segments * real_size);
   const Material& m = in.material;
   int a = 0;
   k.setArg(a++, params);
@@ -101,8 +98,8 @@ Integrator::Sums Integrator::launch(const Integral& in, const ResolvedMaterial& 
   k.setArg(a++, nodes);
   k.setArg(a++, cl_uint(qn));
   k.setArg(a++, cl_uint(seed));
-  k.setArg(a++, cl_uint(0));
   k.setArg(a++, cl_uint(count));
+  k.setArg(a++, cl_uint(stride));
   k.setArg(a++, cl::Local(6 * local * real_size));
   k.setArg(a++, partials);
   cl::Kernel r(program, "facet_reduce");
@@ -112,12 +109,15 @@ Integrator::Sums Integrator::launch(const Integral& in, const ResolvedMaterial& 
   r.setArg(2, cl::Local(6 * rlocal * real_size));
   r.setArg(3, out);
   cl::Event e1, e2;
-  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * local), cl::NDRange(local), nullptr, &e1);
-  rt_.queue.enqueueNDRangeKernel(r, cl::NullRange, cl::NDRange(rlocal), cl::NDRange(rlocal), nullptr, &e2);
-  Sums s;
-  dbl ? read_as<double>(rt_, out, 6, s.s) : read_as<float>(rt_, out, 6, s.s);
-  seconds += event_seconds(e1) + event_seconds(e2);
-  return s;
+  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(stride * segments), cl::NDRange(local), nullptr, &e1);
+  rt_.queue.enqueueNDRangeKernel(r, cl::NullRange, cl::NDRange(rlocal * segments), cl::NDRange(rlocal), nullptr, &e2);
+  std::vector<double> flat(6 * size_t(segments));
+  dbl ? read_as<double>(rt_, out, flat.size(), flat.data()) : read_as<float>(rt_, out, flat.size(), flat.data());
+  est.seconds += event_seconds(e1) + event_seconds(e2);
+  est.launches += 1;
+  std::vector<Sums> sums(segments);
+  for (unsigned g = 0; g < segments; ++g) std::copy_n(flat.begin() + 6 * g, 6, sums[g].s);
+  return sums;
 }
 
 std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sampler, size_t n, unsigned seed) {
@@ -147,26 +147,33 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
   return r;
 }
 
-Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o) {
+Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o,
+                                      unsigned start_n) {
   if (!(tol > 0 && std::isfinite(tol)))
     throw FieldError("tolerance", fmt::format("{} is invalid: expected a finite value > 0", tol));
   Integral in = in_raw;
-  Estimate est = run(in, Estimator{}, 16 * 16, o);  // Q_16 against Q_8 (and validates)
+  unsigned n = 32;
+  while (n < std::min(start_n, max_n)) n *= 2;
+  Estimate est = run(in, Estimator{}, size_t(n) * n, o);  // Q_n against Q_{n/2} (and validates)
   const ResolvedMaterial rm = resolve(in.material);
   est.estimator = "quadrature-adaptive";
   double prev[3] = {est.value[0], est.value[1], est.value[2]};
-  for (unsigned n = 32; n <= max_n; n *= 2) {
+  for (n *= 2; n <= max_n; n *= 2) {
     const double err = std::max({est.error_estimate[0], est.error_estimate[1], est.error_estimate[2]});
-    if (err <= tol) break;
+    const double floor = kernel_rounding(o.precision) * std::max({std::abs(est.value[0]), std::abs(est.value[1]),
+                                                                  std::abs(est.value[2])});
+    if (err <= tol || tol < floor) break;  // reached, or out of the precision's reach
     if (in.quantity != FACET_QUANTITY_NDF) {
       in.o = glm::normalize(in.o);
       if (o.precision == Precision::Float) in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
     }
-    const Sums s = launch(in, rm, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, o, est.seconds);
+    const Sums s = launch(in, rm, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, 1, o, est)[0];
     est.samples += size_t(n) * n;
+    est.rule_n = n;
     for (int c = 0; c < 3; ++c) {
-      est.error_estimate[c] = std::abs(s.s[c] - prev[c]);
+      const double spread = std::abs(s.s[c] - prev[c]);
       est.value[c] = prev[c] = s.s[c];
+      est.set_error(c, spread, o.precision);
     }
   }
   return est;
@@ -181,9 +188,8 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
                                         ndf_name(m.ndf)));
   if (in.quantity == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN)
     throw FieldError("masking", "kelemen has no single-direction G1: the furnace test does not apply");
-  if ((e.points == FACET_POINTS_GAUSS_LEGENDRE) != (e.sampler == FACET_SAMPLER_SLOPE))
-    throw std::invalid_argument(fmt::format("estimator {}: quadrature uses the slope map, MC and RQMC a sampler",
-                                            e.name()));
+  if (e.points == FACET_POINTS_GAUSS_LEGENDRE && e.sampler != FACET_SAMPLER_SLOPE)
+    throw std::invalid_argument(fmt::format("estimator {}: quadrature uses the slope map", e.name()));
   if (in.quantity != FACET_QUANTITY_NDF) {
     in.o = glm::normalize(in.o);
     if (!(in.o.z > double(FACET_COS_MIN)))
@@ -200,35 +206,45 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
   Estimate est;
   est.estimator = e.name();
   if (e.points == FACET_POINTS_GAUSS_LEGENDRE) {
-    // Even, and at most 65534 so that n² fits a launch.
-    const unsigned n = std::clamp<unsigned>(unsigned(std::lround(std::sqrt(double(samples)))) & ~1u, 2, 65534);
+    // A multiple of 4, so that both rules split into two panels (gauss_legendre.h), and at most
+    // 65532 so that n² fits a launch.
+    const unsigned n = std::clamp<unsigned>(unsigned(std::lround(std::sqrt(double(samples)))) & ~3u, 4, 65532);
     double q[2][3];
     for (int pass = 0; pass < 2; ++pass) {
       const unsigned qn = pass == 0 ? n : n / 2;
-      const Sums s = launch(in, rm, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, o, est.seconds);
+      const Sums s = launch(in, rm, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, 1, o, est)[0];
       for (int c = 0; c < 3; ++c) q[pass][c] = s.s[c];
       est.samples += size_t(qn) * qn;
     }
-    for (int c = 0; c < 3; ++c) est.value[c] = q[0][c], est.error_estimate[c] = std::abs(q[0][c] - q[1][c]);
+    for (int c = 0; c < 3; ++c)
+      est.value[c] = q[0][c],
+      est.set_error(c, std::abs(q[0][c] - q[1][c]), o.precision);
+    est.rule_n = n;
     return est;
   }
   if (e.points == FACET_POINTS_RANDOM) {
-    const Sums s = launch(in, rm, e, {}, 1, o.seed, samples, o, est.seconds);
+    const Sums s = launch(in, rm, e, {}, 1, o.seed, samples, 1, o, est)[0];
     const double N = double(samples);
     for (int c = 0; c < 3; ++c) {
       const double mean = s.s[c] / N;
       const double var = std::max(0.0, (s.s[3 + c] - N * mean * mean) / (N - 1));
-      est.value[c] = mean, est.error_estimate[c] = std::sqrt(var / N);
+      est.value[c] = mean;
+      est.set_error(c, std::sqrt(var / N), o.precision);
     }
     est.samples = samples;
     return est;
   }
   // RQMC: R independent digital shifts of the same Sobol' points.
   const int R = std::max(2, o.replicates);
-  const size_t M = std::max<size_t>(2, (samples + R - 1) / R);
+  // Each replicate a power of two of points: the Sobol' points are a (t, m, 2)-net only then, and
+  // a cut-off net loses most of RQMC's gain (GGX albedo, α = 0.017, θo = 0, rqmc-slope: standard
+  // error 4.6e-4 with 767 points per replicate, under 5e-7 with 1024).
+  size_t M = 2;
+  while (M * R < samples) M *= 2;
+  if (double(M) * R > double(kMaxSamples))
+    throw FieldError("samples", fmt::format("{} is out of range: {} replicates of {} points overflow a launch", samples, R, M));
   double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
-  for (int r = 0; r < R; ++r) {
-    const Sums s = launch(in, rm, e, {}, 1, mix_seed(o.seed, uint32_t(r)), M, o, est.seconds);
+  for (const Sums& s : launch(in, rm, e, {}, 1, o.seed, M, unsigned(R), o, est)) {
     for (int c = 0; c < 3; ++c) {
       const double v = s.s[c] / double(M);
       sum[c] += v, sum2[c] += v * v;
@@ -237,7 +253,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
   for (int c = 0; c < 3; ++c) {
     const double mean = sum[c] / R;
     est.value[c] = mean;
-    est.error_estimate[c] = std::sqrt(std::max(0.0, (sum2[c] - R * mean * mean) / (R - 1)) / R);
+    est.set_error(c, std::sqrt(std::max(0.0, (sum2[c] - R * mean * mean) / (R - 1)) / R), o.precision);
   }
   est.samples = size_t(R) * M;
   return est;

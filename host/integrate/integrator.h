@@ -1,6 +1,8 @@
 #pragma once
 // Hemisphere integrals on the OpenCL device (kernels/integrate.cl). Every estimate carries its
 // error estimate, its sample count and its device time.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,7 +15,9 @@
 namespace facet {
 
 // An estimator: a point set and a sampler. Names: "quadrature" (Gauss-Legendre product rule over
-// the slope map), "mc-S" and "rqmc-S" with S one of uniform, cosine, ndf, vndf.
+// the slope map), "mc-S" and "rqmc-S" with S one of uniform, cosine, ndf, vndf, slope (random
+// points through the quadrature's slope map: independent of D, the lobe's width and the horizon
+// cut built in).
 struct Estimator {
   facet_points points = FACET_POINTS_GAUSS_LEGENDRE;
   facet_sampler sampler = FACET_SAMPLER_SLOPE;
@@ -22,12 +26,27 @@ struct Estimator {
 Estimator parse_estimator(const std::string& name);  // throws FieldError "estimator"
 std::vector<Estimator> all_estimators();
 
+// The relative error a kernel's sum can carry whatever its estimator says: float rounds each
+// term and each partial sum, and biased rounding in the builtins does not average out (float
+// quadrature against the double reference: up to ~3.4 units of 2^−24 seen). Every error
+// estimate is at least this times |value|, so that no rule can claim 0 where float cannot.
+inline double kernel_rounding(Precision p) { return p == Precision::Float ? 8 * 0x1p-24 : 8 * 0x1p-53; }
+
 struct Estimate {
   double value[3] = {0, 0, 0};           // per channel (equal for ndf and furnace)
-  double error_estimate[3] = {0, 0, 0};  // MC, RQMC: standard error; quadrature: |Q_n − Q_{n/2}|
+  // spread: MC, RQMC: the standard error; quadrature: |Q_n − Q_{n/2}|. error_estimate: the same,
+  // at least kernel_rounding × |value|.
+  double error_estimate[3] = {0, 0, 0};
+  double spread[3] = {0, 0, 0};
   size_t samples = 0;                    // integrand evaluations
   double seconds = 0;                    // device time of the integration and reduction kernels
+  unsigned launches = 0;                 // of the integration kernel (each with its reduction)
+  unsigned rule_n = 0;                   // quadrature: the rule returned, n × n nodes
   std::string estimator;
+  void set_error(int c, double spread_c, Precision p) {
+    spread[c] = spread_c;
+    error_estimate[c] = std::max(spread_c, kernel_rounding(p) * std::abs(value[c]));
+  }
 };
 
 // What to integrate: the quantity, the material, and the outgoing direction o (furnace, albedo).
@@ -42,6 +61,8 @@ struct IntegrateOptions {
   bool specialized = true;
   unsigned seed = 1;
   int replicates = 16;  // RQMC: independent digital shifts for the standard error
+  // Added to the program's defines: the tests inject faults with them (FACET_INJECT_D_SCALE).
+  std::vector<std::pair<std::string, std::string>> defines;
 };
 
 // The sample counts run() takes: a launch indexes its points with a 32-bit uint.
@@ -50,15 +71,19 @@ constexpr size_t kMinSamples = 4, kMaxSamples = 0xffffffff;
 class Integrator {
  public:
   Integrator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
-  // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n), in
+  // samples: the effort (quadrature: nodes of the finer rule, rounded to n × n; RQMC: rounded up
+  // to `replicates` times a power of two), in
   // [kMinSamples, kMaxSamples]. Throws FieldError for samples out of that range and for a
   // quantity the model lacks (ndf and furnace of the FACET_NDF_IS_LOBE models, which have
   // no D; furnace of Kelemen masking), std::invalid_argument for an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
-  // Quadrature refined until |Q_n − Q_{n/2}| <= tol: n = 16, 32, ... up to max_n, each step
-  // reusing the previous rule as its comparison. The estimate is that of the last rule.
-  Estimate run_to_tolerance(const Integral& in, double tol, unsigned max_n = 2048, const IntegrateOptions& o = {});
+  // Quadrature refined until |Q_n − Q_{n/2}| <= tol: n = 32, 64, ... (from the first power of two
+  // >= start_n) up to max_n, each step reusing the previous rule as its comparison. The estimate
+  // is that of the last rule; its error estimate is at least kernel_rounding × |value|, and a tol
+  // below that stops the refinement at once.
+  Estimate run_to_tolerance(const Integral& in, double tol, unsigned max_n = 4096, const IntegrateOptions& o = {},
+                            unsigned start_n = 32);
 
   // n directions of a sampler, in the integral's domain (m, or l for albedo), each with its
   // density per solid angle (w = pdf), from the generic float program. For the χ² tests.
@@ -71,9 +96,12 @@ class Integrator {
   struct Sums {
     double s[6] = {0, 0, 0, 0, 0, 0};
   };
-  // One launch over points [0, count) plus the reduction; adds device seconds.
-  Sums launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e, const std::vector<double>& gl,
-              unsigned qn, unsigned seed, size_t count, const IntegrateOptions& o, double& seconds);
+  // One launch of `segments` segments, each over points [0, count) with its own seed (RQMC's
+  // replicates), plus the reduction; the sums of each segment. Adds its device seconds and the
+  // launch to est.
+  std::vector<Sums> launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
+                           const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count, unsigned segments,
+                           const IntegrateOptions& o, Estimate& est);
   Runtime& rt_;
   ProgramCache& cache_;
 };

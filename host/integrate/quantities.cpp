@@ -30,54 +30,94 @@ glm::dvec3 outgoing(double theta_deg) {
   return {std::sin(t), 0, std::cos(t)};
 }
 
-Estimate estimate(Integrator& in, const Integral& what, const Effort& effort) {
-  return effort.tol > 0 ? in.run_to_tolerance(what, effort.tol, 2048, effort.options)
-                        : in.run(what, effort.estimator, effort.samples, effort.options);
+void estimate(Integrator& in, const Integral& what, const Effort& effort, ToleranceHint& hint, Point& p) {
+  if (effort.tol > 0) {
+    ToleranceEstimate t = integrate_to_tolerance(in, what, effort.tol, effort.options, hint);
+    p.e = t.estimate;
+    p.tolerance = std::move(t.outcome);
+  } else {
+    p.e = in.run(what, effort.estimator, effort.samples, effort.options);
+  }
 }
 
 std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,
                          const Effort& effort) {
   std::vector<Point> out;
+  ToleranceHint hint;
   for (double t : thetas) {
     Point p;
     p.theta_deg = t;
     p.mu = std::cos(t * M_PI / 180);
-    p.e = estimate(in, {q, m, outgoing(t)}, effort);
+    estimate(in, {q, m, outgoing(t)}, effort, hint, p);
     out.push_back(p);
   }
   return out;
 }
 
-Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu) {
+namespace {
+// One pass of E_avg's outer rule with n nodes: the sum, and the square of the propagated error.
+struct OuterPass {
+  double sum[3] = {0, 0, 0}, err2[3] = {0, 0, 0};
+  bool reached = true;
+  double seconds_all = 0;  // device time with every trial and check
+};
+OuterPass outer_pass(Integrator& in, const Material& m, const Effort& effort, int n, ToleranceHint& hint,
+                     Estimate& total) {
   // E_avg = 2 ∫₀¹ E(μ) μ dμ = 4 ∫₀¹ E(t²) t³ dt (μ = t²), Gauss-Legendre in t. Small-α lobes
   // lose their energy in a band μ ≲ α near grazing, which the stretch t = √μ resolves; the
   // integrand stays smooth (s = μ², the other obvious choice, leaves a √s kink at 0).
-  Estimate total;
-  total.estimator = (effort.tol > 0 ? std::string("quadrature-adaptive") : effort.estimator.name()) +
-                    " + gauss-legendre in √μ";
-  double q[2][3] = {{0, 0, 0}, {0, 0, 0}}, err2[3] = {0, 0, 0};
-  for (int pass = 0; pass < 2; ++pass) {
-    const QuadratureRule r = gauss_legendre01(pass == 0 ? n_mu : n_mu / 2);
-    for (size_t k = 0; k < r.nodes.size(); ++k) {
-      const double t = r.nodes[k], mu = t * t, weight = 4 * r.weights[k] * t * t * t;
-      // Node k enters E_avg with this weight: its E(μ_k) needs only tol / (n · weight) for the
-      // sum to reach tol, which spares the costly grazing nodes.
-      Effort node = effort;
-      if (effort.tol > 0) node.tol = std::min(1e-2, effort.tol / (double(r.nodes.size()) * weight));
-      const Estimate e = estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - mu * mu), 0, mu}}, node);
-      for (int c = 0; c < 3; ++c) {
-        q[pass][c] += weight * e.value[c];
-        if (pass == 0) err2[c] += std::pow(weight * e.error_estimate[c], 2);
-      }
-      total.samples += e.samples;
-      total.seconds += e.seconds;
+  OuterPass pass;
+  const QuadratureRule r = gauss_legendre01(n);
+  for (size_t k = 0; k < r.nodes.size(); ++k) {
+    const double t = r.nodes[k], mu = t * t, weight = 4 * r.weights[k] * t * t * t;
+    // Node k enters E_avg with this weight: its E(μ_k) needs only tol / (2 √n · weight) for the
+    // propagated error to stay within tol / 2, which spares the costly grazing nodes.
+    Effort node = effort;
+    if (effort.tol > 0) node.tol = std::min(1e-2, effort.tol / (2 * std::sqrt(double(n)) * weight));
+    Point p;
+    estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - mu * mu), 0, mu}}, node, hint, p);
+    if (p.tolerance) pass.reached = pass.reached && p.tolerance->reached;
+    pass.seconds_all += p.tolerance ? p.tolerance->seconds : p.e.seconds;
+    for (int c = 0; c < 3; ++c) {
+      pass.sum[c] += weight * p.e.value[c];
+      pass.err2[c] += std::pow(weight * p.e.error_estimate[c], 2);
     }
+    total.samples += p.e.samples;
+    total.seconds += p.e.seconds;
   }
-  for (int c = 0; c < 3; ++c) {
-    total.value[c] = q[0][c];
-    total.error_estimate[c] = std::abs(q[0][c] - q[1][c]) + std::sqrt(err2[c]);
+  return pass;
+}
+}  // namespace
+
+Point average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu) {
+  Point out;
+  Estimate& total = out.e;
+  total.estimator = (effort.tol > 0 ? std::string("to tolerance") : effort.estimator.name()) + " + gauss-legendre in √μ";
+  ToleranceHint hint;
+  OuterPass coarse = outer_pass(in, m, effort, n_mu / 2, hint, total);
+  double seconds_all = coarse.seconds_all;
+  for (int n = n_mu;; n *= 2) {
+    const OuterPass fine = outer_pass(in, m, effort, n, hint, total);
+    seconds_all += fine.seconds_all;
+    double worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      total.value[c] = fine.sum[c];
+      total.error_estimate[c] = std::abs(fine.sum[c] - coarse.sum[c]) + std::sqrt(fine.err2[c]);
+      worst = std::max(worst, total.error_estimate[c]);
+    }
+    const bool reached = fine.reached && worst <= effort.tol;
+    if (effort.tol <= 0 || reached || n >= 256) {
+      if (effort.tol > 0) {
+        ToleranceOutcome t;
+        t.tol = effort.tol, t.reached = reached, t.error_reached = worst, t.seconds = seconds_all;
+        t.check = "each node's own";
+        t.trials.push_back({"gauss-legendre in √μ", fmt::format("{} nodes against {}", n, n / 2)});
+        out.tolerance = t;
+      }
+      return out;
+    }
+    coarse = fine;
   }
-  return total;
 }
 
 const char* table_nodes_name(TableNodes t) { return t == TableNodes::EndPoints ? "end-points" : "centers"; }
@@ -104,6 +144,7 @@ AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_a
                          TableNodes nodes) {
   AlbedoTable t;
   t.n_mu = n_mu, t.n_alpha = n_alpha, t.nodes = nodes;
+  ToleranceHint hint;
   for (int j = 0; j < n_alpha; ++j) {
     Material m = base;
     const double r = table_node(j, n_alpha, nodes);
@@ -113,14 +154,13 @@ AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_a
       p.mu = table_node(i, n_mu, nodes);
       p.theta_deg = std::acos(p.mu) * 180 / M_PI;
       p.roughness = r, p.alpha = r * r;
-      p.e = estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - p.mu * p.mu), 0, p.mu}}, effort);
-      t.seconds += p.e.seconds;
+      estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - p.mu * p.mu), 0, p.mu}}, effort, hint, p);
+      t.seconds += p.tolerance ? p.tolerance->seconds : p.e.seconds;
       t.cells.push_back(p);
     }
-    Point avg;
+    Point avg = average_albedo(in, m, effort);
     avg.roughness = r, avg.alpha = r * r;
-    avg.e = average_albedo(in, m, effort);
-    t.seconds += avg.e.seconds;
+    t.seconds += avg.tolerance ? avg.tolerance->seconds : avg.e.seconds;
     t.averages.push_back(avg);
   }
   return t;

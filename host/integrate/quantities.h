@@ -5,13 +5,17 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "integrate/integrator.h"
+#include "integrate/select.h"
 
 namespace facet {
 
 struct Point {          // one estimate with its coordinates (NaN where they do not apply)
   Estimate e;
   double theta_deg = NAN, mu = NAN, roughness = NAN, alpha = NAN;
+  std::optional<ToleranceOutcome> tolerance;  // run to a tolerance
 };
 
 // Effort: the estimator and its samples per integral.
@@ -19,11 +23,12 @@ struct Effort {
   Estimator estimator;
   size_t samples = 65536;
   IntegrateOptions options;
-  double tol = 0;  // > 0: adaptive quadrature to this error estimate instead of a fixed effort
+  double tol = 0;  // > 0: to this tolerance (select.h) instead of a fixed effort
 };
 
-// One integral at the effort: adaptive quadrature when effort.tol > 0, else a fixed run.
-Estimate estimate(Integrator& in, const Integral& what, const Effort& effort);
+// One integral at the effort: to effort.tol when > 0 (hint carries what the previous integral of
+// a sweep learnt), else a fixed run. Fills p.e and p.tolerance.
+void estimate(Integrator& in, const Integral& what, const Effort& effort, ToleranceHint& hint, Point& p);
 
 // The kernel quantities by name, from FACET_QUANTITY_LIST of shared/model.h: "ndf", "furnace",
 // "albedo". parse_quantity throws std::invalid_argument "'x' is unknown; expected one of: ...".
@@ -36,9 +41,11 @@ glm::dvec3 outgoing(double theta_deg);  // (sin θ, 0, cos θ)
 std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,
                          const Effort& effort);
 
-// E_avg = 2 ∫ E(μ) μ dμ by Gauss-Legendre in μ (n nodes, and n/2 for the error estimate, plus
-// the propagated errors of the E(μ) estimates).
-Estimate average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu = 16);
+// E_avg = 2 ∫ E(μ) μ dμ by Gauss-Legendre in √μ (n nodes, and n/2 for the error estimate, plus
+// the propagated errors of the E(μ) estimates). With effort.tol, n doubles from n_mu (up to 256)
+// until that error reaches tol, each node's E(μ) to its share of it; p.tolerance says whether
+// every part got there.
+Point average_albedo(Integrator& in, const Material& m, const Effort& effort, int n_mu = 16);
 
 // Where a table's nodes sit on [0, 1], for μ and for the roughness r (α = r²): at the cell centres,
 // x_i = (i + ½)/n; or at the end points, x_i = i/(n − 1) clamped to [1e-4, 1], the layout of Cycles'
@@ -54,7 +61,7 @@ struct AlbedoTable {
   TableNodes nodes = TableNodes::Centers;
   std::vector<Point> cells;      // row-major: j (roughness) major, i (μ) minor
   std::vector<Point> averages;   // E_avg per roughness
-  double seconds = 0;
+  double seconds = 0;            // device time of everything run (to a tolerance: trials and checks too)
 };
 AlbedoTable albedo_table(Integrator& in, const Material& m, int n_mu, int n_alpha, const Effort& effort,
                          TableNodes nodes = TableNodes::Centers);

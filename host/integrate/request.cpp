@@ -27,29 +27,34 @@ IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r) {
   out.request = r;
   Effort& effort = out.request.effort;
   const Material& m = r.material;
-  if (r.quantity == kAverageAlbedo || r.quantity == kAlbedoTable) effort.tol = r.tol;
+  effort.tol = r.tol;
   if (r.quantity == kAverageAlbedo) {
-    Point p;
-    p.e = average_albedo(in, m, effort);
-    out.points.push_back(p);
+    out.points.push_back(average_albedo(in, m, effort));
   } else if (r.quantity == kAlbedoTable) {
     out.table = albedo_table(in, m, r.mu_size, r.alpha_size, effort, r.table_nodes);
   } else {
     const facet_quantity q = parse_quantity(r.quantity);
     out.kernel_quantity = q;
-    if (r.tol > 0) {
-      out.selection = select_estimator(in, {q, m, outgoing(r.thetas.back())}, r.tol, effort.options);
-      effort.estimator = out.selection->chosen.estimator;
-      effort.samples = out.selection->chosen.samples;
-    }
     if (q == FACET_QUANTITY_NDF) {
       Point p;
-      p.e = in.run({q, m, {0, 0, 1}}, effort.estimator, effort.samples, effort.options);
+      ToleranceHint hint;
+      estimate(in, {q, m, {0, 0, 1}}, effort, hint, p);
       out.points.push_back(p);
     } else {
       out.points = sweep(in, q, m, r.thetas, effort);
     }
   }
+  return out;
+}
+
+std::vector<const Point*> short_of_tolerance(const IntegrateOutcome& o) {
+  std::vector<const Point*> out;
+  const auto scan = [&](const std::vector<Point>& points) {
+    for (const Point& p : points)
+      if (p.tolerance && !p.tolerance->reached) out.push_back(&p);
+  };
+  scan(o.points);
+  if (o.table) scan(o.table->cells), scan(o.table->averages);
   return out;
 }
 

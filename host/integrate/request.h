@@ -19,8 +19,7 @@ struct IntegrateRequest {
   Material material;
   std::vector<double> thetas{0};   // θo in degrees: furnace and albedo
   Effort effort;
-  // > 0: ndf, furnace and albedo pick the fastest estimator whose error estimate reaches it (at
-  // the last θo); avg-albedo and table refine each quadrature until it does.
+  // > 0: every value (each θo, each table cell and E_avg) to this tolerance (select.h).
   double tol = 0;
   int mu_size = 32, alpha_size = 32;  // table
   TableNodes table_nodes = TableNodes::Centers;
@@ -31,8 +30,7 @@ std::vector<std::string> request_quantities();
 void check_request_quantity(const std::string& quantity);
 
 struct IntegrateOutcome {
-  IntegrateRequest request;            // as run: with the selection's estimator and samples, or effort.tol
-  std::optional<Selection> selection;  // tol > 0 for ndf, furnace, albedo
+  IntegrateRequest request;            // as run
   std::vector<Point> points;           // ndf, avg-albedo: one; furnace, albedo: one per θo
   std::optional<AlbedoTable> table;    // table
   std::optional<facet_quantity> kernel_quantity;  // ndf, furnace, albedo
@@ -41,5 +39,8 @@ struct IntegrateOutcome {
 };
 
 IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r);
+
+// The values of a run to a tolerance that did not reach it (points, table cells, averages).
+std::vector<const Point*> short_of_tolerance(const IntegrateOutcome& o);
 
 }  // namespace facet

@@ -2,72 +2,241 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "core/field_error.h"
+#include "integrate/coverage.h"
 
 namespace facet {
 
 namespace {
+
+constexpr unsigned kMaxRule = 4096;           // Q_4096: 16.8M points
+constexpr size_t kMaxCheckSamples = size_t(1) << 26;
+
 double max_error(const Estimate& e) {
   return std::max({e.error_estimate[0], e.error_estimate[1], e.error_estimate[2]});
 }
+
+// |d − s| <= 4 × the stochastic one's standard error + its rounding floor + the deterministic
+// one's estimate, per channel. The 4 applies to the spread alone: a floor is a bound, not a σ
+// (float mc-ndf at α = 2e-4 sits 2.3e-6 off with a spread of ~0 and a floor of 4.8e-7).
+bool agree(const Estimate& deterministic, const Estimate& stochastic, Precision p) {
+  for (int c = 0; c < 3; ++c)
+    if (!(std::abs(deterministic.value[c] - stochastic.value[c]) <=
+          4 * stochastic.spread[c] + kernel_rounding(p) * std::abs(stochastic.value[c]) +
+              deterministic.error_estimate[c]))
+      return false;
+  return true;
+}
+
+// Estimates whose every sample weighs the same by construction: they cannot fail.
+bool self_fulfilling(const Integral& what, const Estimator& e) {
+  if (what.quantity == FACET_QUANTITY_NDF && e.sampler == FACET_SAMPLER_NDF) return true;
+  return what.quantity != FACET_QUANTITY_ALBEDO && e.sampler == FACET_SAMPLER_VNDF &&
+         what.material.ndf == FACET_NDF_GGX;
+}
+
+Trial trial_of(const Estimate& e, std::string outcome) {
+  return {e.estimator, std::move(outcome), e.samples, e.seconds, (e.value[0] + e.value[1] + e.value[2]) / 3,
+          max_error(e)};
+}
+
+size_t round_up(size_t n, size_t k) { return (n + k - 1) / k * k; }
+
 }  // namespace
 
-Selection select_estimator(Integrator& in, const Integral& what, double tol, const IntegrateOptions& o) {
-  if (!(tol > 0)) throw FieldError("tolerance", fmt::format("{} is invalid: expected a value > 0", tol));
-  Selection s;
-  s.tol = tol;
-  const size_t cap = size_t(1) << 24;
-  double best = INFINITY, best_error = INFINITY;
+ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, double tol, const IntegrateOptions& o,
+                                         ToleranceHint& hint) {
+  if (!(tol > 0 && std::isfinite(tol)))
+    throw FieldError("tolerance", fmt::format("{} is invalid: expected a finite value > 0", tol));
+  ToleranceEstimate result;
+  ToleranceOutcome& out = result.outcome;
+  out.tol = tol;
+  if (std::isnan(hint.launch_seconds)) {  // a, once per sweep: two launches of a few points
+    const Estimate tiny = in.run(what, Estimator{}, 16, o);
+    hint.launch_seconds = tiny.seconds / tiny.launches;
+    out.seconds += tiny.seconds;
+  }
+  const double a = hint.launch_seconds;
+
+  Estimate q = in.run_to_tolerance(what, tol, kMaxRule, o, hint.quadrature_n ? hint.quadrature_n / 2 : 32);
+  out.seconds += q.seconds;
+  hint.quadrature_n = q.rule_n;
+  // Device seconds per point, launch costs included: over-estimated for large runs, so that the
+  // predictions below err towards "cannot win" and the check towards fewer samples.
+  const double b = q.seconds / double(q.samples);
+  const auto cost = [&](size_t n) { return a + double(n) * b; };
+  const bool q_reached = max_error(q) <= tol;
+  double magnitude = 0;
+  for (double v : q.value) magnitude = std::max(magnitude, std::abs(v));
+  const bool in_reach = tol >= kernel_rounding(o.precision) * magnitude;
+  out.trials.push_back(trial_of(
+      q, q_reached  ? "reaches the tolerance"
+         : in_reach ? fmt::format("stops at the {}-node rule short of the tolerance", kMaxRule)
+                    : fmt::format("stops: the tolerance is below what {} sums can carry ({:.1e} of the value); "
+                                  "--precision double reaches it",
+                                  precision_name(o.precision), kernel_rounding(o.precision))));
+
+  // The other estimators: only those whose smallest believable run undercuts the quadrature.
+  struct Candidate {
+    Estimator e;
+    Coverage c;
+    double lower;
+  };
+  std::vector<Candidate> candidates;
   for (const Estimator& e : all_estimators()) {
-    Trial t;
-    t.estimator = e.name();
-    for (size_t n = 1024; n <= cap;) {
-      const Estimate r = in.run(what, e, n, o);
-      t.samples = r.samples, t.seconds = r.seconds, t.error_estimate = max_error(r);
-      if (t.error_estimate <= tol) {
-        t.reached = true;
+    if (e.points == FACET_POINTS_GAUSS_LEGENDRE || (e.points == FACET_POINTS_SOBOL && e.sampler == FACET_SAMPLER_SLOPE))
+      continue;  // the quadrature, and the check below
+    if (hint.losers.count(e.name())) {
+      out.trials.push_back({e.name(), "not tried: it lost at an earlier integral of this sweep"});
+      continue;
+    }
+    if (self_fulfilling(what, e)) {
+      out.trials.push_back({e.name(), "left out: every sample weighs the same, it cannot detect an error here"});
+      continue;
+    }
+    const Coverage c = coverage(what, e, tol);
+    candidates.push_back({e, c, c.min_samples == SIZE_MAX ? INFINITY : cost(c.min_samples)});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.lower < y.lower; });
+  std::optional<Estimate> winner;
+  double spent = 0;
+  for (const Candidate& cand : candidates) {
+    const std::string need = cand.c.min_samples == SIZE_MAX ? "more than 2^32"
+                                                            : fmt::format("≥ {}", cand.c.min_samples);
+    if (!(cand.lower < q.seconds)) hint.losers.insert(cand.e.name());
+    if (!(cand.lower < q.seconds) || spent + cand.lower > q.seconds) {
+      out.trials.push_back({cand.e.name(),
+                            fmt::format("{}: needs {} samples to reach {} (p = {:.2g}), ≥ {:.3f} ms",
+                                        cand.lower < q.seconds ? "not tried, the trials' budget (the quadrature's time) is spent"
+                                                               : "cannot win",
+                                        need, cand.c.region, cand.c.p, cand.lower * 1e3),
+                            0, cand.lower});
+      continue;
+    }
+    // The trial runs in the generic program (built once for every estimator and model), the run
+    // to the tolerance in the specialized one.
+    IntegrateOptions trial_options = o;
+    trial_options.specialized = false;
+    size_t n = cand.c.min_samples;
+    for (int step = 0; step < 3; ++step) {
+      const Estimate e = in.run(what, cand.e, n, step == 0 ? trial_options : o);
+      spent += e.seconds, out.seconds += e.seconds;
+      const double err = max_error(e);
+      if (err <= tol) {
+        double apart = 0;
+        for (int c = 0; c < 3; ++c) apart = std::max(apart, std::abs(e.value[c] - q.value[c]));
+        const bool ok = agree(q, e, o.precision) && apart <= tol;
+        out.trials.push_back(trial_of(e, ok ? "reaches the tolerance, agrees with the quadrature"
+                                            : "reaches the tolerance but disagrees with the quadrature"));
+        if (ok && e.seconds < q.seconds && (!winner || e.seconds < winner->seconds)) winner = e;
         break;
       }
-      double grow = 4;
-      if (e.points != FACET_POINTS_GAUSS_LEGENDRE && t.error_estimate > 0)  // error ∝ N^(−1/2)
-        grow = std::clamp(std::pow(t.error_estimate / tol, 2) * 1.2, 4.0, 64.0);
-      n = n == cap ? cap + 1 : std::min(cap, size_t(double(n) * grow));
-    }
-    s.trials.push_back(t);
-    const bool better = t.reached ? (!s.chosen.reached || t.seconds < best) : (!s.chosen.reached && t.error_estimate < best_error);
-    if (better) {
-      s.chosen.estimator = e, s.chosen.samples = t.samples, s.chosen.seconds = t.seconds, s.chosen.reached = t.reached;
-      best = t.seconds, best_error = t.error_estimate;
+      // Samples to reach tol: MC's error falls as N^−1/2, RQMC's at best as N^−1.
+      const double power = cand.e.points == FACET_POINTS_SOBOL ? 1 : 2;
+      const double needed = double(n) * std::pow(err / tol, power) * 1.1;
+      const double predicted = needed <= double(kMaxSamples) ? cost(size_t(needed)) : INFINITY;
+      if (!(predicted < q.seconds) || spent + predicted > q.seconds || step == 2) {
+        out.trials.push_back(trial_of(e, fmt::format("loses: its error predicts {:.3g} samples, {:.3f} ms", needed,
+                                                     predicted * 1e3)));
+        hint.losers.insert(cand.e.name());
+        break;
+      }
+      n = size_t(needed);
     }
   }
-  return s;
+
+  if (winner && q_reached) {  // two estimates within the tolerance that agree: the check is done
+    result.estimate = q;
+    out.reached = true;
+    out.error_reached = max_error(q);
+    out.check = winner->estimator;
+    out.trials.push_back(trial_of(*winner, "check: agrees"));
+    out.trials.push_back(trial_of(q, "returned"));
+    return result;
+  }
+  if (winner) {  // the quadrature stopped short; a faster estimate reached the tolerance near it
+    result.estimate = *winner;
+    // It states at least how far it lies from the quadrature.
+    for (int c = 0; c < 3; ++c)
+      result.estimate.error_estimate[c] =
+          std::max(winner->error_estimate[c], std::abs(winner->value[c] - q.value[c]));
+    out.error_reached = max_error(result.estimate);
+    out.reached = out.error_reached <= tol;
+    out.check = q.estimator;
+    out.trials.push_back(trial_of(result.estimate, out.reached ? "returned" : "returned, short of the tolerance"));
+    return result;
+  }
+
+  // The check: RQMC through the slope map, on about half the quadrature's time.
+  const Estimator check{FACET_POINTS_SOBOL, FACET_SAMPLER_SLOPE};
+  const size_t min_check = coverage(what, check, tol).min_samples;
+  const double budget_points = (0.5 * q.seconds - a) / b;
+  size_t n = 16;  // RQMC runs 16 replicates of a power of two: the largest such run in the budget
+  while (double(2 * n) <= budget_points && 2 * n <= (size_t(1) << 22)) n *= 2;
+  n = std::max(n, min_check);
+  Estimate r = in.run(what, check, n, o);
+  out.seconds += r.seconds;
+  bool agreed = agree(q, r, o.precision);
+  for (int round = 0; round < 2 && !agreed; ++round) {
+    out.trials.push_back(trial_of(r, "disagrees with the quadrature: both refined"));
+    out.trials.push_back(trial_of(q, "refined after the disagreement"));
+    q = in.run_to_tolerance(what, tol, kMaxRule, o, std::min(kMaxRule, q.rule_n * 2));
+    out.seconds += q.seconds;
+    n = std::min(kMaxCheckSamples, 4 * n);
+    r = in.run(what, check, n, o);
+    out.seconds += r.seconds;
+    agreed = agree(q, r, o.precision);
+  }
+  // Where the rule stops short, RQMC may still get there: grow it to the tolerance.
+  while (in_reach && !(max_error(q) <= tol) && agreed && max_error(r) > tol && n < kMaxCheckSamples) {
+    out.trials.push_back(trial_of(r, "agrees with the quadrature; grown towards the tolerance"));
+    n = std::min(kMaxCheckSamples, round_up(size_t(double(n) * std::clamp(max_error(r) / tol * 1.2, 4.0, 64.0)), 16));
+    r = in.run(what, check, n, o);
+    out.seconds += r.seconds;
+    agreed = agree(q, r, o.precision);
+  }
+
+  const bool return_q = max_error(q) <= tol || max_error(q) <= max_error(r);
+  const Estimate& kept = return_q ? q : r;
+  const Estimate& other = return_q ? r : q;
+  result.estimate = kept;
+  out.check = other.estimator;
+  out.reached = agreed && max_error(kept) <= tol;
+  if (!agreed)
+    for (int c = 0; c < 3; ++c)
+      result.estimate.error_estimate[c] = std::max(
+          kept.error_estimate[c], std::abs(kept.value[c] - other.value[c]) + other.error_estimate[c]);
+  out.error_reached = max_error(result.estimate);
+  out.trials.push_back(trial_of(other, agreed ? "check: agrees" : "check: disagrees, the error reached includes it"));
+  out.trials.push_back(trial_of(result.estimate, out.reached ? "returned" : "returned, short of the tolerance"));
+  return result;
 }
 
-nlohmann::json selection_json(const Selection& s) {
+nlohmann::json tolerance_json(const ToleranceOutcome& t) {
   nlohmann::json trials = nlohmann::json::array();
-  for (const auto& t : s.trials)
-    trials.push_back({{"estimator", t.estimator}, {"samples", t.samples}, {"seconds", t.seconds},
-                      {"error_estimate", t.error_estimate}, {"reached", t.reached}});
-  return {{"tol", s.tol},
-          {"chosen", s.chosen.estimator.name()},
-          {"samples", s.chosen.samples},
-          {"reached", s.chosen.reached},
-          {"trials", trials}};
+  for (const auto& x : t.trials) {
+    nlohmann::json j{{"estimator", x.estimator}, {"outcome", x.outcome}, {"samples", x.samples}, {"seconds", x.seconds}};
+    if (x.samples > 0) j["value"] = x.value, j["error_estimate"] = x.error_estimate;
+    trials.push_back(j);
+  }
+  return {{"tol", t.tol},         {"reached", t.reached}, {"error_reached", t.error_reached},
+          {"check", t.check},     {"seconds", t.seconds}, {"trials", trials}};
 }
 
-std::string selection_text(const Selection& s) {
-  std::string out = fmt::format("tolerance {:.1e}: ", s.tol);
-  out += s.chosen.reached
-             ? fmt::format("{} reaches it fastest ({} samples, {:.3f} ms)\n", s.chosen.estimator.name(),
-                           s.chosen.samples, s.chosen.seconds * 1e3)
-             : fmt::format("no estimator reaches it within 2^24 samples; {} comes closest\n", s.chosen.estimator.name());
-  for (const auto& t : s.trials)
-    out += fmt::format("  {:<14} {:>9} samples  {:9.3f} ms  error estimate {:.2e}{}\n", t.estimator, t.samples,
-                       t.seconds * 1e3, t.error_estimate, t.reached ? "" : "  (not reached)");
-  return out;
+std::string tolerance_text(const ToleranceOutcome& t) {
+  std::string s = t.reached ? fmt::format("tolerance {:.1e} reached, {} agrees ({:.3f} ms in all)\n", t.tol, t.check,
+                                          t.seconds * 1e3)
+                            : fmt::format("tolerance {:.1e} NOT reached: error {:.2e} ({:.3f} ms in all)\n", t.tol,
+                                          t.error_reached, t.seconds * 1e3);
+  for (const auto& x : t.trials)
+    s += x.samples > 0 ? fmt::format("  {:<20} {:>9} samples {:9.3f} ms  {:.10f} ± {:.2e}  {}\n", x.estimator, x.samples,
+                                     x.seconds * 1e3, x.value, x.error_estimate, x.outcome)
+                       : fmt::format("  {:<20} {}\n", x.estimator, x.outcome);
+  return s;
 }
 
 }  // namespace facet

@@ -28,6 +28,7 @@ nlohmann::json estimate_json(const Estimate& e, bool rgb) {
 
 nlohmann::json point_json(const Point& p, bool rgb) {
   nlohmann::json j = estimate_json(p.e, rgb);
+  if (p.tolerance) j["tolerance"] = tolerance_json(*p.tolerance);
   if (!std::isnan(p.theta_deg)) j["theta_deg"] = p.theta_deg;
   if (!std::isnan(p.mu)) j["mu"] = p.mu;
   if (!std::isnan(p.roughness)) j["roughness"] = p.roughness, j["alpha"] = p.alpha;
@@ -45,7 +46,13 @@ std::string estimate_text(const Estimate& e) {
 nlohmann::json integrate_json(const IntegrateOutcome& o) {
   const IntegrateRequest& r = o.request;
   nlohmann::json j{{"quantity", r.quantity}};
-  if (o.selection) j["selection"] = selection_json(*o.selection);
+  if (r.tol > 0) {
+    const auto short_of = short_of_tolerance(o);
+    double worst = 0;
+    for (const Point* p : short_of) worst = std::max(worst, p->tolerance->error_reached);
+    j["tolerance"] = {{"tol", r.tol}, {"reached", short_of.empty()}, {"values_short_of_it", short_of.size()}};
+    if (!short_of.empty()) j["tolerance"]["worst_error_reached"] = worst;
+  }
   if (o.table) {
     const AlbedoTable& t = *o.table;
     size_t samples = 0;
@@ -54,18 +61,20 @@ nlohmann::json integrate_json(const IntegrateOutcome& o) {
     for (const auto& c : t.averages) avgs.push_back(point_json(c, true)), samples += c.e.samples;
     j["nodes"] = table_nodes_name(t.nodes);
     j.update({{"value", nullptr}, {"error_estimate", nullptr}, {"samples", samples}, {"seconds", t.seconds},
-              {"estimator", r.effort.tol > 0 ? "quadrature-adaptive" : r.effort.estimator.name()}, {"values", values},
+              {"estimator", r.tol > 0 ? "to tolerance" : r.effort.estimator.name()}, {"values", values},
               {"averages", avgs}});
   } else if (o.points.size() == 1) {
-    if (!std::isnan(o.points[0].theta_deg)) j["theta_deg"] = o.points[0].theta_deg;
-    j.update(estimate_json(o.points[0].e, o.rgb()));
+    nlohmann::json p = point_json(o.points[0], o.rgb());
+    if (p.contains("tolerance")) p["tolerance_detail"] = p["tolerance"], p.erase("tolerance");
+    for (const char* k : {"mu", "roughness", "alpha"}) p.erase(k);
+    j.update(p);
   } else {
     nlohmann::json values = nlohmann::json::array();
     size_t samples = 0;
     double seconds = 0;
     for (const auto& p : o.points) values.push_back(point_json(p, o.rgb())), samples += p.e.samples, seconds += p.e.seconds;
     j.update({{"value", nullptr}, {"error_estimate", nullptr}, {"samples", samples}, {"seconds", seconds},
-              {"estimator", r.effort.estimator.name()}, {"values", values}});
+              {"estimator", r.tol > 0 ? "to tolerance" : r.effort.estimator.name()}, {"values", values}});
   }
   return j;
 }
@@ -73,7 +82,8 @@ nlohmann::json integrate_json(const IntegrateOutcome& o) {
 std::string integrate_text(const IntegrateOutcome& o, const std::string& output) {
   const IntegrateRequest& r = o.request;
   const Material& m = r.material;
-  std::string s = o.selection ? selection_text(*o.selection) : "";
+  std::string s;
+  if (o.points.size() == 1 && o.points[0].tolerance) s += tolerance_text(*o.points[0].tolerance);
   if (o.table) {
     const AlbedoTable& t = *o.table;
     s += fmt::format("table {}x{} of E(mu, alpha) for {} ({} nodes): {:.3f} s on the device{}\n", t.n_mu, t.n_alpha,
@@ -86,7 +96,10 @@ std::string integrate_text(const IntegrateOutcome& o, const std::string& output)
       s += fmt::format("gaussian c = {:.12g} (computed so that this integral is 1)\n", resolve(m).gaussian_c);
   } else {
     s += fmt::format("{} {}\n", r.quantity, model_label(m));
-    for (const auto& p : o.points) s += fmt::format("  theta {:7.3f}  {}\n", p.theta_deg, estimate_text(p.e));
+    for (const auto& p : o.points)
+      s += fmt::format("  theta {:7.3f}  {}{}\n", p.theta_deg, estimate_text(p.e),
+                       !p.tolerance ? "" : p.tolerance->reached ? fmt::format("  (tol reached, {} agrees)", p.tolerance->check)
+                                                                : "  (tol NOT reached)");
   }
   return s;
 }

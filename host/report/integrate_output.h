@@ -8,10 +8,13 @@
 
 namespace facet {
 
-// {"quantity", "selection"?, "value", "error_estimate", "samples", "seconds", "estimator", ...}:
-// one estimate's fields, or "values" (and "averages") with the totals; the model is the caller's.
+// {"quantity", "tolerance"?, "value", "error_estimate", "samples", "seconds", "estimator", ...}:
+// one estimate's fields (with "tolerance_detail": its trials), or "values" (and "averages"), each
+// with its own "tolerance", with the totals; the model is the caller's. The top-level
+// "tolerance" says whether every value reached it.
 nlohmann::json integrate_json(const IntegrateOutcome& o);
-// The selection's trials (if any), then one line per estimate. output: where the table was written.
+// A single value's trials to a tolerance (if any), then one line per estimate. output: where the
+// table was written.
 std::string integrate_text(const IntegrateOutcome& o, const std::string& output = "");
 
 // PREFIX.csv (every cell, then E_avg per roughness) and PREFIX.exr (x: μ, y: roughness; E and its

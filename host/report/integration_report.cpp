@@ -164,7 +164,7 @@ Section energy(Integrator& in, const IntegrateOptions& o) {
       se.x.push_back(mu), se.y.push_back(e.value[0]);
     }
     curves.push_back(se);
-    const Estimate avg = average_albedo(in, m, {quad, 128 * 128, o});
+    const Estimate avg = average_albedo(in, m, {quad, 128 * 128, o}).e;
     loss.push_back({{"alpha", a}, {"E_avg", avg.value[0]}, {"error_estimate", avg.error_estimate[0]},
                     {"energy_loss", 1 - avg.value[0]}});
     loss_rows += fmt::format("<tr><td>{}</td><td>{:.6f}</td><td>{:.2e}</td><td>{:.2f}%</td></tr>\n", a, avg.value[0],

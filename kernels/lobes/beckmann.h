@@ -12,7 +12,7 @@
 FACET_FN real beckmann_D_scaled(v3 h, real ax, real ay) {
   const real z2 = h.z * h.z;
   const real t = (sqr(h.x / ax) + sqr(h.y / ay)) / z2;
-  return exp_neg_scaled(t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY);
+  return FACET_D_FAULT(exp_neg_scaled(t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY));
 }
 
 FACET_FN real beckmann_D(v3 h, real ax, real ay) { return beckmann_D_scaled(h, ax, ay) * FACET_INV_SCALE; }

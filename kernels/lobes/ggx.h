@@ -10,7 +10,7 @@
 
 FACET_FN real ggx_D(v3 h, real ax, real ay) {
   const real e = sqr(h.x / ax) + sqr(h.y / ay) + sqr(h.z);
-  return R(1.0) / (FACET_PI * ax * ay * e * e);
+  return FACET_D_FAULT(R(1.0) / (FACET_PI * ax * ay * e * e));
 }
 
 /* Smith G1 = 1 / (1 + Λ), Λ = (sqrt(1 + α² tan²θ) − 1) / 2 (Heitz 2014, eq. 86), rearranged with

@@ -23,17 +23,47 @@ FACET_FN v3 m_from_slope(real rho, real phi, real ax, real ay) {
  *   (l)_z > 0    ⟺ o_z Q ρ² − 2Pρ − o_z < 0 → ρ < (P + sqrt(P² + o_z² Q)) / (o_z Q)
  * The radius maps by ρ = t/(1 − t), t = u1 t_max, t_max = ρ_max/(1 + ρ_max), dρ = t_max du1/(1 − t)²,
  * except for a cut beyond SLOPE_LOG_MAP_FROM lobe widths: there w = ln(1 + ρ) = u1 ln(1 + ρ_max),
- * dρ = (1 + ρ) ln(1 + ρ_max) du1. A far cut (up to ~2/(α o_z) lobe widths at grazing o) puts the
- * integrand's fall to 0 (G → 0 as l reaches the horizon) inside the last 1/ρ_max of the t interval,
- * past the last node of any rule, where |Q_n − Q_{n/2}| cannot see it; in w its decades are evenly
- * spaced. The logarithm costs log1p + expm1 per point, so nearer cuts keep the t map. */
-#define SLOPE_LOG_MAP_FROM R(64.0)
+ * dρ = (1 + ρ) ln(1 + ρ_max) du1. The integrand falls to 0 (G → 0 as l reaches the horizon) over
+ * a relative band δρ/ρ ~ α below the cut, which the t map squeezes into the last ~α/ρ_max of its
+ * interval, past the last node of a rule of moderate n, where |Q_n − Q_{n/2}| cannot see it: at
+ * θo = 0 and α = 0.017 (cut at 60 widths) Q_32 and Q_16 agreed to 6e-7 while both were 5e-6 off.
+ * In w the band keeps a fraction α/ln(1 + ρ_max) of the interval, and the far decades of a cut at
+ * grazing o (up to ~2/(α o_z) widths) are evenly spaced. Cuts nearer than SLOPE_LOG_MAP_FROM widths
+ * keep the t map, where the lobe fills the interval and the band is wide. */
+#define SLOPE_LOG_MAP_FROM R(4.0)
 #define SLOPE_CUT_MAX R(1e8)
 #define SLOPE_CLIP_NONE 0
 #define SLOPE_CLIP_FACING 1
 #define SLOPE_CLIP_REFLECT 2
+/* The azimuth map. P = −T cos(φ − φo), T = |(o_x αx, o_y αy)|, vanishes at φf = φo + π/2 and
+ * φf + π; near grazing o the cut ρ_max(φ) changes from ~1/α there to ~2/(α o_z) elsewhere within
+ * ε = o_z √Q(φf) / T radians, a feature a uniform rule in φ resolves only with ~2π/ε nodes. With a
+ * cut and ε < SLOPE_STRETCH_BELOW, each half of u2 covers φf + kπ + ψ, ψ ∈ [−π/2, π/2), with
+ * ψ = ε sinh(s0 x), x = 4 u2 − 1 − 2k ∈ [−1, 1), s0 = asinh(π / (2ε)): nodes ε apart at the
+ * feature, spreading geometrically away from it. The map is smooth within each half, so the
+ * Gauss-Legendre rule for u2 has a panel break at ½ (integrate/gauss_legendre.h). Returns φ and
+ * dφ/du2 in *dphi. */
+#define SLOPE_STRETCH_BELOW R(0.5)
+FACET_FN real slope_azimuth(real u2, real ax, real ay, v3 o, int clip, real* dphi) {
+  const real tx = o.x * ax, ty = o.y * ay, T = sqrt(tx * tx + ty * ty);
+  /* (cos φf, sin φf) = (−ty, tx) / T */
+  const real cf = T > R(0.0) ? -ty / T : R(1.0), sf = T > R(0.0) ? tx / T : R(0.0);
+  const real eps = o.z * sqrt(ax * ax * cf * cf + ay * ay * sf * sf) / fmax(T, (real)FACET_REAL_MIN);
+  if ((clip == SLOPE_CLIP_NONE) | !(eps < SLOPE_STRETCH_BELOW)) {
+    *dphi = R(2.0) * FACET_PI;
+    return R(2.0) * FACET_PI * u2;
+  }
+  const int k = u2 >= R(0.5);
+  const real x = R(4.0) * u2 - R(1.0) - R(2.0) * (real)k;
+  const real s0 = asinh(R(0.5) * FACET_PI / eps), e = exp(s0 * x);
+  const real psi = eps * R(0.5) * (e - R(1.0) / e);
+  *dphi = eps * R(0.5) * (e + R(1.0) / e) * s0 * R(4.0);
+  return atan2(sf, cf) + (real)k * FACET_PI + psi;
+}
+
 FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* jac) {
-  const real phi = R(2.0) * FACET_PI * u2;
+  real dphi;
+  const real phi = slope_azimuth(u2, ax, ay, o, clip, &dphi);
   const real A = -ax * cos(phi), B = -ay * sin(phi);
   const real P = o.x * A + o.y * B, Q = A * A + B * B;
   const real S = sqrt(P * P + o.z * o.z * Q);
@@ -57,7 +87,7 @@ FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* 
     drho = t_max / (one_minus * one_minus);
   }
   const v3 m = m_from_slope(rho, phi, ax, ay);
-  *jac = m.z * m.z * m.z * ax * ay * rho * drho * (R(2.0) * FACET_PI);
+  *jac = m.z * m.z * m.z * ax * ay * rho * drho * dphi;
   return m;
 }
 
