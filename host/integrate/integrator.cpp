@@ -158,11 +158,16 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   const ResolvedMaterial rm = resolve(in.material);
   est.estimator = "quadrature-adaptive";
   double prev[3] = {est.value[0], est.value[1], est.value[2]};
+  // Stop when |Q_n − Q_{n/2}| <= tol and the step before was <= 16 tol: a kinked integrand (the
+  // V-cavity's min) converges erratically, and one small difference can be luck (Blinn-Phong with
+  // Cook-Torrance, α = 0.71: |Q_64 − Q_32| = 7e-7 with Q_64 2.8e-6 off).
+  double previous_err = INFINITY;
   for (n *= 2; n <= max_n; n *= 2) {
     const double err = std::max({est.error_estimate[0], est.error_estimate[1], est.error_estimate[2]});
     const double floor = kernel_rounding(o.precision) * std::max({std::abs(est.value[0]), std::abs(est.value[1]),
                                                                   std::abs(est.value[2])});
-    if (err <= tol || tol < floor) break;  // reached, or out of the precision's reach
+    if ((err <= tol && previous_err <= 16 * tol) || tol < floor) break;  // reached, or out of reach
+    previous_err = err;
     if (in.quantity != FACET_QUANTITY_NDF) {
       in.o = glm::normalize(in.o);
       if (o.precision == Precision::Float) in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));

@@ -78,8 +78,9 @@ class Integrator {
   // no D; furnace of Kelemen masking), std::invalid_argument for an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
-  // Quadrature refined until |Q_n − Q_{n/2}| <= tol: n = 32, 64, ... (from the first power of two
-  // >= start_n) up to max_n, each step reusing the previous rule as its comparison. The estimate
+  // Quadrature refined until |Q_n − Q_{n/2}| <= tol and the difference of the step before is
+  // <= 16 tol: n = 32, 64, ... (from the first power of two >= start_n) up to max_n, each step
+  // reusing the previous rule as its comparison. The estimate
   // is that of the last rule; its error estimate is at least kernel_rounding × |value|, and a tol
   // below that stops the refinement at once.
   Estimate run_to_tolerance(const Integral& in, double tol, unsigned max_n = 4096, const IntegrateOptions& o = {},
