@@ -49,7 +49,10 @@ FACET_FN facet_masking_terms facet_masking(int masking, int ndf, facet_lobe a, v
      * vectors; the second form does not cancel as v → −l. It is <= (n·h)² <= 1. No G1. */
     return masking_make(R(1.0), R(1.0), fmin(R(4.0) * l.z * v.z / len2, R(1.0)));
   const real g1v = facet_G1(masking, ndf, a, v, nh, vh), g1l = facet_G1(masking, ndf, a, l, nh, vh);
-  return masking_make(g1v, g1l, masking == FACET_MASKING_COOK_TORRANCE ? fmin(g1v, g1l) : g1v * g1l);
+  /* The V-cavity's G1 grows with n·w, so min(G1(v), G1(l)) = G1 at min(n·v, n·l): one G1, and no
+   * isomorphic pair for PoCL's SLP pass to pack into a <2 x float> (docs/pocl.md). */
+  const real g = masking == FACET_MASKING_COOK_TORRANCE ? vcavity_G1(nh, fmin(v.z, l.z), vh) : g1v * g1l;
+  return masking_make(g1v, g1l, g);
 }
 
 #endif

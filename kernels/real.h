@@ -41,7 +41,10 @@ typedef struct { real x, y, z; } v3;
 typedef struct { real r, g, b; } rgb;
 
 FACET_FN v3 v3_make(real x, real y, real z) { v3 a; a.x = x; a.y = y; a.z = z; return a; }
-FACET_FN real v3_dot(v3 a, v3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+/* Sums of products as fma chains: PoCL 3.1 runs LLVM's SLP vectorizer before it builds the
+ * work-item loop, and a plain a.x b.x + a.y b.y + a.z b.z is a reduction it packs into <2 x float>,
+ * which the loop vectorizer then cannot widen (docs/pocl.md). A chain of fmas has no such root. */
+FACET_FN real v3_dot(v3 a, v3 b) { return fma(a.x, b.x, fma(a.y, b.y, a.z * b.z)); }
 FACET_FN rgb rgb_make(real r, real g, real b) { rgb c; c.r = r; c.g = g; c.b = b; return c; }
 FACET_FN rgb rgb_splat(real a) { return rgb_make(a, a, a); }
 FACET_FN rgb rgb_scale(rgb c, real s) { return rgb_make(c.r * s, c.g * s, c.b * s); }

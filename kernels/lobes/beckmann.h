@@ -11,7 +11,8 @@
  * The denominator only underflows where the exponential is already 0. */
 FACET_FN real beckmann_D_scaled(v3 h, real ax, real ay) {
   const real z2 = h.z * h.z;
-  const real t = (sqr(h.x / ax) + sqr(h.y / ay)) / z2;
+  const real tx = h.x / ax, ty = h.y / ay;
+  const real t = fma(tx, tx, ty * ty) / z2; /* an fma chain, not a sum: docs/pocl.md */
   return FACET_D_FAULT(exp_neg_scaled(t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY));
 }
 
@@ -20,7 +21,8 @@ FACET_FN real beckmann_D(v3 h, real ax, real ay) { return beckmann_D_scaled(h, a
 /* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²),
  * capped at 1e15 (w on the normal, where q = 0): there Λ is exactly 0 in any precision. */
 FACET_FN real beckmann_a(v3 w, real ax, real ay) {
-  const real q = sqr(ax * w.x) + sqr(ay * w.y);
+  const real qx = ax * w.x, qy = ay * w.y;
+  const real q = fma(qx, qx, qy * qy); /* an fma chain, not a sum: docs/pocl.md */
   return fmin(w.z / sqrt(fmax(q, (real)FACET_TINY)), R(1e15));
 }
 
@@ -35,7 +37,7 @@ FACET_FN real beckmann_lambda(v3 w, real ax, real ay) {
 /* Walter 2007, eq. 27: the rational approximation of Beckmann's Λ, zero for a >= 1.6. */
 FACET_FN real beckmann_lambda_walter(v3 w, real ax, real ay) {
   const real a = beckmann_a(w, ax, ay);
-  const real l = (R(1.0) - R(1.259) * a + R(0.396) * a * a) / (R(3.535) * a + R(2.181) * a * a);
+  const real l = fma(a, fma(R(0.396), a, R(-1.259)), R(1.0)) / (a * fma(R(2.181), a, R(3.535)));
   return a < R(1.6) ? l : R(0.0);
 }
 

@@ -9,20 +9,23 @@
 #include "../sampling/slope.h"
 
 FACET_FN real ggx_D(v3 h, real ax, real ay) {
-  const real e = sqr(h.x / ax) + sqr(h.y / ay) + sqr(h.z);
+  const real tx = h.x / ax, ty = h.y / ay;
+  const real e = fma(tx, tx, fma(ty, ty, h.z * h.z)); /* an fma chain, not a sum: docs/pocl.md */
   return FACET_D_FAULT(R(1.0) / (FACET_PI * ax * ay * e * e));
 }
 
 /* Smith G1 = 1 / (1 + Λ), Λ = (sqrt(1 + α² tan²θ) − 1) / 2 (Heitz 2014, eq. 86), rearranged with
  * q = αx² wx² + αy² wy² (= α² tan²θ · wz²) as 2 wz / (wz + sqrt(wz² + q)): no tan², no cancellation. */
 FACET_FN real ggx_G1(v3 w, real ax, real ay) {
-  const real q = sqr(ax * w.x) + sqr(ay * w.y);
+  const real qx = ax * w.x, qy = ay * w.y;
+  const real q = fma(qx, qx, qy * qy);
   return R(2.0) * w.z / (w.z + sqrt(w.z * w.z + q));
 }
 
 /* Λ itself, rationalized: (sqrt(wz² + q) − wz) / (2 wz) = q / (2 wz (sqrt(wz² + q) + wz)). */
 FACET_FN real ggx_lambda(v3 w, real ax, real ay) {
-  const real q = sqr(ax * w.x) + sqr(ay * w.y);
+  const real qx = ax * w.x, qy = ay * w.y;
+  const real q = fma(qx, qx, qy * qy);
   return q / (R(2.0) * w.z * (sqrt(w.z * w.z + q) + w.z));
 }
 

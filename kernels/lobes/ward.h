@@ -8,7 +8,8 @@
 #include "widths.h"
 
 FACET_FN real ward_exponent(v3 h, real ax, real ay) {
-  return (sqr(h.x / ax) + sqr(h.y / ay)) / (h.z * h.z);
+  const real tx = h.x / ax, ty = h.y / ay;
+  return fma(tx, tx, ty * ty) / (h.z * h.z); /* an fma chain, not a sum: docs/pocl.md */
 }
 
 /* nl, nv are already clamped to >= FACET_COS_MIN by the caller. */
