@@ -40,17 +40,22 @@ FACET_FN real fresnel_dielectric(real c, real eta) {
  * normal incidence, where e + c² is 6e-4 wrong in float). */
 typedef struct { real re, im; } cplx;
 FACET_FN cplx cx_make(real re, real im) { cplx z; z.re = re; z.im = im; return z; }
-FACET_FN real cx_norm2(cplx z) { return z.re * z.re + z.im * z.im; }
+FACET_FN real cx_norm2(cplx z) { return fma(z.re, z.re, z.im * z.im); } /* fma: real.h, v3_dot */
 /* Principal square root without cancellation (the smaller part from the larger). */
 FACET_FN cplx cx_sqrt(cplx z) {
   const real r = sqrt(cx_norm2(z));
   const real big = sqrt(R(0.5) * (r + fabs(z.re)));
   const real small = big > R(0.0) ? R(0.5) * fabs(z.im) / big : R(0.0);
   const real im_sign = z.im < R(0.0) ? R(-1.0) : R(1.0);
-  return z.re >= R(0.0) ? cx_make(big, im_sign * small) : cx_make(small, im_sign * big);
+  /* Selected per component: a select of two cplx values is a select of <2 x float> after the
+   * ABI packs the pair, which PoCL's loop vectorizer cannot widen (docs/pocl.md). */
+  const int right = z.re >= R(0.0);
+  return cx_make(right ? big : small, im_sign * (right ? small : big));
 }
 
-FACET_FN real fresnel_conductor(real c, real eta, real k) {
+/* Inlined where called (FACET_INLINE): left a call, its cost (320 > the inliner's 225) keeps the
+ * work-item loop scalar (docs/pocl.md). */
+FACET_INLINE real fresnel_conductor(real c, real eta, real k) {
   const cplx n2 = cx_make((eta - k) * (eta + k), R(2.0) * eta * k);
   const cplx e = cx_make((eta - R(1.0)) * (eta + R(1.0)) - k * k, n2.im); /* n² − 1 */
   const real s2 = (R(1.0) - c) * (R(1.0) + c);
@@ -60,12 +65,14 @@ FACET_FN real fresnel_conductor(real c, real eta, real k) {
   const real cg = cx_norm2(cx_make(c + g.re, g.im));                      /* |c + g|² */
   const real pg = cx_norm2(cx_make(n2.re * c + g.re, n2.im * c + g.im));  /* |n²c + g|² */
   const real q = cx_norm2(cx_make(c * c * n2.re - s2, c * c * n2.im));    /* |c²(n² + 1) − 1|² */
-  const real rs = e2 / fmax(cg * cg, (real)FACET_TINY);
-  const real rp = e2 * q / fmax(pg * pg, (real)FACET_TINY);
+  /* |r⊥|² + |r∥|² = e2 (1/cg² + q/pg²) as an fma, not a sum of two isomorphic quotients (real.h). */
+  const real inv_cg2 = R(1.0) / fmax(cg * cg, (real)FACET_TINY);
+  const real inv_pg2 = R(1.0) / fmax(pg * pg, (real)FACET_TINY);
+  const real rs_rp = e2 * fma(q, inv_pg2, inv_cg2);
   /* k = 0 past the critical angle (η < 1): total internal reflection, F = 1 exactly; the
    * expression above reaches it only to ~100 ulp. */
   const int tir = k == R(0.0) && g2 <= R(0.0);
-  return tir ? R(1.0) : fmin(R(0.5) * (rs + rp), R(1.0));
+  return tir ? R(1.0) : fmin(R(0.5) * rs_rp, R(1.0));
 }
 
 #endif

@@ -12,6 +12,7 @@ packages=(
   libboost-math-dev                                                               # quadrature (Gaussian NDF constant)
   libmpfr-dev libgmp-dev                                                          # the 100-bit oracle of facet check
   libgtest-dev libbenchmark-dev                                                   # tests, benchmarks
+  llvm-15                                                                         # llvm-dis-15: the vectorization guard reads PoCL's IR
 )
 
 missing=()

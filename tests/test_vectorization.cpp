@@ -1,0 +1,221 @@
+// The vectorization guard: builds specialized variants on a fresh PoCL cache and reads each
+// kernel's work-group function (its IR, with llvm-dis-15) for the SIMD work-item loop. It fails
+// naming every variant that stayed scalar, with what blocked it (the calls left, or 2-wide
+// vectors), unless that variant is in kKnownScalar (the known debt, which may only shrink: a
+// listed variant that vectorizes is printed for removal). Not a timing test. FACET_VECTORIZATION_FULL=1 builds every NDF × masking × Fresnel × diffuse in both
+// precisions; the default set (CI) is every NDF × masking with Schlick, every Fresnel × diffuse
+// on GGX, and integrate for every quantity × estimator. Only PoCL is checked.
+// FACET_VECTORIZATION_LIST=FILE appends the scalar variants to FILE in the list's format.
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "eval/evaluator.h"
+#include "integrate/integrator.h"
+#include "integrate/quantities.h"
+#include "support/device.h"
+
+namespace fs = std::filesystem;
+
+namespace facet::test {
+namespace {
+
+// Before any OpenCL call: a fresh cache (a cached program builds nothing), keeping the kernel
+// compiler's IR (parallel.bc: the work-group function after PoCL built the work-item loop).
+const fs::path kCache = [] {
+  char tmpl[] = "/tmp/facet-vec-XXXXXX";
+  const fs::path dir = mkdtemp(tmpl);
+  setenv("POCL_CACHE_DIR", dir.c_str(), 1);
+  setenv("POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES", "1", 1);
+  return dir;
+}();
+
+// Variants that stay scalar today, with the reason; the list may only shrink (docs/pocl.md).
+const std::set<std::string> kKnownScalar = {
+#include "vectorization_known_scalar.inc"
+};
+
+struct Outcome {
+  bool vectorized = false;
+  std::string reasons;
+};
+
+// What keeps a work-item loop scalar, read from its IR: calls that stayed calls (PoCL's loop
+// vectorizer: "call instruction cannot be vectorized") and 2-wide vectors that the SLP pass built
+// before the loop existed ("instruction return type cannot be vectorized"). Vectorized: 8-wide
+// float (or 4-wide double) arithmetic and neither of those.
+Outcome read_ir(const fs::path& bc) {
+  const std::string cmd = "llvm-dis-15 '" + bc.string() + "' -o - 2>/dev/null";
+  FILE* f = popen(cmd.c_str(), "r");
+  Outcome o;
+  if (!f) return {false, "llvm-dis-15 failed"};
+  std::set<std::string> calls;
+  bool wide = false, narrow = false;
+  static const std::regex call(R"(call [^@]*@([A-Za-z_][A-Za-z_0-9.]*)\()");
+  std::array<char, 4096> line;
+  while (fgets(line.data(), line.size(), f)) {
+    const std::string l = line.data();
+    for (const char* w : {"<4 x float>", "<8 x float>", "<16 x float>", "<4 x double>", "<8 x double>"})
+      if (l.find(w) != std::string::npos) wide = true;
+    if (l.rfind("define", 0) == 0 || l.rfind("declare", 0) == 0 || l.rfind("@", 0) == 0) continue;  // not code
+    if (l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) narrow = true;
+    std::smatch m;
+    if (std::regex_search(l, m, call)) {
+      const std::string name = m[1].str();
+      if (name.rfind("llvm.", 0) != 0 && name.rfind("_Z13get_", 0) != 0 && name.find("barrier") == std::string::npos &&
+          name.rfind("pocl.", 0) != 0)
+        calls.insert(name);
+    }
+  }
+  pclose(f);
+  for (const auto& c : calls) o.reasons += (o.reasons.empty() ? "" : ", ") + ("call " + c);
+  if (narrow) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "2-wide vectors (SLP)";
+  o.vectorized = wide && calls.empty() && !narrow;
+  if (!wide && o.reasons.empty()) o.reasons = "no wide arithmetic";
+  return o;
+}
+
+// Runs `build`, then reads the work-group functions PoCL compiled since the last call.
+class Probe {
+ public:
+  template <typename F>
+  std::map<std::string, Outcome> run(F build) {
+    build();
+    std::map<std::string, Outcome> out;
+    for (const auto& e : fs::recursive_directory_iterator(kCache)) {
+      const fs::path p = e.path();
+      if (p.filename() != "parallel.bc" || seen_.count(p)) continue;
+      seen_.insert(p);
+      const std::string kernel = p.parent_path().parent_path().filename().string();
+      if (kernel == "facet_reduce" || kernel == "facet_sample") continue;  // reductions, the χ² helper
+      out[kernel] = read_ir(p);
+    }
+    return out;
+  }
+
+ private:
+  std::set<fs::path> seen_;
+};
+
+bool full() { return std::getenv("FACET_VECTORIZATION_FULL") != nullptr; }
+
+bool pocl_x86() {
+  return runtime().info.platform_name.find("Portable Computing Language") != std::string::npos &&
+         std::system("llvm-dis-15 --version >/dev/null 2>&1") == 0;
+}
+
+Directions some_pairs() {
+  Directions d;
+  for (int i = 0; i < 256; ++i) {
+    const double t = 0.1 + 0.003 * i;
+    d.lx.push_back(std::sin(t)), d.ly.push_back(0), d.lz.push_back(std::cos(t));
+    d.vx.push_back(-std::sin(t) * 0.5), d.vy.push_back(0.3), d.vz.push_back(std::sqrt(1 - 0.25 * std::sin(t) * std::sin(t) - 0.09));
+  }
+  return d;
+}
+
+std::vector<Material> eval_materials() {
+  std::vector<Material> out;
+  for (int n = 0; n < FACET_NDF_COUNT; ++n)
+    for (int g = 0; g < FACET_MASKING_COUNT; ++g) {
+      if (FACET_NDF_IS_LOBE(n) && g != FACET_MASKING_NONE) continue;
+      for (int f = 0; f < FACET_FRESNEL_COUNT; ++f)
+        for (int d = 0; d < FACET_DIFFUSE_COUNT; ++d) {
+          const bool base = f == FACET_FRESNEL_SCHLICK && d == FACET_DIFFUSE_NONE;
+          const bool ggx_row = n == FACET_NDF_GGX && g == FACET_MASKING_SMITH_CORRELATED;
+          if (!full() && !base && !ggx_row) continue;
+          Material m;
+          m.ndf = facet_ndf(n), m.masking = facet_masking(g), m.fresnel = facet_fresnel(f), m.diffuse = facet_diffuse(d);
+          out.push_back(m);
+        }
+    }
+  return out;
+}
+
+// Collects "variant kernel: reasons" for every kernel that stayed scalar, and checks the ratchet.
+class Guard {
+ public:
+  void record(const std::string& variant, const std::map<std::string, Outcome>& kernels) {
+    for (const auto& [kernel, o] : kernels) {
+      const std::string name = variant + " " + kernel;
+      ++checked_;
+      const bool known = kKnownScalar.count(name) > 0;
+      if (!o.vectorized && !known) {
+        scalar_ += fmt::format("  {}: {}\n", name, o.reasons);
+        listed_ += fmt::format("\"{}\",  // {}\n", name, o.reasons);
+      }
+      if (o.vectorized && known) now_vectorized_ += "  \"" + name + "\",\n";
+      if (!o.vectorized) ++still_scalar_;
+    }
+  }
+  void expect_clean() const {
+    std::cout << fmt::format("{} kernels checked, {} vectorized, {} scalar (of those listed in "
+                             "vectorization_known_scalar.inc)\n",
+                             checked_, checked_ - still_scalar_, still_scalar_);
+    EXPECT_GT(checked_, 0);
+    EXPECT_TRUE(scalar_.empty()) << "work-item loops that did not vectorize:\n" << scalar_;
+    if (!listed_.empty() && std::getenv("FACET_VECTORIZATION_LIST"))
+      std::ofstream(std::getenv("FACET_VECTORIZATION_LIST"), std::ios::app) << listed_;
+    // Not a failure: another CPU may vectorize more; on this one, remove them from the list.
+    if (!now_vectorized_.empty())
+      std::cout << "these now vectorize: remove them from vectorization_known_scalar.inc\n" << now_vectorized_;
+  }
+
+ private:
+  int checked_ = 0, still_scalar_ = 0;
+  std::string scalar_, now_vectorized_, listed_;
+};
+
+TEST(Vectorization, EvalKernels) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Evaluator ev(runtime(), programs());
+  const Directions d = some_pairs();
+  for (Precision p : full() ? std::vector<Precision>{Precision::Float, Precision::Double}
+                            : std::vector<Precision>{Precision::Float}) {
+    for (const Material& m : eval_materials()) {
+      const std::string variant = fmt::format("eval {} {}", model_label(m), precision_name(p));
+      guard.record(variant, probe.run([&] {
+        for (bool terms : {false, true}) ev.run(m, d, {p, true, false, terms});
+      }));
+    }
+  }
+  guard.expect_clean();
+}
+
+TEST(Vectorization, IntegrateKernels) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Integrator in(runtime(), programs());
+  std::vector<Material> models(1);  // GGX / smith-correlated / Schlick
+  if (full()) models = eval_materials();
+  for (const Material& m : models)
+    for (int q = 0; q < FACET_QUANTITY_COUNT; ++q) {
+      if (FACET_NDF_IS_LOBE(m.ndf) && q != FACET_QUANTITY_ALBEDO) continue;
+      if (q == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN) continue;
+      for (const Estimator& e : all_estimators()) {
+        const std::string variant = fmt::format("integrate {} {} {}", model_label(m), quantity_names()[q], e.name());
+        guard.record(variant, probe.run([&] {
+          in.run({facet_quantity(q), m, {0.5, 0, 0.866}}, e, 4096);
+        }));
+      }
+    }
+  guard.expect_clean();
+}
+
+}  // namespace
+}  // namespace facet::test
