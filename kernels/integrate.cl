@@ -122,7 +122,7 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
 
   rgb c;
   if (quantity_id == FACET_QUANTITY_NDF) {
-    c = rgb_splat(d.z > R(0.0) ? facet_D(ndf_id, mat.lobe, d) * d.z * inv_pdf * w : R(0.0));
+    c = rgb_splat(d.z > R(0.0) ? mul_unpaired(facet_D(ndf_id, mat.lobe, d), d.z * inv_pdf * w) : R(0.0));
   } else if (quantity_id == FACET_QUANTITY_FURNACE) {
     const real om = v3_dot(o, d);
     const real g1 = facet_G1(masking_id, ndf_id, mat.lobe, o, d.z, fmax(om, (real)FACET_COS_MIN));

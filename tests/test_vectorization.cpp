@@ -96,8 +96,8 @@ class Probe {
     std::map<std::string, Outcome> out;
     for (const auto& e : fs::recursive_directory_iterator(kCache)) {
       const fs::path p = e.path();
-      if (p.filename() != "parallel.bc" || seen_.count(p)) continue;
-      seen_.insert(p);
+      if (p.filename() != "parallel.bc" || seen().count(p)) continue;
+      seen().insert(p);
       const std::string kernel = p.parent_path().parent_path().filename().string();
       if (kernel == "facet_reduce" || kernel == "facet_sample") continue;  // reductions, the χ² helper
       out[kernel] = read_ir(p);
@@ -106,7 +106,11 @@ class Probe {
   }
 
  private:
-  std::set<fs::path> seen_;
+  // Across probes: the tests of one process share the cache.
+  static std::set<fs::path>& seen() {
+    static std::set<fs::path> s;
+    return s;
+  }
 };
 
 bool full() { return std::getenv("FACET_VECTORIZATION_FULL") != nullptr; }

@@ -43,7 +43,9 @@ FACET_FN real beckmann_lambda_walter(v3 w, real ax, real ay) {
 
 /* ρ² = −log(1 − u) samples D·cos exactly (Walter 2007, eq. 28); pdf D·cos. */
 FACET_FN v3 beckmann_sample(real u1, real u2, real ax, real ay) {
-  return m_from_slope(sqrt(-log1p(-u1)), R(2.0) * FACET_PI * u2, ax, ay);
+  real s, c;
+  cf_sincos_turns(u2, &s, &c);
+  return m_from_slope(sqrt(-cf_log1p(-u1)), c, s, ax, ay);
 }
 FACET_FN real beckmann_pdf(v3 m, real ax, real ay) { return beckmann_D(m, ax, ay) * m.z; }
 

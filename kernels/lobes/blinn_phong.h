@@ -4,6 +4,7 @@
 #ifndef FACET_LOBES_BLINN_PHONG_H
 #define FACET_LOBES_BLINN_PHONG_H
 #include "widths.h"
+#include "../math/callfree.h"
 
 /* 2^64 D (real.h: FACET_SCALE). */
 FACET_FN real blinn_phong_D_scaled(v3 h, real e) {
@@ -15,8 +16,10 @@ FACET_FN real blinn_phong_D(v3 h, real e) { return blinn_phong_D_scaled(h, e) * 
 /* cos θ = u^(1/(e+2)) samples D·cos exactly (Walter 2007, eq. 31); pdf D·cos. */
 FACET_FN v3 blinn_phong_sample(real u1, real u2, real e) {
   const real z = pow(u1, R(1.0) / (e + R(2.0)));
-  const real r = sqrt(fmax(R(0.0), R(1.0) - z * z)), phi = R(2.0) * FACET_PI * u2;
-  return v3_make(r * cos(phi), r * sin(phi), z);
+  const real r = sqrt(fmax(R(0.0), R(1.0) - z * z));
+  real s, c;
+  cf_sincos_turns(u2, &s, &c);
+  return v3_make(r * c, r * s, z);
 }
 FACET_FN real blinn_phong_pdf(v3 m, real e) { return blinn_phong_D(m, e) * m.z; }
 

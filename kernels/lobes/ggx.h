@@ -31,7 +31,9 @@ FACET_FN real ggx_lambda(v3 w, real ax, real ay) {
 
 /* ρ² = u/(1 − u) samples D·cos exactly (Walter 2007, eq. 35, in slope form); pdf D·cos. */
 FACET_FN v3 ggx_sample(real u1, real u2, real ax, real ay) {
-  return m_from_slope(sqrt(u1 / (R(1.0) - u1)), R(2.0) * FACET_PI * u2, ax, ay);
+  real s, c;
+  cf_sincos_turns(u2, &s, &c);
+  return m_from_slope(sqrt(u1 / (R(1.0) - u1)), c, s, ax, ay);
 }
 FACET_FN real ggx_pdf(v3 m, real ax, real ay) { return ggx_D(m, ax, ay) * m.z; }
 
@@ -45,10 +47,12 @@ FACET_FN v3 ggx_sample_visible(v3 o, real u1, real u2, real ax, real ay) {
   const real inv_l = lensq > R(0.0) ? rsqrt(lensq) : R(0.0);
   const v3 t1 = lensq > R(0.0) ? v3_make(-vh.y * inv_l, vh.x * inv_l, R(0.0)) : v3_make(R(1.0), R(0.0), R(0.0));
   const v3 t2 = v3_make(vh.y * t1.z - vh.z * t1.y, vh.z * t1.x - vh.x * t1.z, vh.x * t1.y - vh.y * t1.x);
-  const real r = sqrt(u1), phi = R(2.0) * FACET_PI * u2;
-  const real p1 = r * cos(phi);
+  const real r = sqrt(u1);
+  real sphi, cphi;
+  cf_sincos_turns(u2, &sphi, &cphi);
+  const real p1 = r * cphi;
   const real s = R(0.5) * (R(1.0) + vh.z);
-  const real p2 = (R(1.0) - s) * sqrt(fmax(R(0.0), R(1.0) - p1 * p1)) + s * r * sin(phi);
+  const real p2 = (R(1.0) - s) * sqrt(fmax(R(0.0), R(1.0) - p1 * p1)) + s * r * sphi;
   const real p3 = sqrt(fmax(R(0.0), R(1.0) - p1 * p1 - p2 * p2));
   const v3 nh = v3_make(p1 * t1.x + p2 * t2.x + p3 * vh.x, p1 * t1.y + p2 * t2.y + p3 * vh.y,
                         p1 * t1.z + p2 * t2.z + p3 * vh.z);

@@ -3,11 +3,11 @@
  * gives the anisotropic lobes; the NDF samplers (lobes/) and the quadrature map below use it. */
 #ifndef FACET_SAMPLING_SLOPE_H
 #define FACET_SAMPLING_SLOPE_H
-#include "../real.h"
+#include "../math/callfree.h"
 
-/* m from the slope (ρ cosφ αx, ρ sinφ αy); also returns cos θ_m. */
-FACET_FN v3 m_from_slope(real rho, real phi, real ax, real ay) {
-  const real sx = rho * cos(phi) * ax, sy = rho * sin(phi) * ay;
+/* m from the slope (ρ cosφ αx, ρ sinφ αy), given cos φ and sin φ. */
+FACET_FN v3 m_from_slope(real rho, real cphi, real sphi, real ax, real ay) {
+  const real sx = rho * cphi * ax, sy = rho * sphi * ay;
   const real inv = rsqrt(R(1.0) + sx * sx + sy * sy);
   return v3_make(-sx * inv, -sy * inv, inv);
 }
@@ -41,30 +41,36 @@ FACET_FN v3 m_from_slope(real rho, real phi, real ax, real ay) {
  * cut and ε < SLOPE_STRETCH_BELOW, each half of u2 covers φf + kπ + ψ, ψ ∈ [−π/2, π/2), with
  * ψ = ε sinh(s0 x), x = 4 u2 − 1 − 2k ∈ [−1, 1), s0 = asinh(π / (2ε)): nodes ε apart at the
  * feature, spreading geometrically away from it. The map is smooth within each half, so the
- * Gauss-Legendre rule for u2 has a panel break at ½ (integrate/gauss_legendre.h). Returns φ and
+ * Gauss-Legendre rule for u2 has a panel break at ½ (integrate/gauss_legendre.h). Returns
+ * (cos φ, sin φ) in *cphi, *sphi (φ = φf + kπ + ψ as a rotation of (cos ψ, sin ψ): no atan2) and
  * dφ/du2 in *dphi. */
 #define SLOPE_STRETCH_BELOW R(0.5)
-FACET_FN real slope_azimuth(real u2, real ax, real ay, v3 o, int clip, real* dphi) {
+FACET_FN void slope_azimuth(real u2, real ax, real ay, v3 o, int clip, real* cphi, real* sphi, real* dphi) {
   const real tx = o.x * ax, ty = o.y * ay, T = sqrt(tx * tx + ty * ty);
   /* (cos φf, sin φf) = (−ty, tx) / T */
   const real cf = T > R(0.0) ? -ty / T : R(1.0), sf = T > R(0.0) ? tx / T : R(0.0);
   const real eps = o.z * sqrt(ax * ax * cf * cf + ay * ay * sf * sf) / fmax(T, (real)FACET_REAL_MIN);
   if ((clip == SLOPE_CLIP_NONE) | !(eps < SLOPE_STRETCH_BELOW)) {
     *dphi = R(2.0) * FACET_PI;
-    return R(2.0) * FACET_PI * u2;
+    cf_sincos_turns(u2, sphi, cphi);
+    return;
   }
   const int k = u2 >= R(0.5);
   const real x = R(4.0) * u2 - R(1.0) - R(2.0) * (real)k;
-  const real s0 = asinh(R(0.5) * FACET_PI / eps), e = exp(s0 * x);
+  const real s0 = cf_asinh(R(0.5) * FACET_PI / eps), e = exp(s0 * x);
   const real psi = eps * R(0.5) * (e - R(1.0) / e);
   *dphi = eps * R(0.5) * (e + R(1.0) / e) * s0 * R(4.0);
-  return atan2(sf, cf) + (real)k * FACET_PI + psi;
+  real sp, cp;
+  cf_sincos_turns(psi * (R(0.5) * FACET_INV_PI), &sp, &cp);
+  const real sign = k ? R(-1.0) : R(1.0);
+  *cphi = sign * (cf * cp - sf * sp);
+  *sphi = sign * (sf * cp + cf * sp);
 }
 
 FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* jac) {
-  real dphi;
-  const real phi = slope_azimuth(u2, ax, ay, o, clip, &dphi);
-  const real A = -ax * cos(phi), B = -ay * sin(phi);
+  real cphi, sphi, dphi;
+  slope_azimuth(u2, ax, ay, o, clip, &cphi, &sphi, &dphi);
+  const real A = -ax * cphi, B = -ay * sphi;
   const real P = o.x * A + o.y * B, Q = A * A + B * B;
   const real S = sqrt(P * P + o.z * o.z * Q);
   /* The larger root in a form without cancellation for either sign of P. */
@@ -77,8 +83,8 @@ FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* 
                   (rho_max < SLOPE_CUT_MAX);
   real rho, drho;
   if (cut & (rho_max > SLOPE_LOG_MAP_FROM)) {
-    const real log_span = log1p(rho_max);
-    rho = expm1(u1 * log_span);
+    const real log_span = cf_log1p(rho_max);
+    rho = cf_expm1(u1 * log_span);
     drho = (R(1.0) + rho) * log_span;
   } else {
     const real t_max = cut ? rho_max / (R(1.0) + rho_max) : R(1.0);
@@ -86,7 +92,7 @@ FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* 
     rho = t / one_minus;
     drho = t_max / (one_minus * one_minus);
   }
-  const v3 m = m_from_slope(rho, phi, ax, ay);
+  const v3 m = m_from_slope(rho, cphi, sphi, ax, ay);
   *jac = m.z * m.z * m.z * ax * ay * rho * drho * dphi;
   return m;
 }

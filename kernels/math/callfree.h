@@ -1,0 +1,80 @@
+/* Elementary functions without a call. PoCL's kernel library keeps sin, cos (their argument
+ * reduction), log, log1p, expm1 and asinh out of line, and one call left in a kernel keeps its
+ * work-item loop scalar (docs/pocl.md); these are branch-free and inline. exp, sqrt, rint, fma
+ * and the bit casts are inlined by PoCL and stay builtins. The double kernels, which exist for
+ * accuracy and not for speed, keep the builtins. Error bounds (float, against the double
+ * builtins over their whole input ranges, tests/test_callfree.cpp): cf_sincos_turns 2 ulp of 1,
+ * cf_log 2 ulp, cf_log1p 4 ulp (3.3 measured), cf_expm1 3 ulp (2.8), cf_asinh 2 ulp (1.1). */
+#ifndef FACET_MATH_CALLFREE_H
+#define FACET_MATH_CALLFREE_H
+#include "../real.h"
+
+#if defined(FACET_DOUBLE) && FACET_DOUBLE
+
+FACET_INLINE void cf_sincos_turns(real t, real* s, real* c) {
+  *s = sinpi(R(2.0) * t);
+  *c = cospi(R(2.0) * t);
+}
+FACET_INLINE real cf_log(real x) { return log(x); }
+FACET_INLINE real cf_log1p(real x) { return log1p(x); }
+FACET_INLINE real cf_expm1(real x) { return expm1(x); }
+FACET_INLINE real cf_asinh(real x) { return asinh(x); }
+
+#else
+
+/* sin(2πt) and cos(2πt): r = t − rint(t) ∈ [−½, ½] (exact), the quadrant q = rint(4r), and
+ * x = 2π (r − q/4) ∈ [−π/4, π/4], where Taylor polynomials to x⁹ and x⁸ err by < 2e-9; the
+ * quadrant rotates the pair. */
+FACET_INLINE void cf_sincos_turns(real t, real* s, real* c) {
+  const real r = t - rint(t);
+  const real qf = rint(R(4.0) * r);
+  const real x = (r - R(0.25) * qf) * (R(2.0) * FACET_PI);
+  const real x2 = x * x;
+  const real sp =
+      x * fma(x2, fma(x2, fma(x2, fma(x2, R(2.75573192e-6), R(-1.98412698e-4)), R(8.33333333e-3)), R(-1.66666667e-1)),
+              R(1.0));
+  const real cp =
+      fma(x2, fma(x2, fma(x2, fma(x2, R(2.48015873e-5), R(-1.38888889e-3)), R(4.16666667e-2)), R(-0.5)), R(1.0));
+  const int q = (int)qf & 3; /* −2 … 2 → 2, 3, 0, 1, 2 */
+  const real ss = (q & 1) ? cp : sp, cc = (q & 1) ? sp : cp;
+  *s = (q & 2) ? -ss : ss;
+  *c = ((q + 1) & 2) ? -cc : cc;
+}
+
+/* ln x for x > 0 (0 gives ln FLT_MIN, not −inf; callers never pass it): x = m 2^e with
+ * m ∈ [√½, √2) from the bits, ln m = 2 atanh(s), s = (m − 1)/(m + 1), |s| <= 0.172, by its series
+ * to s⁹ (error < 2e-9 relative), and e ln 2 in two parts so that it adds exactly. */
+FACET_INLINE real cf_log(real x) {
+  const int bits = as_int(fmax(x, (real)FACET_REAL_MIN));
+  int e = ((bits >> 23) & 0xff) - 127;
+  real m = as_float((bits & 0x007fffff) | 0x3f800000);
+  const int big = m > R(1.41421356);
+  m = big ? R(0.5) * m : m;
+  e += big;
+  const real s = (m - R(1.0)) / (m + R(1.0)), s2 = s * s;
+  const real p = s2 * fma(s2, fma(s2, fma(s2, R(2.0) / R(9.0), R(2.0) / R(7.0)), R(0.4)), R(2.0) / R(3.0));
+  const real ef = (real)e;
+  return fma(ef, R(0.693145752), fma(s, p, R(2.0) * s) + ef * R(1.42860677e-6));
+}
+
+/* ln(1 + x) for x > −1, accurate for small |x|: with w = 1 + x rounded, ln w · x/(w − 1) corrects
+ * the rounding of w (Goldberg 1991, "What every computer scientist should know", thm. 4). */
+FACET_INLINE real cf_log1p(real x) {
+  const real w = R(1.0) + x;
+  const real d = w - R(1.0);
+  return d == R(0.0) ? x : cf_log(w) * (x / d);
+}
+
+/* e^x − 1 for x >= 0: with y = e^x rounded, (y − 1) x / ln y corrects its rounding (Kahan). */
+FACET_INLINE real cf_expm1(real x) {
+  const real y = exp(x);
+  const real d = y - R(1.0);
+  return d == R(0.0) ? x : d * (x / cf_log(y));
+}
+
+/* asinh x = ln(x + sqrt(x² + 1)) for x >= 0 (no cancellation there). */
+FACET_INLINE real cf_asinh(real x) { return cf_log(x + sqrt(fma(x, x, R(1.0)))); }
+
+#endif
+
+#endif

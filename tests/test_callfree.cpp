@@ -1,0 +1,94 @@
+// The call-free elementary functions of kernels/math/callfree.h, compiled here for the host's
+// IEEE float (the same source the float kernels build), against the double builtins over their
+// whole input ranges. The header states the bounds these measure.
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <iostream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace facet::test::callfree {
+// The OpenCL builtins the header uses, for a C++ translation unit.
+using std::exp, std::fma, std::fmax, std::rint, std::sqrt;
+inline int as_int(float f) {
+  int i;
+  std::memcpy(&i, &f, sizeof i);
+  return i;
+}
+inline float as_float(int i) {
+  float f;
+  std::memcpy(&f, &i, sizeof f);
+  return f;
+}
+#define FACET_DOUBLE 0
+#define FACET_REAL_H  // only these: real.h itself is OpenCL C
+typedef float real;
+#define R(x) x##f
+#define FACET_INLINE static inline
+#define FACET_PI R(3.14159265358979323846)
+#define FACET_INV_PI R(0.318309886183790671538)
+#define FACET_REAL_MIN FLT_MIN
+#include "../kernels/math/callfree.h"
+}  // namespace facet::test::callfree
+
+namespace facet::test {
+namespace {
+using namespace callfree;
+
+// Distance in units in the last place of float between x and the double truth t.
+double ulps(float x, double t) {
+  const double ulp = std::ldexp(1.0, std::ilogb(static_cast<float>(t)) - 23);
+  return std::abs(double(x) - t) / std::max(ulp, double(FLT_MIN) * 0x1p-23);
+}
+
+TEST(CallFree, SinCosTurns) {
+  double worst = 0;
+  for (int i = -200000; i <= 200000; ++i) {
+    const float t = float(i) / 100000.0f;  // [−2, 2] turns
+    float s, c;
+    cf_sincos_turns(t, &s, &c);
+    const double a = 2 * M_PI * double(t);
+    worst = std::max({worst, std::abs(s - std::sin(a)), std::abs(c - std::cos(a))});
+  }
+  EXPECT_LE(worst, 2 * 0x1p-24) << worst;  // 2 ulp of 1
+}
+
+TEST(CallFree, Log) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> e(std::log(double(FLT_MIN)), std::log(double(FLT_MAX)));
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const float x = float(std::exp(e(rng)));
+    worst = std::max(worst, ulps(cf_log(x), std::log(double(x))));
+  }
+  for (int i = -2000; i <= 2000; ++i) {  // around 1, where ln x → 0
+    const float x = 1.0f + float(i) * 0x1p-20f;
+    worst = std::max(worst, ulps(cf_log(x), std::log(double(x))));
+  }
+  EXPECT_LE(worst, 2.0) << worst;
+}
+
+TEST(CallFree, Log1pExpm1Asinh) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0, 1);
+  double w_log1p = 0, w_expm1 = 0, w_asinh = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const float a = float(-1 + std::exp(-30 * u(rng)));            // (−1, 0]: log1p(−u1), log1p(−s2)
+    const float b = float(std::exp(std::log(1e-7) + 30 * u(rng)));  // [1e-7, 1e6]: the log map's cut
+    w_log1p = std::max({w_log1p, ulps(cf_log1p(a), std::log1p(double(a))), ulps(cf_log1p(b), std::log1p(double(b)))});
+    const float x = float(20 * u(rng));  // [0, 20]: the log map's w
+    w_expm1 = std::max(w_expm1, ulps(cf_expm1(x), std::expm1(double(x))));
+    const float y = float(M_PI * std::exp(20 * u(rng)));  // [π, 1.5e9]: asinh(π / 2ε)
+    w_asinh = std::max(w_asinh, ulps(cf_asinh(y), std::asinh(double(y))));
+  }
+  std::cout << "worst ulp: log1p " << w_log1p << ", expm1 " << w_expm1 << ", asinh " << w_asinh << "\n";
+  EXPECT_LE(w_log1p, 4.0) << w_log1p;
+  EXPECT_LE(w_expm1, 3.0) << w_expm1;
+  EXPECT_LE(w_asinh, 2.0) << w_asinh;
+}
+
+}  // namespace
+}  // namespace facet::test
