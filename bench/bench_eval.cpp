@@ -1,7 +1,10 @@
 // Evaluation throughput: each NDF × masking family on the OpenCL device (Schlick Fresnel), in
 // evaluations per second, with CPU baselines run in the same process for GGX +
 // height-correlated Smith + Schlick: a plain scalar C++ loop (-O3 -fno-tree-vectorize, one
-// thread) and a -ffast-math auto-vectorized loop on all cores. Prints ratios at the end.
+// thread) and a -ffast-math auto-vectorized loop on all cores; every NDF × masking with Schlick,
+// every Fresnel × diffuse on GGX, and GGX + smith and Beckmann + smith-walter with a conductor
+// (the configurations compared with Mitsuba 3's roughconductor).
+// Prints ratios at the end.
 //   build/bench_eval [--benchmark_filter=REGEX] [--pairs N]
 // OpenCL times are device execution times (event START..END); the program build and PoCL's
 // first-launch work-group compile happen in an untimed warm-up.
@@ -123,6 +126,20 @@ int main(int argc, char** argv) {
       m.masking = facet_masking(g);
       add_opencl("opencl/" + model_label(m), m, true);
     }
+  // The other Fresnel terms and the diffuse base on GGX, and the peer configurations (GGX + smith
+  // and Beckmann + smith-walter with a conductor).
+  for (int f = 0; f < FACET_FRESNEL_COUNT; ++f)
+    for (int dif = 0; dif < FACET_DIFFUSE_COUNT; ++dif) {
+      if (f == FACET_FRESNEL_SCHLICK && dif == FACET_DIFFUSE_NONE) continue;  // above
+      Material m = ggx;
+      m.fresnel = facet_fresnel(f), m.diffuse = facet_diffuse(dif);
+      add_opencl("opencl/" + model_label(m), m, true);
+    }
+  for (auto [ndf, g] : {std::pair{FACET_NDF_GGX, FACET_MASKING_SMITH}, {FACET_NDF_BECKMANN, FACET_MASKING_SMITH_WALTER}}) {
+    Material m = ggx;
+    m.ndf = ndf, m.masking = g, m.fresnel = FACET_FRESNEL_CONDUCTOR;
+    add_opencl("opencl/" + model_label(m), m, true);
+  }
   add_opencl("opencl-generic/" + model_label(ggx), ggx, false);
 
   fmt::print("device: {}\npairs: {}\n", session.rt.info.name, n);

@@ -111,10 +111,12 @@ FACET_FN rgb facet_broad(facet_material m, real nl, real nv) {
  * at grazing angles and α ~ 1e-4 is a visible fraction of the lobe width. */
 FACET_INLINE facet_terms facet_brdf_half(facet_material m, v3 l, v3 v, v3 h, real vh, real len2) {
   facet_terms t;
-  const int valid = l.z > (real)FACET_COS_MIN && v.z > (real)FACET_COS_MIN;
-  /* Clamped cosines keep every lane finite; invalid lanes are zeroed at the end. */
+  /* Clamped cosines keep every lane finite; invalid lanes are zeroed at the end. The two clamps
+   * and the test are written unalike (fmax_bits, one compare) so that the SLP pass finds no pair
+   * to pack (real.h); the values are fmax's, and a NaN lane stays invalid. */
   const real nl = fmax(l.z, (real)FACET_COS_MIN);
-  const real nv = fmax(v.z, (real)FACET_COS_MIN);
+  const real nv = fmax_bits(v.z, (real)FACET_COS_MIN);
+  const int valid = (fmin(nl, nv) > (real)FACET_COS_MIN) & (v.z == v.z);
 
   t.F = facet_fresnel(m, vh);
   rgb spec;
@@ -148,7 +150,7 @@ FACET_INLINE facet_terms facet_brdf_half(facet_material m, v3 l, v3 v, v3 h, rea
 
 FACET_INLINE facet_terms facet_brdf(facet_material m, v3 l, v3 v) {
   const real nl = fmax(l.z, (real)FACET_COS_MIN);
-  const real nv = fmax(v.z, (real)FACET_COS_MIN);
+  const real nv = fmax_bits(v.z, (real)FACET_COS_MIN); /* not a pair for SLP: facet_brdf_half */
   /* l + v, with its z from the clamped cosines so that |l + v| > 0 even for v = −l. */
   const v3 hs = v3_make(l.x + v.x, l.y + v.y, nl + nv);
   const real len2 = v3_dot(hs, hs);

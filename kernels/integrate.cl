@@ -127,7 +127,7 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     const real om = v3_dot(o, d);
     const real g1 = facet_G1(masking_id, ndf_id, mat.lobe, o, d.z, fmax(om, (real)FACET_COS_MIN));
     const real D = facet_D(ndf_id, mat.lobe, d);
-    c = rgb_splat(d.z > R(0.0) && om > R(0.0) ? g1 * om * D / o.z * inv_pdf * w : R(0.0));
+    c = rgb_splat(d.z > R(0.0) && om > R(0.0) ? mul_unpaired(g1 * om, mul_unpaired(D, inv_pdf * w / o.z)) : R(0.0));
   } else {
     /* The specular lobe through the sampler; the broad lobes (Lambert, Kulla-Conty) through
      * cosine-weighted points from the same (u1, u2): f cosθ / pdf = π f, which integrates a

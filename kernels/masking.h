@@ -5,7 +5,8 @@
 #define FACET_MASKING_H
 #include "lobe.h"
 
-typedef struct { real g1v, g1l, g; } facet_masking_terms;
+/* Padded past 16 bytes, as v3 (real.h): returned in memory, never as a <2 x float> pair. */
+typedef struct { real g1v, g1l, g, pad_[2]; } facet_masking_terms;
 
 FACET_FN facet_masking_terms masking_make(real g1v, real g1l, real g) {
   facet_masking_terms m; m.g1v = g1v; m.g1l = g1l; m.g = g; return m;
@@ -51,7 +52,8 @@ FACET_FN facet_masking_terms facet_masking(int masking, int ndf, facet_lobe a, v
   const real g1v = facet_G1(masking, ndf, a, v, nh, vh), g1l = facet_G1(masking, ndf, a, l, nh, vh);
   /* The V-cavity's G1 grows with n·w, so min(G1(v), G1(l)) = G1 at min(n·v, n·l): one G1, and no
    * isomorphic pair for PoCL's SLP pass to pack into a <2 x float> (docs/pocl.md). */
-  const real g = masking == FACET_MASKING_COOK_TORRANCE ? vcavity_G1(nh, fmin(v.z, l.z), vh) : g1v * g1l;
+  const real g = masking == FACET_MASKING_COOK_TORRANCE ? vcavity_G1(nh, fmin(v.z, l.z), vh)
+                                                         : mul_unpaired(g1v, g1l); /* real.h */
   return masking_make(g1v, g1l, g);
 }
 

@@ -62,6 +62,15 @@ FACET_FN real sqr(real x) { return x * x; }
  * work-item loop scalar (docs/pocl.md); an fma's operands are never paired. */
 FACET_FN real mul_unpaired(real a, real b) { return fma(a, b, R(0.0)); }
 
+/* fmax(x, c) for c > 0, to the bit, for every x but NaN (kept as NaN), by the integer order of
+ * IEEE bit patterns (every negative float is a negative integer). For the second of a pair of
+ * clamps, n·v beside n·l: two fmax would be the isomorphic pair that the SLP pass packs. */
+#if defined(FACET_DOUBLE) && FACET_DOUBLE
+FACET_FN real fmax_bits(real x, real c) { return as_double(max(as_long(x), as_long(c))); }
+#else
+FACET_FN real fmax_bits(real x, real c) { return as_float(max(as_int(x), as_int(c))); }
+#endif
+
 /* Terms that can leave the normal range before the BRDF does are computed times 2^64 ("scaled"):
  * an exponential lobe at grazing can be subnormal while D · G/(4 n·l n·v) is not (V <= 2.5e17).
  * Multiplying by a power of two is exact, so D = scaled · 2^-64 costs no accuracy; folding the

@@ -19,11 +19,14 @@ FACET_FN real beckmann_D_scaled(v3 h, real ax, real ay) {
 FACET_FN real beckmann_D(v3 h, real ax, real ay) { return beckmann_D_scaled(h, ax, ay) * FACET_INV_SCALE; }
 
 /* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²),
- * capped at 1e15 (w on the normal, where q = 0): there Λ is exactly 0 in any precision. */
+ * with FACET_TINY added under the root, which caps a at 1e15 (w on the normal, q = 0: there Λ is
+ * exactly 0 in any precision) and changes nothing where Λ is not already 0 (q > 1e-22). An
+ * addition rather than fmax/fmin: a compare evaluated for both l and v is a pair that PoCL's
+ * SLP pass packs (docs/pocl.md). */
 FACET_FN real beckmann_a(v3 w, real ax, real ay) {
   const real qx = ax * w.x, qy = ay * w.y;
-  const real q = fma(qx, qx, qy * qy); /* an fma chain, not a sum: docs/pocl.md */
-  return fmin(w.z / sqrt(fmax(q, (real)FACET_TINY)), R(1e15));
+  const real q = fma(qx, qx, fma(qy, qy, (real)FACET_TINY)); /* an fma chain, not a sum */
+  return w.z / sqrt(q);
 }
 
 /* Exact Smith Λ (Walter 2007, eq. 27 / Heitz 2014, eq. 83):
