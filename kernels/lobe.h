@@ -55,10 +55,10 @@ FACET_FN real facet_complete_lobe(int ndf, facet_lobe a, v3 h, real len2, real n
 
 /* Smith Λ and G1 = 1/(1 + Λ) from the NDF's own distribution: GGX's closed form for GGX,
  * Beckmann's exact erfc form for Beckmann and the Beckmann-like Blinn-Phong and Gaussian. */
-FACET_FN real facet_smith_lambda(int ndf, facet_lobe a, v3 w) {
+FACET_INLINE real facet_smith_lambda(int ndf, facet_lobe a, v3 w) {
   return ndf == FACET_NDF_GGX ? ggx_lambda(w, a.ax, a.ay) : beckmann_lambda(w, a.ax, a.ay);
 }
-FACET_FN real facet_smith_G1(int ndf, facet_lobe a, v3 w) {
+FACET_INLINE real facet_smith_G1(int ndf, facet_lobe a, v3 w) {
   return ndf == FACET_NDF_GGX ? ggx_G1(w, a.ax, a.ay) : R(1.0) / (R(1.0) + beckmann_lambda(w, a.ax, a.ay));
 }
 

@@ -23,7 +23,9 @@ FACET_FN real schlick_smith_k(facet_lobe a) { return sqrt(a.ax * a.ay) * R(0.797
 FACET_FN real schlick_smith_ggx_k(facet_lobe a) { return R(0.5) * sqrt(a.ax * a.ay); }
 
 /* G1(w) for the microfacet normal m, nm = n·m, wm = w·m (> 0). Kelemen has no G1 (1). */
-FACET_FN real facet_G1(int masking, int ndf, facet_lobe a, v3 w, real nm, real wm) {
+/* Inlined (FACET_INLINE): with the exact Λ inline it exceeds the inliner's threshold, and a call
+ * keeps the work-item loop scalar (docs/pocl.md). */
+FACET_INLINE real facet_G1(int masking, int ndf, facet_lobe a, v3 w, real nm, real wm) {
   switch (FACET_USES_MASKING(masking) ? masking : FACET_MASKING_NONE) {
   case FACET_MASKING_COOK_TORRANCE:
   case FACET_MASKING_COOK_TORRANCE_PRODUCT: return vcavity_G1(nm, w.z, wm);

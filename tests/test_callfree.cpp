@@ -8,11 +8,13 @@
 #include <iostream>
 #include <random>
 
+#define ERFC_ULP 7.0
+
 #include <gtest/gtest.h>
 
 namespace facet::test::callfree {
 // The OpenCL builtins the header uses, for a C++ translation unit.
-using std::exp, std::fma, std::fmax, std::rint, std::sqrt;
+using std::exp, std::fabs, std::fma, std::fmax, std::fmin, std::rint, std::sqrt;
 inline int as_int(float f) {
   int i;
   std::memcpy(&i, &f, sizeof i);
@@ -31,6 +33,7 @@ typedef float real;
 #define FACET_PI R(3.14159265358979323846)
 #define FACET_INV_PI R(0.318309886183790671538)
 #define FACET_REAL_MIN FLT_MIN
+inline float mul_unpaired(float a, float b) { return std::fma(a, b, 0.0f); }
 #include "../kernels/math/callfree.h"
 }  // namespace facet::test::callfree
 
@@ -88,6 +91,18 @@ TEST(CallFree, Log1pExpm1Asinh) {
   EXPECT_LE(w_log1p, 4.0) << w_log1p;
   EXPECT_LE(w_expm1, 3.0) << w_expm1;
   EXPECT_LE(w_asinh, 2.0) << w_asinh;
+}
+
+TEST(CallFree, Erfc) {
+  double worst = 0;
+  for (int i = 0; i <= 400000; ++i) {
+    const float x = float(i) * 1e-4f * 0.25f;  // [0, 10]: erfc(10) = 2e-45, below float's normal range
+    const double t = std::erfc(double(x));
+    if (t < double(FLT_MIN)) break;
+    worst = std::max(worst, ulps(cf_erfc_pos(x), t));
+  }
+  std::cout << "worst ulp: erfc " << worst << "\n";
+  EXPECT_LE(worst, ERFC_ULP) << worst;
 }
 
 }  // namespace

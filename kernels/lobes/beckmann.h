@@ -5,6 +5,7 @@
 #ifndef FACET_LOBES_BECKMANN_H
 #define FACET_LOBES_BECKMANN_H
 #include "widths.h"
+#include "../math/callfree.h"
 #include "../sampling/slope.h"
 
 /* 2^64 D (real.h: FACET_SCALE); <= 2^64 / (π αx αy), finite in float for α >= FACET_ALPHA_MIN.
@@ -32,16 +33,22 @@ FACET_FN real beckmann_a(v3 w, real ax, real ay) {
 /* Exact Smith Λ (Walter 2007, eq. 27 / Heitz 2014, eq. 83):
  *   Λ = (erf(a) − 1)/2 + exp(−a²)/(2a√π) = (exp(−a²)/(a√π) − erfc(a)) / 2
  * erfc avoids forming erf(a) − 1. */
-FACET_FN real beckmann_lambda(v3 w, real ax, real ay) {
+FACET_INLINE real beckmann_lambda(v3 w, real ax, real ay) { /* inlined: masking.h, facet_G1 */
   const real a = beckmann_a(w, ax, ay);
-  return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - erfc(a));
+  return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - cf_erfc_pos(a));
 }
 
 /* Walter 2007, eq. 27: the rational approximation of Beckmann's Λ, zero for a >= 1.6. */
-FACET_FN real beckmann_lambda_walter(v3 w, real ax, real ay) {
+FACET_INLINE real beckmann_lambda_walter(v3 w, real ax, real ay) {
   const real a = beckmann_a(w, ax, ay);
   const real l = fma(a, fma(R(0.396), a, R(-1.259)), R(1.0)) / (a * fma(R(2.181), a, R(3.535)));
-  return a < R(1.6) ? l : R(0.0);
+  /* a < 1.6 ? l : 0 by the sign bit of 1.6 − a: a compare evaluated for both l and v is a pair
+   * that PoCL's SLP pass packs (docs/pocl.md). */
+#if defined(FACET_DOUBLE) && FACET_DOUBLE
+  return as_double(as_long(l) & ~(as_long(R(1.6) - a) >> 63));
+#else
+  return as_float(as_int(l) & ~(as_int(R(1.6) - a) >> 31));
+#endif
 }
 
 /* ρ² = −log(1 − u) samples D·cos exactly (Walter 2007, eq. 28); pdf D·cos. */

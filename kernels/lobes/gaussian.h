@@ -1,10 +1,14 @@
 /* The Gaussian NDF of Cook & Torrance 1982 (eq. 10 there):  D(h) = c · exp(−(θh/m)²).
  * θh comes from atan2(|h_xy|, hz), which stays accurate near the normal where acos(hz) does not.
+ * It stays the builtin (a call: the Gaussian's work-item loop stays scalar): D's condition number
+ * 2θ²/m² turns each ulp of θ into hundreds of ulp of D where D is subnormal, and a call-free atan2
+ * within 2.3 ulp failed test_stability's bound there, which the builtin's ~1 ulp meets.
  * c has no closed form: it makes ∫ D (n·h) dω = 1. Its Smith masking and its sampler are
  * Beckmann's at α = m (the lobes agree to O(m²) for small m). */
 #ifndef FACET_LOBES_GAUSSIAN_H
 #define FACET_LOBES_GAUSSIAN_H
 #include "widths.h"
+#include "../math/callfree.h"
 
 /* 2^64 D (real.h: FACET_SCALE). */
 FACET_FN real gaussian_D_scaled(v3 h, real m, real c) {
@@ -32,7 +36,10 @@ FACET_FN real gaussian_c(real m) {
   real J = R(0.0);
   for (int k = 0; k < 12; ++k) {
     const real a = h * (R(1.0) - x[k]), b = h * (R(1.0) + x[k]);
-    J += w[k] * (exp(-a * a) * sin(R(2.0) * m * a) + exp(-b * b) * sin(R(2.0) * m * b));
+    real sa, sb, c;
+    cf_sincos_turns(m * a * FACET_INV_PI, &sa, &c); /* sin(2 m a) */
+    cf_sincos_turns(m * b * FACET_INV_PI, &sb, &c);
+    J += w[k] * fma(exp(-a * a), sa, exp(-b * b) * sb);
   }
   return R(1.0) / (FACET_PI * m * J * h);
 }

@@ -4,7 +4,8 @@
  * and the bit casts are inlined by PoCL and stay builtins. The double kernels, which exist for
  * accuracy and not for speed, keep the builtins. Error bounds (float, against the double
  * builtins over their whole input ranges, tests/test_callfree.cpp): cf_sincos_turns 2 ulp of 1,
- * cf_log 2 ulp, cf_log1p 4 ulp (3.3 measured), cf_expm1 3 ulp (2.8), cf_asinh 2 ulp (1.1). */
+ * cf_log 2 ulp, cf_log1p 4 ulp (3.3 measured), cf_expm1 3 ulp (2.8), cf_asinh 2 ulp (1.1),
+ * cf_erfc_pos 7 ulp (6.7). */
 #ifndef FACET_MATH_CALLFREE_H
 #define FACET_MATH_CALLFREE_H
 #include "../real.h"
@@ -19,6 +20,7 @@ FACET_INLINE real cf_log(real x) { return log(x); }
 FACET_INLINE real cf_log1p(real x) { return log1p(x); }
 FACET_INLINE real cf_expm1(real x) { return expm1(x); }
 FACET_INLINE real cf_asinh(real x) { return asinh(x); }
+FACET_INLINE real cf_erfc_pos(real x) { return erfc(x); }
 
 #else
 
@@ -74,6 +76,23 @@ FACET_INLINE real cf_expm1(real x) {
 
 /* asinh x = ln(x + sqrt(x² + 1)) for x >= 0 (no cancellation there). */
 FACET_INLINE real cf_asinh(real x) { return cf_log(x + sqrt(fma(x, x, R(1.0)))); }
+
+/* erfc x for x >= 0: t = 1/(1 + x/2), erfc x = t exp(−x² + P(t)) with Press et al.'s nine-term
+ * polynomial (Numerical Recipes, 2nd ed., sec. 6.2, erfcc: fractional error < 1.2e-7 everywhere),
+ * two exps and no call. */
+FACET_INLINE real cf_erfc_pos(real x) {
+  const real t = R(1.0) / fma(R(0.5), x, R(1.0));
+  const real p = fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, R(0.17087277), R(-0.82215223)),
+                                                                           R(1.48851587)), R(-1.13520398)),
+                                                         R(0.27886807)), R(-0.18628806)), R(0.09678418)),
+                                     R(0.37409196)), R(1.00002368)), R(-1.26551223));
+  /* exp(−x²) from x² = hi + lo split exactly (fma), as exp(−hi) exp(p − lo): −x² + p rounded as
+   * one float would carry ulp(x²)/2 ≈ 4e-6 absolute into the exponent at x = 9 (60 ulp). */
+  const real hi = x * x, lo = fma(x, x, -hi);
+  /* Past x = 10 erfc is below float's range, and lo (up to ulp(x²)) could overflow exp. The two
+   * exps multiply through an fma (mul_unpaired, real.h): as a product they are a pair for SLP. */
+  return hi < R(100.0) ? t * mul_unpaired(exp(-hi), exp(p - lo)) : R(0.0);
+}
 
 #endif
 
