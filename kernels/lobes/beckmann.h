@@ -42,12 +42,12 @@ FACET_INLINE real beckmann_lambda(v3 w, real ax, real ay) { /* inlined: masking.
 FACET_INLINE real beckmann_lambda_walter(v3 w, real ax, real ay) {
   const real a = beckmann_a(w, ax, ay);
   const real l = fma(a, fma(R(0.396), a, R(-1.259)), R(1.0)) / (a * fma(R(2.181), a, R(3.535)));
-  /* a < 1.6 ? l : 0 by the sign bit of 1.6 − a: a compare evaluated for both l and v is a pair
-   * that PoCL's SLP pass packs (docs/pocl.md). */
+  /* a < 1.6 ? l : 0 by the sign bit of a − 1.6 (set exactly when a < 1.6): a compare evaluated
+   * for both l and v is a pair that PoCL's SLP pass packs (docs/pocl.md). */
 #if defined(FACET_DOUBLE) && FACET_DOUBLE
-  return as_double(as_long(l) & ~(as_long(R(1.6) - a) >> 63));
+  return as_double(as_long(l) & -(long)(as_ulong(a - R(1.6)) >> 63));
 #else
-  return as_float(as_int(l) & ~(as_int(R(1.6) - a) >> 31));
+  return as_float(as_int(l) & -(int)(as_uint(a - R(1.6)) >> 31));
 #endif
 }
 
