@@ -147,6 +147,16 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
   return r;
 }
 
+bool integrand_has_kinks(const Integral& in) {
+  const Material& m = in.material;
+  const bool kinked_g = in.quantity != FACET_QUANTITY_NDF &&
+                        (m.masking == FACET_MASKING_COOK_TORRANCE || m.masking == FACET_MASKING_COOK_TORRANCE_PRODUCT ||
+                         m.masking == FACET_MASKING_KELEMEN);
+  const bool albedo = in.quantity == FACET_QUANTITY_ALBEDO;
+  return kinked_g || (albedo && m.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY) ||
+         (albedo && m.fresnel == FACET_FRESNEL_DIELECTRIC && m.ior < 1);
+}
+
 Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o,
                                       unsigned start_n) {
   if (!(tol > 0 && std::isfinite(tol)))
@@ -158,10 +168,11 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   const ResolvedMaterial rm = resolve(in.material);
   est.estimator = "quadrature-adaptive";
   double prev[3] = {est.value[0], est.value[1], est.value[2]};
-  // Stop when |Q_n − Q_{n/2}| <= tol and the step before was <= 16 tol: a kinked integrand (the
-  // V-cavity's min) converges erratically, and one small difference can be luck (Blinn-Phong with
-  // Cook-Torrance, α = 0.71: |Q_64 − Q_32| = 7e-7 with Q_64 2.8e-6 off).
-  double previous_err = INFINITY;
+  // Stop when |Q_n − Q_{n/2}| <= tol, and for a kinked integrand only after a step before it of
+  // <= 16 tol: there the rule converges algebraically and erratically, and one small difference
+  // can be luck (Blinn-Phong with Cook-Torrance, α = 0.71: |Q_64 − Q_32| = 7e-7 with Q_64 2.8e-6
+  // off). Smooth integrands converge geometrically, and the extra step would cost 4× for nothing.
+  double previous_err = integrand_has_kinks(in) ? INFINITY : 0;
   for (n *= 2; n <= max_n; n *= 2) {
     const double err = std::max({est.error_estimate[0], est.error_estimate[1], est.error_estimate[2]});
     const double floor = kernel_rounding(o.precision) * std::max({std::abs(est.value[0]), std::abs(est.value[1]),

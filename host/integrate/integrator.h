@@ -78,8 +78,9 @@ class Integrator {
   // no D; furnace of Kelemen masking), std::invalid_argument for an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
-  // Quadrature refined until |Q_n − Q_{n/2}| <= tol and the difference of the step before is
-  // <= 16 tol: n = 32, 64, ... (from the first power of two >= start_n) up to max_n, each step
+  // Quadrature refined until |Q_n − Q_{n/2}| <= tol (and, for an integrand with kinks, the
+  // difference of the step before <= 16 tol): n = 32, 64, ... (from the first power of two
+  // >= start_n) up to max_n, each step
   // reusing the previous rule as its comparison. The estimate
   // is that of the last rule; its error estimate is at least kernel_rounding × |value|, and a tol
   // below that stops the refinement at once.
@@ -106,6 +107,11 @@ class Integrator {
   Runtime& rt_;
   ProgramCache& cache_;
 };
+
+// Whether the integrand has kinks, where a product rule converges only algebraically: the
+// V-cavity's and Kelemen's min(…, 1) in G, Ashikhmin-Shirley's max(n·l, n·v), and total internal
+// reflection (a dielectric with ior < 1).
+bool integrand_has_kinks(const Integral& in);
 
 ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const IntegrateOptions& o);
 

@@ -2,8 +2,9 @@
 // An integral to a tolerance, with an error estimate that two independent estimators stand behind.
 //
 // 1. Adaptive quadrature (deterministic): Q_n against Q_{n/2}, n doubling from 32 (or from the
-//    rule the previous integral of a sweep needed) until |Q_n − Q_{n/2}| <= tol after a step of
-//    at most 16 tol (Integrator::run_to_tolerance); the estimate is that of the rule it returns.
+//    rule the previous integral of a sweep needed) until |Q_n − Q_{n/2}| <= tol (after a step of
+//    at most 16 tol where the integrand has kinks: Integrator::run_to_tolerance); the estimate is
+//    that of the rule it returns.
 // 2. Every other estimator gets a minimum sample count from the lobe (coverage.h) and a cost from
 //    a device-time model fitted to the quadrature's own launches (t = launches · a + points · b).
 //    One whose smallest believable run already costs more than the quadrature cannot win and is
