@@ -12,12 +12,6 @@
 
 namespace facet {
 
-namespace {
-
-double max_of(const double (&v)[3]) { return std::max({v[0], v[1], v[2]}); }
-
-}  // namespace
-
 int ToleranceSweep::wrong() const {
   return int(std::count_if(cases.begin(), cases.end(), [](const auto& c) { return c.wrong; }));
 }
@@ -80,7 +74,7 @@ ToleranceSweep run_tolerance_sweep(Integrator& in, int n, double tol, const Inte
                             : w.quantity == FACET_QUANTITY_FURNACE ? ref::integrate_furnace(w.material, w.o)
                                                                    : ref::integrate_albedo(w.material, w.o);
     c.value = t.estimate.value[0];
-    c.error_estimate = max_of(t.estimate.error_estimate);
+    c.error_estimate = t.estimate.max_error();
     c.reference = r.value, c.reference_error = r.error_estimate;
     c.seconds = t.outcome.seconds, c.seconds_returned = t.estimate.seconds;
     c.reached = t.outcome.reached;

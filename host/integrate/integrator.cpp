@@ -174,10 +174,8 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   // off). Smooth integrands converge geometrically, and the extra step would cost 4× for nothing.
   double previous_err = integrand_has_kinks(in) ? INFINITY : 0;
   for (n *= 2; n <= max_n; n *= 2) {
-    const double err = std::max({est.error_estimate[0], est.error_estimate[1], est.error_estimate[2]});
-    const double floor = kernel_rounding(o.precision) * std::max({std::abs(est.value[0]), std::abs(est.value[1]),
-                                                                  std::abs(est.value[2])});
-    if ((err <= tol && previous_err <= 16 * tol) || tol < floor) break;  // reached, or out of reach
+    const double err = est.max_error();
+    if ((err <= tol && previous_err <= 16 * tol) || est.tol_below_rounding(tol, o.precision)) break;  // or out of reach
     previous_err = err;
     if (in.quantity != FACET_QUANTITY_NDF) {
       in.o = glm::normalize(in.o);

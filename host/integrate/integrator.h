@@ -47,6 +47,11 @@ struct Estimate {
     spread[c] = spread_c;
     error_estimate[c] = std::max(spread_c, kernel_rounding(p) * std::abs(value[c]));
   }
+  double max_error() const { return std::max({error_estimate[0], error_estimate[1], error_estimate[2]}); }
+  // Whether tol is below what the precision's sums can carry for this value (kernel_rounding).
+  bool tol_below_rounding(double tol, Precision p) const {
+    return tol < kernel_rounding(p) * std::max({std::abs(value[0]), std::abs(value[1]), std::abs(value[2])});
+  }
 };
 
 // What to integrate: the quantity, the material, and the outgoing direction o (furnace, albedo).

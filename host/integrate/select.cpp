@@ -16,10 +16,6 @@ namespace {
 constexpr unsigned kMaxRule = 4096;           // Q_4096: 16.8M points
 constexpr size_t kMaxCheckSamples = size_t(1) << 26;
 
-double max_error(const Estimate& e) {
-  return std::max({e.error_estimate[0], e.error_estimate[1], e.error_estimate[2]});
-}
-
 // |d − s| <= 4 × the stochastic one's standard error + its rounding floor + the deterministic
 // one's estimate, per channel. The 4 applies to the spread alone: a floor is a bound, not a σ
 // (float mc-ndf at α = 2e-4 sits 2.3e-6 off with a spread of ~0 and a floor of 4.8e-7).
@@ -41,7 +37,7 @@ bool self_fulfilling(const Integral& what, const Estimator& e) {
 
 Trial trial_of(const Estimate& e, std::string outcome) {
   return {e.estimator, std::move(outcome), e.samples, e.seconds, (e.value[0] + e.value[1] + e.value[2]) / 3,
-          max_error(e)};
+          e.max_error()};
 }
 
 size_t round_up(size_t n, size_t k) { return (n + k - 1) / k * k; }
@@ -69,10 +65,8 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
   // predictions below err towards "cannot win" and the check towards fewer samples.
   const double b = q.seconds / double(q.samples);
   const auto cost = [&](size_t n) { return a + double(n) * b; };
-  const bool q_reached = max_error(q) <= tol;
-  double magnitude = 0;
-  for (double v : q.value) magnitude = std::max(magnitude, std::abs(v));
-  const bool in_reach = tol >= kernel_rounding(o.precision) * magnitude;
+  const bool q_reached = q.max_error() <= tol;
+  const bool in_reach = !q.tol_below_rounding(tol, o.precision);
   out.trials.push_back(trial_of(
       q, q_reached  ? "reaches the tolerance"
          : in_reach ? fmt::format("stops at the {}-node rule short of the tolerance", kMaxRule)
@@ -125,7 +119,7 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
     for (int step = 0; step < 3; ++step) {
       const Estimate e = in.run(what, cand.e, n, step == 0 ? trial_options : o);
       spent += e.seconds, out.seconds += e.seconds;
-      const double err = max_error(e);
+      const double err = e.max_error();
       if (err <= tol) {
         double apart = 0;
         for (int c = 0; c < 3; ++c) apart = std::max(apart, std::abs(e.value[c] - q.value[c]));
@@ -152,7 +146,7 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
   if (winner && q_reached) {  // two estimates within the tolerance that agree: the check is done
     result.estimate = q;
     out.reached = true;
-    out.error_reached = max_error(q);
+    out.error_reached = q.max_error();
     out.check = winner->estimator;
     out.trials.push_back(trial_of(*winner, "check: agrees"));
     out.trials.push_back(trial_of(q, "returned"));
@@ -164,7 +158,7 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
     for (int c = 0; c < 3; ++c)
       result.estimate.error_estimate[c] =
           std::max(winner->error_estimate[c], std::abs(winner->value[c] - q.value[c]));
-    out.error_reached = max_error(result.estimate);
+    out.error_reached = result.estimate.max_error();
     out.reached = out.error_reached <= tol;
     out.check = q.estimator;
     out.trials.push_back(trial_of(result.estimate, out.reached ? "returned" : "returned, short of the tolerance"));
@@ -192,25 +186,25 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
     agreed = agree(q, r, o.precision);
   }
   // Where the rule stops short, RQMC may still get there: grow it to the tolerance.
-  while (in_reach && !(max_error(q) <= tol) && agreed && max_error(r) > tol && n < kMaxCheckSamples) {
+  while (in_reach && !(q.max_error() <= tol) && agreed && r.max_error() > tol && n < kMaxCheckSamples) {
     out.trials.push_back(trial_of(r, "agrees with the quadrature; grown towards the tolerance"));
-    n = std::min(kMaxCheckSamples, round_up(size_t(double(n) * std::clamp(max_error(r) / tol * 1.2, 4.0, 64.0)), 16));
+    n = std::min(kMaxCheckSamples, round_up(size_t(double(n) * std::clamp(r.max_error() / tol * 1.2, 4.0, 64.0)), 16));
     r = in.run(what, check, n, o);
     out.seconds += r.seconds;
     agreed = agree(q, r, o.precision);
   }
 
-  const bool return_q = max_error(q) <= tol || max_error(q) <= max_error(r);
+  const bool return_q = q.max_error() <= tol || q.max_error() <= r.max_error();
   const Estimate& kept = return_q ? q : r;
   const Estimate& other = return_q ? r : q;
   result.estimate = kept;
   out.check = other.estimator;
-  out.reached = agreed && max_error(kept) <= tol;
+  out.reached = agreed && kept.max_error() <= tol;
   if (!agreed)
     for (int c = 0; c < 3; ++c)
       result.estimate.error_estimate[c] = std::max(
           kept.error_estimate[c], std::abs(kept.value[c] - other.value[c]) + other.error_estimate[c]);
-  out.error_reached = max_error(result.estimate);
+  out.error_reached = result.estimate.max_error();
   out.trials.push_back(trial_of(other, agreed ? "check: agrees" : "check: disagrees, the error reached includes it"));
   out.trials.push_back(trial_of(result.estimate, out.reached ? "returned" : "returned, short of the tolerance"));
   return result;

@@ -16,7 +16,7 @@ namespace {
 
 nlohmann::json estimate_json(const Estimate& e, bool rgb) {
   const double v = (e.value[0] + e.value[1] + e.value[2]) / 3;
-  const double err = std::max({e.error_estimate[0], e.error_estimate[1], e.error_estimate[2]});
+  const double err = e.max_error();
   nlohmann::json j{{"value", v}, {"error_estimate", err}, {"samples", e.samples}, {"seconds", e.seconds},
                    {"estimator", e.estimator}};
   if (rgb) {
@@ -37,7 +37,7 @@ nlohmann::json point_json(const Point& p, bool rgb) {
 
 std::string estimate_text(const Estimate& e) {
   return fmt::format("{:.10f} ± {:.2e}  ({} samples, {:.3f} ms, {})", (e.value[0] + e.value[1] + e.value[2]) / 3,
-                     std::max({e.error_estimate[0], e.error_estimate[1], e.error_estimate[2]}), e.samples,
+                     e.max_error(), e.samples,
                      e.seconds * 1e3, e.estimator);
 }
 
