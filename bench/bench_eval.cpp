@@ -5,11 +5,14 @@
 // every Fresnel × diffuse on GGX, and GGX + smith and Beckmann + smith-walter with a conductor
 // (the configurations compared with Mitsuba 3's roughconductor).
 // Prints ratios at the end.
-//   build/bench_eval [--benchmark_filter=REGEX] [--pairs N]
+//   build/bench_eval [--benchmark_filter=REGEX] [--pairs N | --pairs-from FILE]
+// --pairs-from reads the pairs as raw float32 rows lx ly lz vx vy vz (bench/peer_mitsuba writes
+// them, so that facet and Mitsuba time the same pairs).
 // OpenCL times are device execution times (event START..END); the program build and PoCL's
 // first-launch work-group compile happen in an untimed warm-up.
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -36,6 +39,22 @@ Directions random_pairs(size_t n) {
   };
   Directions d;
   for (size_t i = 0; i < n; ++i) d.push(dir(), dir());
+  return d;
+}
+
+// Raw float32 rows lx ly lz vx vy vz; exits naming the file when it is unreadable or ragged.
+Directions pairs_from(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (!f.good() && !f.eof()) bytes.clear();
+  if (bytes.empty() || bytes.size() % (6 * sizeof(float)) != 0) {
+    fmt::print(stderr, "bench_eval: --pairs-from {}: expected a non-empty file of float32 rows lx ly lz vx vy vz\n", path);
+    std::exit(2);
+  }
+  std::vector<float> v(bytes.size() / sizeof(float));
+  std::memcpy(v.data(), bytes.data(), bytes.size());
+  Directions d;
+  for (size_t i = 0; i < v.size(); i += 6) d.push({v[i], v[i + 1], v[i + 2]}, {v[i + 3], v[i + 4], v[i + 5]});
   return d;
 }
 
@@ -69,18 +88,22 @@ const std::string kBaseline = "cpu/scalar/ggx/smith-correlated/schlick";
 
 int main(int argc, char** argv) {
   size_t n = size_t(1) << 22;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--pairs") == 0) {
-      n = std::strtoull(argv[i + 1], nullptr, 10);
+  std::string from;
+  for (int i = 1; i + 1 < argc;)
+    if (std::strcmp(argv[i], "--pairs") == 0 || std::strcmp(argv[i], "--pairs-from") == 0) {
+      if (argv[i][7] == '\0') n = std::strtoull(argv[i + 1], nullptr, 10);
+      else from = argv[i + 1];
       for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
       argc -= 2;
-      break;
+    } else {
+      ++i;
     }
   benchmark::Initialize(&argc, argv);
 
+  const Directions d = from.empty() ? random_pairs(n) : pairs_from(from);
+  n = d.size();
   Session session;
   Evaluator evaluator(session.rt, session.cache);
-  const Directions d = random_pairs(n);
   const DevicePairs pairs(session.rt, d, Precision::Float);
   cl::Buffer out(session.rt.context, CL_MEM_WRITE_ONLY, 3 * n * sizeof(float));
 
