@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   const double spec = kernel_rate(uniform, true), gen = kernel_rate(uniform, false), mixed = kernel_rate(scene, true);
   fmt::print("kernel, 1920x1080, 2 lights (best of 5, device time):\n  specialized (all GGX): {:.1f} Mpixel/s\n"
              "  generic (same scene):  {:.1f} Mpixel/s   specialized/generic {:.2f}x\n"
-             "  demo scene (3 models, only those compiled in): {:.1f} Mpixel/s\n",
-             spec, gen, spec / gen, mixed);
+             "  demo scene (3 models, one launch per model): {:.1f} Mpixel/s   mixed/one model {:.2f}x\n",
+             spec, gen, spec / gen, mixed, mixed / spec);
 
   // End to end.
   std::vector<Frame> fr;

@@ -132,15 +132,21 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     /* The specular lobe through the sampler; the broad lobes (Lambert, Kulla-Conty) through
      * cosine-weighted points from the same (u1, u2): f cosθ / pdf = π f, which integrates a
      * constant exactly and the smooth f_ms with low variance. */
-    /* With a drawn m, evaluate at it (facet_brdf_half): |l + o| = 2 o·m for l = reflect(o, m). */
+    /* A sampler that draws m evaluates at it (facet_brdf_half): |l + o| = 2 o·m for
+     * l = reflect(o, m). Where m.z <= 0, l.z = 2 (o·m) m.z − o.z < 0 and the weight is 0. Chosen
+     * by the sampler, not per lane: both evaluations side by side were twice the work, and their
+     * alike halves a pair that PoCL's SLP pass packs (docs/pocl.md). */
     facet_material spec = mat;
     spec.diffuse = FACET_DIFFUSE_NONE;
     spec.compensate = 0;
-    const real om = v3_dot(o, drawn_m);
-    const int drawn = drawn_m.z > R(0.0);
-    const facet_terms t = drawn ? facet_brdf_half(spec, d, o, drawn_m, clamp(om, (real)FACET_COS_MIN, R(1.0)),
-                                                  R(4.0) * om * om)
-                                : facet_brdf(spec, d, o);
+    const int draws_m = (sampler_id != FACET_SAMPLER_UNIFORM) & (sampler_id != FACET_SAMPLER_COSINE);
+    facet_terms t;
+    if (draws_m) {
+      const real om = v3_dot(o, drawn_m);
+      t = facet_brdf_half(spec, d, o, drawn_m, clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om);
+    } else {
+      t = facet_brdf(spec, d, o);
+    }
     c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
     if ((diffuse_id != FACET_DIFFUSE_NONE) | compensate_id) {
       const v3 lc = sample_cosine_hemisphere(u1, u2);

@@ -92,21 +92,6 @@ FACET_FN real exp_scaled(real y) {
   return fold ? v : v * FACET_SCALE;
 }
 
-/* 2^64 cos^e θ for a unit vector with sin²θ = s2 and cos θ = z. Near the normal, z rounds to within
- * an ulp of 1 and pow(z, e) inherits that error times e (6e-4 at e = 1e4); exp(e/2 · log1p(−s2))
- * keeps the accuracy of s2. Away from the normal (s2 > 1/2) pow(z, e) is accurate until it leaves
- * the normal range; below that exp(ln 2^64 + e ln z) carries its |e ln z| ε condition error (the
- * exponential's own, and a documented exception of `facet check`) but no subnormal rounding. */
-FACET_FN real cos_pow_scaled(real s2, real z, real e) {
-  if (s2 <= R(0.5)) return exp_scaled(R(0.5) * e * log1p(-s2));
-  const real p = pow(z, e);
-  /* Rare, so a branch: the kernels that use this do not vectorize (exp blocks it, docs/pocl.md). */
-  if (p >= (real)FACET_REAL_MIN) return p * FACET_SCALE;
-  return exp_scaled(e * log(fmax(z, (real)FACET_REAL_MIN)));
-}
-
-FACET_FN real cos_pow(real s2, real z, real e) { return cos_pow_scaled(s2, z, e) * FACET_INV_SCALE; }
-
 /* 2^64 exp(−t), and exp(−t) / den without a detour through subnormals: when den < 1, exp(−t)
  * leaves the normal range (t > 87 in float) before the quotient does. */
 FACET_FN real exp_neg_scaled(real t) { return exp_scaled(-t); }

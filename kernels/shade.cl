@@ -17,18 +17,30 @@
 #define FACET_LIGHT_TYPES_USED 3
 #endif
 
-/* out: 4 planes (R, G, B, A); status: one per pixel; aov (when aov_planes > 0): FACET_AOV_LIST. */
+FACET_FN void aov_put(__global float* aov, uint n, uint i, int plane, real v, int lit) {
+  aov[plane * n + i] = lit ? (float)v : 0.0f;
+}
+
+/* Pixels 0 .. count, or with `indexed` the pixels index[0 .. count] (the host's one launch per
+ * model of a scene that mixes models). out: 4 planes (R, G, B, A); status: one per pixel; aov
+ * (when aov_planes > 0): FACET_AOV_LIST. */
 __kernel void facet_shade(__global const float* planes, __constant int* plane_at, int channels,
                           __constant real* materials, __constant int* models, int n_materials,
                           __constant real* lights, int n_lights, real cx, real cy, real cz, uint n,
+                          __global const uint* index, uint count, int indexed,
                           __global float* out, __global uchar* status, int aov_planes, __global float* aov) {
-  const uint i = get_global_id(0);
-  if (i >= n) return;
+  const uint gid = get_global_id(0);
+  if (gid >= count) return;
+  const uint i = indexed ? index[gid] : gid;
   const facet_pixel px = {planes, plane_at, n, i, channels};
   const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
   const int lit = s.status == FACET_STATUS_OK;
   rgb Ld = rgb_splat(R(0.0)), Ls = rgb_splat(R(0.0));
   real sumD = R(0.0), sumG = R(0.0), sumF = R(0.0);
+  /* Unrolled where the count is fixed: PoCL vectorizes only a work-item loop with no loop inside. */
+#ifdef FACET_LIGHT_COUNT
+#pragma unroll
+#endif
   for (int k = 0; k < FACET_LIGHTS_N; ++k) {
     __constant real* L = lights + FACET_LIGHT_FIELD_COUNT * k;
     const int point = (FACET_LIGHT_TYPES_USED == (1 << FACET_LIGHT_POINT)) |
@@ -54,16 +66,16 @@ __kernel void facet_shade(__global const float* planes, __constant int* plane_at
   out[3 * n + i] = lit ? 1.0f : 0.0f;
   status[i] = (uchar)s.status;
   if (aov_planes > 0) {
-    float vals[FACET_AOV_COUNT];
-    vals[FACET_AOV_DIFFUSE_R] = (float)Ld.r;
-    vals[FACET_AOV_DIFFUSE_G] = (float)Ld.g;
-    vals[FACET_AOV_DIFFUSE_B] = (float)Ld.b;
-    vals[FACET_AOV_SPECULAR_R] = (float)Ls.r;
-    vals[FACET_AOV_SPECULAR_G] = (float)Ls.g;
-    vals[FACET_AOV_SPECULAR_B] = (float)Ls.b;
-    vals[FACET_AOV_D] = (float)sumD;
-    vals[FACET_AOV_G] = (float)sumG;
-    vals[FACET_AOV_F] = (float)sumF;
-    for (int k = 0; k < FACET_AOV_COUNT; ++k) aov[k * n + i] = lit ? vals[k] : 0.0f;
+    /* Plane by plane, not through an array: a private array's adjacent stores are what PoCL's SLP
+     * pass packs (docs/pocl.md). */
+    aov_put(aov, n, i, FACET_AOV_DIFFUSE_R, Ld.r, lit);
+    aov_put(aov, n, i, FACET_AOV_DIFFUSE_G, Ld.g, lit);
+    aov_put(aov, n, i, FACET_AOV_DIFFUSE_B, Ld.b, lit);
+    aov_put(aov, n, i, FACET_AOV_SPECULAR_R, Ls.r, lit);
+    aov_put(aov, n, i, FACET_AOV_SPECULAR_G, Ls.g, lit);
+    aov_put(aov, n, i, FACET_AOV_SPECULAR_B, Ls.b, lit);
+    aov_put(aov, n, i, FACET_AOV_D, sumD, lit);
+    aov_put(aov, n, i, FACET_AOV_G, sumG, lit);
+    aov_put(aov, n, i, FACET_AOV_F, sumF, lit);
   }
 }

@@ -67,7 +67,9 @@ FACET_INLINE int pixel_values_ok(facet_pixel px) {
 /* The frame from the normal (|n|² = nlen2 > 0), and the tangent channel made orthogonal to it
  * (Gram-Schmidt) where there is one. */
 FACET_INLINE void pixel_frame(facet_pixel px, real nlen2, facet_surface* s) {
-  const real inv_n = rsqrt(nlen2);
+  /* sqrt(1/x), not rsqrt: the normal's rsqrt beside the view's (normalized) was a pair that
+   * PoCL's SLP pass packs (docs/pocl.md). */
+  const real inv_n = sqrt(R(1.0) / nlen2);
   s->N = v3_make(AT(NORMAL, 0) * inv_n, AT(NORMAL, 1) * inv_n, AT(NORMAL, 2) * inv_n);
   basis(s->N, &s->T, &s->B);
   if (HAS(TANGENT)) {

@@ -71,7 +71,22 @@ TEST(CallFree, Log) {
     const float x = 1.0f + float(i) * 0x1p-20f;
     worst = std::max(worst, ulps(cf_log(x), std::log(double(x))));
   }
-  EXPECT_LE(worst, 2.0) << worst;
+  std::cout << "worst ulp: log " << worst << "\n";
+  EXPECT_LE(worst, 1.0) << worst;
+}
+
+TEST(CallFree, Log1m) {  // ln(1 − s) on [0, ½], densest near 0 and around the switch at 1 − √½
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> e(std::log(1e-30), std::log(0.5)), u(0.28, 0.31);
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const float s = float(i % 2 ? std::exp(e(rng)) : u(rng));
+    worst = std::max(worst, ulps(cf_log1m(s), std::log1p(-double(s))));
+  }
+  for (float s : {0.0f, 0.5f, 0.29289322f, std::nextafter(0.29289322f, 1.0f)})
+    worst = std::max(worst, ulps(cf_log1m(s), std::log1p(-double(s))));
+  std::cout << "worst ulp: log1m " << worst << "\n";
+  EXPECT_LE(worst, 1.0) << worst;
 }
 
 TEST(CallFree, Log1pExpm1Asinh) {
@@ -88,9 +103,23 @@ TEST(CallFree, Log1pExpm1Asinh) {
     w_asinh = std::max(w_asinh, ulps(cf_asinh(y), std::asinh(double(y))));
   }
   std::cout << "worst ulp: log1p " << w_log1p << ", expm1 " << w_expm1 << ", asinh " << w_asinh << "\n";
-  EXPECT_LE(w_log1p, 4.0) << w_log1p;
+  EXPECT_LE(w_log1p, 3.0) << w_log1p;
   EXPECT_LE(w_expm1, 3.0) << w_expm1;
   EXPECT_LE(w_asinh, 2.0) << w_asinh;
+}
+
+TEST(CallFree, Atan2) {  // y >= 0, x of either sign, over float's exponent range and near the axes
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> e(std::log(1e-30), std::log(1e30)), u(-1, 1);
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const float y = float(std::exp(e(rng))), x = float((i % 3 ? std::exp(e(rng)) : std::abs(u(rng)) * y) * (i % 2 ? 1 : -1));
+    worst = std::max(worst, ulps(cf_atan2_pos(y, x), std::atan2(double(y), double(x))));
+  }
+  for (float y : {0.0f, 1.0f})
+    for (float x : {0.0f, 1.0f, -1.0f}) worst = std::max(worst, ulps(cf_atan2_pos(y, x), std::atan2(double(y), double(x))));
+  std::cout << "worst ulp: atan2 " << worst << "\n";
+  EXPECT_LE(worst, 2.0) << worst;
 }
 
 TEST(CallFree, Erfc) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -159,6 +160,32 @@ TEST(ShadeBlender, GenericKernelGivesTheSameImage) {
   ASSERT_EQ(x.rgba.size(), y.rgba.size());
   for (size_t i = 0; i < x.rgba.size(); ++i)
     ASSERT_NEAR(x.rgba[i], y.rgba[i], 1e-5f * std::max(1.0f, std::abs(y.rgba[i]))) << "value " << i;
+}
+
+// A scene that mixes models is shaded one model at a time over sorted pixels: the same image and
+// the same statuses as the generic kernel, with background, unknown and non-finite ids mixed in.
+TEST(ShadeBlender, MixedModelsSortedByModelGiveTheGenericImage) {
+  const Scene scene = read_scene(kData + "material_row.scene.json");
+  GBuffer g = read_gbuffer(kData + "material_row.exr", scene.channels);
+  std::vector<float>& ids = g.planes.at(Role::Material)[0];
+  for (size_t i = 0; i < ids.size(); i += 97) ids[i] = float(i % 3 == 0 ? 0 : i % 3 == 1 ? 999 : NAN);
+  std::set<facet_ndf> ndfs;
+  for (const auto& [id, m] : scene.materials) ndfs.insert(m.ndf);
+  ASSERT_GE(ndfs.size(), 2u) << "the scene must mix models";
+  Shader shader(runtime(), programs());
+  ShadeOptions spec, gen;
+  gen.specialized = false;
+  spec.aovs = gen.aovs = true;
+  const ShadeResult x = shader.shade(scene, g, spec), y = shader.shade(scene, g, gen);
+  EXPECT_NE(x.variant.find("one launch per model"), std::string::npos) << x.variant;
+  ASSERT_EQ(x.status, y.status);
+  size_t lit = 0;
+  for (uint8_t st : x.status) lit += st == FACET_STATUS_OK;
+  EXPECT_GT(lit, 5000u);  // the spheres of the row (the rest is background)
+  for (size_t i = 0; i < x.rgba.size(); ++i)
+    ASSERT_NEAR(x.rgba[i], y.rgba[i], 1e-5f * std::max(1.0f, std::abs(y.rgba[i]))) << "value " << i;
+  for (size_t i = 0; i < x.aov.size(); ++i)
+    ASSERT_NEAR(x.aov[i], y.aov[i], 1e-5f * std::max(1.0f, std::abs(y.aov[i]))) << "aov value " << i;
 }
 
 // Per-pixel parameters against the double reference: roughness, metallic + base color,

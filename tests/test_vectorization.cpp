@@ -4,7 +4,8 @@
 // vectors), unless that variant is in kKnownScalar (the known debt, which may only shrink: a
 // listed variant that vectorizes is printed for removal). Not a timing test. FACET_VECTORIZATION_FULL=1 builds every NDF × masking × Fresnel × diffuse in both
 // precisions; the default set (CI) is every NDF × masking with Schlick, every Fresnel × diffuse
-// on GGX, and integrate for every quantity × estimator. Only PoCL is checked.
+// on GGX, integrate for every quantity × estimator on GGX and the albedo on every NDF, and shade
+// for a one-model scene of every NDF and a scene that mixes them. Only PoCL is checked.
 // FACET_VECTORIZATION_LIST=FILE appends the scalar variants to FILE in the list's format.
 #include <unistd.h>
 
@@ -25,6 +26,7 @@
 #include "eval/evaluator.h"
 #include "integrate/integrator.h"
 #include "integrate/quantities.h"
+#include "shade/shader.h"
 #include "support/device.h"
 
 namespace fs = std::filesystem;
@@ -62,7 +64,7 @@ Outcome read_ir(const fs::path& bc) {
   Outcome o;
   if (!f) return {false, "llvm-dis-15 failed"};
   std::set<std::string> calls;
-  bool wide = false, narrow = false;
+  bool wide = false, narrow = false, branch_table = false;
   static const std::regex call(R"(call [^@]*@([A-Za-z_][A-Za-z_0-9.]*)\()");
   std::array<char, 4096> line;
   while (fgets(line.data(), line.size(), f)) {
@@ -71,6 +73,7 @@ Outcome read_ir(const fs::path& bc) {
       if (l.find(w) != std::string::npos) wide = true;
     if (l.rfind("define", 0) == 0 || l.rfind("declare", 0) == 0 || l.rfind("@", 0) == 0) continue;  // not code
     if (l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) narrow = true;
+    if (l.find(" switch ") != std::string::npos) branch_table = true;  // "loop contains a switch statement"
     std::smatch m;
     if (std::regex_search(l, m, call)) {
       const std::string name = m[1].str();
@@ -82,7 +85,8 @@ Outcome read_ir(const fs::path& bc) {
   pclose(f);
   for (const auto& c : calls) o.reasons += (o.reasons.empty() ? "" : ", ") + ("call " + c);
   if (narrow) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "2-wide vectors (SLP)";
-  o.vectorized = wide && calls.empty() && !narrow;
+  if (branch_table) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "switch (not if-converted)";
+  o.vectorized = wide && calls.empty() && !narrow && !branch_table;
   if (!wide && o.reasons.empty()) o.reasons = "no wide arithmetic";
   return o;
 }
@@ -207,10 +211,16 @@ TEST(Vectorization, IntegrateKernels) {
   Integrator in(runtime(), programs());
   std::vector<Material> models(1);  // GGX / smith-correlated / Schlick
   if (full()) models = eval_materials();
+  for (int n = 0; n < FACET_NDF_COUNT && !full(); ++n) {  // the albedo of every NDF, its usual masking
+    Material m;
+    m.ndf = facet_ndf(n), m.masking = FACET_NDF_IS_LOBE(n) ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED;
+    if (n != FACET_NDF_GGX) models.push_back(m);
+  }
   for (const Material& m : models)
     for (int q = 0; q < FACET_QUANTITY_COUNT; ++q) {
       if (FACET_NDF_IS_LOBE(m.ndf) && q != FACET_QUANTITY_ALBEDO) continue;
       if (q == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN) continue;
+      if (!full() && m.ndf != FACET_NDF_GGX && q != FACET_QUANTITY_ALBEDO) continue;
       for (const Estimator& e : all_estimators()) {
         const std::string variant = fmt::format("integrate {} {} {}", model_label(m), quantity_names()[q], e.name());
         guard.record(variant, probe.run([&] {
@@ -218,6 +228,56 @@ TEST(Vectorization, IntegrateKernels) {
         }));
       }
     }
+  guard.expect_clean();
+}
+
+// A 64 × 2 G-buffer facing the camera: normals tilted by up to 0.9 rad, material ids 1 and 2
+// alternating (a one-material scene maps both to the same model).
+GBuffer small_gbuffer() {
+  GBuffer g;
+  g.width = 64, g.height = 2;
+  const size_t n = 128;
+  std::vector<std::vector<float>> N(3, std::vector<float>(n)), P(3, std::vector<float>(n, 0.f)),
+      M(1, std::vector<float>(n));
+  for (size_t i = 0; i < n; ++i) {
+    const double th = 0.9 * double(i) / n, ph = 0.7 * double(i);
+    N[0][i] = float(std::sin(th) * std::cos(ph)), N[1][i] = float(std::sin(th) * std::sin(ph)), N[2][i] = float(std::cos(th));
+    P[0][i] = float(i % 64) / 64.f - 0.5f, P[1][i] = float(i / 64) - 0.5f;
+    M[0][i] = float(1 + i % 2);
+  }
+  g.planes = {{Role::Normal, N}, {Role::Position, P}, {Role::Material, M}};
+  return g;
+}
+
+std::string material_json(int ndf) {
+  const bool lobe = FACET_NDF_IS_LOBE(ndf);
+  return fmt::format(R"({{"ndf": "{}", "masking": "{}", "fresnel": "schlick"}})", ndf_name(facet_ndf(ndf)),
+                     lobe ? "none" : "smith-correlated");
+}
+
+Scene scene_of(const std::string& materials) {
+  return parse_scene(R"({"camera": {"position": [0.3, -2, 3]},
+      "lights": [{"type": "directional", "direction": [0.3, 0.2, 1], "irradiance": [2, 1.5, 1]},
+                 {"type": "point", "position": [-1, 1, 2], "intensity": 5}],
+      "materials": {)" + materials + "}}",
+                     "vectorization.json");
+}
+
+TEST(Vectorization, ShadeKernels) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Shader shader(runtime(), programs());
+  const GBuffer g = small_gbuffer();
+  for (int n = 0; n < FACET_NDF_COUNT; ++n) {  // one model: specialized to it
+    const Scene s = scene_of(fmt::format(R"("1": {0}, "2": {0})", material_json(n)));
+    guard.record(fmt::format("shade {}", ndf_name(facet_ndf(n))), probe.run([&] { shader.shade(s, g); }));
+  }
+  for (int n = 0; n < FACET_NDF_COUNT; ++n) {  // GGX beside each other model: the model switch
+    if (n == FACET_NDF_GGX) continue;
+    const Scene s = scene_of(fmt::format(R"("1": {}, "2": {})", material_json(FACET_NDF_GGX), material_json(n)));
+    guard.record(fmt::format("shade ggx+{}", ndf_name(facet_ndf(n))), probe.run([&] { shader.shade(s, g); }));
+  }
   guard.expect_clean();
 }
 

@@ -27,6 +27,21 @@ int channel_bits(const GBuffer& g, std::string* names) {
 
 }  // namespace
 
+std::vector<ModelGroup> model_groups(const Scene& s) {
+  std::vector<ModelGroup> out;
+  for (const auto& [id, m] : s.materials) {
+    auto same = [&](const ModelGroup& grp) {
+      const Material& f = s.materials.at(grp.ids.front());
+      return f.ndf == m.ndf && f.masking == m.masking && f.fresnel == m.fresnel;
+    };
+    auto it = std::find_if(out.begin(), out.end(), same);
+    if (it == out.end())
+      it = out.insert(out.end(), {fmt::format("{}/{}/{}", ndf_name(m.ndf), masking_name(m.masking), fresnel_name(m.fresnel)), {}});
+    it->ids.push_back(id);
+  }
+  return out;
+}
+
 ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description, const GBuffer* g) {
   ProgramKey key;
   key.source = "shade.cl";
@@ -46,17 +61,11 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
                    {"FACET_FRESNEL", std::to_string(first.fresnel)}};
     what = fmt::format("{}/{}/{}", ndf_name(first.ndf), masking_name(first.masking), fresnel_name(first.fresnel));
   } else {
-    int ndfs = 0, maskings = 0, fresnels = 0;
+    // Shader::shade sorts the pixels by model and launches the key of each (model_groups).
     std::string models;
-    for (const auto& [id, m] : s.materials) {
-      ndfs |= 1 << m.ndf, maskings |= 1 << m.masking, fresnels |= 1 << m.fresnel;
-      models += fmt::format("{}{}: {}", models.empty() ? "" : ", ", id, model_label(m));
-    }
-    // The metallic workflow's F0 goes through Schlick's Fresnel (kernels/surface.h).
-    if (!g || g->has(Role::Metallic)) fresnels |= 1 << FACET_FRESNEL_SCHLICK;
-    key.defines = {{"FACET_NDF_SET", std::to_string(ndfs)}, {"FACET_MASKING_SET", std::to_string(maskings)},
-                   {"FACET_FRESNEL_SET", std::to_string(fresnels)}};
-    what = fmt::format("materials {} (only these models compiled in, chosen per pixel)", models);
+    for (const auto& grp : model_groups(s))
+      models += fmt::format("{}{} (ids {})", models.empty() ? "" : "; ", grp.label, fmt::join(grp.ids, ", "));
+    what = fmt::format("one launch per model: {}", models);
   }
   int types = 0;
   for (const auto& l : s.lights) types |= 1 << l.type;
@@ -165,14 +174,50 @@ std::vector<float> light_records(const Scene& scene) {
 
 }  // namespace
 
+namespace {
+
+// One launch: a program, and the pixels it shades (all of them when `index` is empty).
+struct Launch {
+  ProgramKey key;
+  std::vector<cl_uint> index;
+};
+
+// A scene that mixes models gets one launch per model over the pixels of its materials, each
+// specialized to that model: PoCL vectorizes a kernel with one model, while the per-pixel choice
+// of the mixed kernel is a switch, which its loop vectorizer does not if-convert (docs/pocl.md).
+// Pixels of no scene material (background, unknown ids, non-finite ids) go with the first model;
+// the kernel gives them their status.
+std::vector<Launch> plan_launches(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
+  const std::vector<ModelGroup> groups = model_groups(scene);
+  if (!o.specialized || groups.size() < 2 || !g.has(Role::Material)) return {{shade_program_key(scene, o, nullptr, &g), {}}};
+  std::vector<Launch> out(groups.size());
+  std::vector<int> group_of(size_t(scene.materials.rbegin()->first) + 1, 0);
+  for (size_t k = 0; k < groups.size(); ++k) {
+    Scene part = scene;
+    part.materials.clear();
+    for (int id : groups[k].ids) part.materials[id] = scene.materials.at(id), group_of[size_t(id)] = int(k);
+    out[k].key = shade_program_key(part, o, nullptr, &g);
+  }
+  const std::vector<float>& ids = g.planes.at(Role::Material)[0];
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const float v = ids[i];  // the kernel's (int) conversion, where it is defined
+    const int k = v >= 0.0f && v < float(group_of.size()) ? group_of[size_t(v)] : 0;
+    out[size_t(k)].index.push_back(cl_uint(i));
+  }
+  out.erase(std::remove_if(out.begin() + 1, out.end(), [](const Launch& l) { return l.index.empty(); }), out.end());
+  return out;
+}
+
+}  // namespace
+
 ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
   if (g.has(Role::Metallic) && !g.has(Role::BaseColor))
     throw std::runtime_error("the G-buffer has a metallic channel but no base color");
   ShadeResult r;
   r.width = g.width, r.height = g.height;
   const size_t n = g.pixels();
-  const cl::Program& program = cache_.get(shade_program_key(scene, o, &r.variant, &g));
-  cl::Kernel k(program, "facet_shade");
+  shade_program_key(scene, o, &r.variant, &g);
+  const std::vector<Launch> launches = plan_launches(scene, g, o);
 
   InputPlanes in;
   gather_planes(scene, g, in);
@@ -187,31 +232,42 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
     return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]),
                       const_cast<void*>(static_cast<const void*>(v.data())));
   };
-  // Kept alive until the kernel ran: setArg does not retain them.
+  // Kept alive until the kernels ran: setArg does not retain them.
   const cl::Buffer plane_at = input(in.plane_at), mbuf = input(materials), mod = input(models), lbuf = input(lights);
   const int aov_planes = o.aovs ? FACET_AOV_COUNT : 0;
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
   cl::Buffer status(rt_.context, CL_MEM_WRITE_ONLY, n);
   cl::Buffer aov(rt_.context, CL_MEM_WRITE_ONLY, std::max(1, aov_planes) * n * sizeof(float));
-  // The arguments of kernels/shade.cl's facet_shade, in order.
-  int a = 0;
-  k.setArg(a++, planes);
-  k.setArg(a++, plane_at);
-  k.setArg(a++, cl_int(channel_bits(g, nullptr)));
-  k.setArg(a++, mbuf);
-  k.setArg(a++, mod);
-  k.setArg(a++, cl_int(models.size() / FACET_MODEL_FIELD_COUNT));
-  k.setArg(a++, lbuf);
-  k.setArg(a++, cl_int(scene.lights.size()));
-  for (double c : scene.camera) k.setArg(a++, float(c));
-  k.setArg(a++, cl_uint(n));
-  k.setArg(a++, out);
-  k.setArg(a++, status);
-  k.setArg(a++, cl_int(aov_planes));
-  k.setArg(a++, aov);
-  const size_t local = 128, global = (n + local - 1) / local * local;
-  cl::Event ev;
-  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &ev);
+  std::vector<cl::Buffer> indices;
+  std::vector<cl::Event> events;
+  for (const Launch& l : launches) {
+    cl::Kernel k(cache_.get(l.key), "facet_shade");
+    const bool indexed = !l.index.empty();
+    indices.push_back(indexed ? input(l.index) : input(std::vector<cl_uint>{0}));
+    const size_t count = indexed ? l.index.size() : n;
+    // The arguments of kernels/shade.cl's facet_shade, in order.
+    int a = 0;
+    k.setArg(a++, planes);
+    k.setArg(a++, plane_at);
+    k.setArg(a++, cl_int(channel_bits(g, nullptr)));
+    k.setArg(a++, mbuf);
+    k.setArg(a++, mod);
+    k.setArg(a++, cl_int(models.size() / FACET_MODEL_FIELD_COUNT));
+    k.setArg(a++, lbuf);
+    k.setArg(a++, cl_int(scene.lights.size()));
+    for (double c : scene.camera) k.setArg(a++, float(c));
+    k.setArg(a++, cl_uint(n));
+    k.setArg(a++, indices.back());
+    k.setArg(a++, cl_uint(count));
+    k.setArg(a++, cl_int(indexed));
+    k.setArg(a++, out);
+    k.setArg(a++, status);
+    k.setArg(a++, cl_int(aov_planes));
+    k.setArg(a++, aov);
+    const size_t local = 128, global = std::max<size_t>(1, (count + local - 1) / local) * local;
+    events.emplace_back();
+    rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &events.back());
+  }
   r.rgba.resize(4 * n);
   r.status.resize(n);
   rt_.queue.enqueueReadBuffer(out, CL_FALSE, 0, 4 * n * sizeof(float), r.rgba.data());
@@ -221,7 +277,7 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
     rt_.queue.enqueueReadBuffer(aov, CL_FALSE, 0, r.aov.size() * sizeof(float), r.aov.data());
   }
   rt_.queue.finish();
-  r.seconds = event_seconds(ev);
+  for (const cl::Event& ev : events) r.seconds += event_seconds(ev);
   r.bad_normals = size_t(std::count(r.status.begin(), r.status.end(), uint8_t(FACET_STATUS_BAD_NORMAL)));
   r.bad_values = size_t(std::count(r.status.begin(), r.status.end(), uint8_t(FACET_STATUS_BAD_VALUE)));
   return r;

@@ -27,9 +27,18 @@ struct ShadeResult {
   std::string variant;      // what the kernel was specialized to
 };
 
+// The scene's materials grouped by model (ndf, masking, Fresnel), in id order: label and ids.
+struct ModelGroup {
+  std::string label;
+  std::vector<int> ids;
+};
+std::vector<ModelGroup> model_groups(const Scene& s);
+
 // The program key for a scene and the channels a frame has: specialized to the light count, the
-// light types, the channels present, and (when every material shares them) ndf, masking and Fresnel.
-// g may be null (no channels known yet: they stay run-time flags).
+// light types, the channels present, and ndf, masking and Fresnel when every material shares them.
+// A scene that mixes models is shaded one model at a time (Shader::shade sorts the pixels), each
+// with the key of the scene cut down to that model's materials; for it, this key is only the
+// description. g may be null (no channels known yet: they stay run-time flags).
 ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string* description = nullptr,
                              const GBuffer* g = nullptr);
 

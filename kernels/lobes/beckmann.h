@@ -42,12 +42,13 @@ FACET_INLINE real beckmann_lambda(v3 w, real ax, real ay) { /* inlined: masking.
 FACET_INLINE real beckmann_lambda_walter(v3 w, real ax, real ay) {
   const real a = beckmann_a(w, ax, ay);
   const real l = fma(a, fma(R(0.396), a, R(-1.259)), R(1.0)) / (a * fma(R(2.181), a, R(3.535)));
-  /* a < 1.6 ? l : 0 by the sign bit of a − 1.6 (set exactly when a < 1.6): a compare evaluated
-   * for both l and v is a pair that PoCL's SLP pass packs (docs/pocl.md). */
+  /* a < 1.6 ? l : 0 as l times the sign bit of a − 1.6 (set exactly when a < 1.6). Neither a
+   * compare nor a mask: LLVM turns both into icmp, and the icmp for l beside the one for v is a
+   * pair that PoCL's SLP pass packs (docs/pocl.md). */
 #if defined(FACET_DOUBLE) && FACET_DOUBLE
-  return as_double(as_long(l) & -(long)(as_ulong(a - R(1.6)) >> 63));
+  return l * (real)(as_ulong(a - R(1.6)) >> 63);
 #else
-  return as_float(as_int(l) & -(int)(as_uint(a - R(1.6)) >> 31));
+  return l * (real)(as_uint(a - R(1.6)) >> 31);
 #endif
 }
 

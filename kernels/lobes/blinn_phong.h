@@ -4,10 +4,10 @@
 #ifndef FACET_LOBES_BLINN_PHONG_H
 #define FACET_LOBES_BLINN_PHONG_H
 #include "widths.h"
-#include "../math/callfree.h"
+#include "../math/cos_pow.h"
 
 /* 2^64 D (real.h: FACET_SCALE). */
-FACET_FN real blinn_phong_D_scaled(v3 h, real e) {
+FACET_INLINE real blinn_phong_D_scaled(v3 h, real e) { /* inlined: a call keeps the loop scalar */
   return (e + R(2.0)) * (R(0.5) * FACET_INV_PI) * cos_pow_scaled(h.x * h.x + h.y * h.y, h.z, e);
 }
 
@@ -15,7 +15,7 @@ FACET_FN real blinn_phong_D(v3 h, real e) { return blinn_phong_D_scaled(h, e) * 
 
 /* cos θ = u^(1/(e+2)) samples D·cos exactly (Walter 2007, eq. 31); pdf D·cos. */
 FACET_FN v3 blinn_phong_sample(real u1, real u2, real e) {
-  const real z = pow(u1, R(1.0) / (e + R(2.0)));
+  const real z = exp(cf_log(u1) / (e + R(2.0))); /* u1^(1/(e+2)); u1 = 0 gives FLT_MIN^(1/(e+2)) */
   const real r = sqrt(fmax(R(0.0), R(1.0) - z * z));
   real s, c;
   cf_sincos_turns(u2, &s, &c);

@@ -1,8 +1,8 @@
 /* The Gaussian NDF of Cook & Torrance 1982 (eq. 10 there):  D(h) = c · exp(−(θh/m)²).
  * θh comes from atan2(|h_xy|, hz), which stays accurate near the normal where acos(hz) does not.
- * It stays the builtin (a call: the Gaussian's work-item loop stays scalar): D's condition number
- * 2θ²/m² turns each ulp of θ into hundreds of ulp of D where D is subnormal, and a call-free atan2
- * within 2.3 ulp failed test_stability's bound there, which the builtin's ~1 ulp meets.
+ * D's condition number 2θ²/m² turns each ulp of θ into hundreds of ulp of D where D is
+ * subnormal, so the call-free atan2 (callfree.h) is held to under 1.4 ulp, which meets
+ * test_stability's bound there.
  * c has no closed form: it makes ∫ D (n·h) dω = 1. Its Smith masking and its sampler are
  * Beckmann's at α = m (the lobes agree to O(m²) for small m). */
 #ifndef FACET_LOBES_GAUSSIAN_H
@@ -12,7 +12,7 @@
 
 /* 2^64 D (real.h: FACET_SCALE). */
 FACET_FN real gaussian_D_scaled(v3 h, real m, real c) {
-  const real theta = atan2(sqrt(h.x * h.x + h.y * h.y), h.z);
+  const real theta = cf_atan2_pos(sqrt(h.x * h.x + h.y * h.y), h.z);
   return c * exp_neg_scaled(sqr(theta / m));
 }
 

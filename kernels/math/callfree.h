@@ -1,11 +1,11 @@
 /* Elementary functions without a call. PoCL's kernel library keeps sin, cos (their argument
- * reduction), log, log1p, expm1 and asinh out of line, and one call left in a kernel keeps its
+ * reduction), log, log1p, expm1, asinh and pow out of line, and one call left in a kernel keeps its
  * work-item loop scalar (docs/pocl.md); these are branch-free and inline. exp, sqrt, rint, fma
  * and the bit casts are inlined by PoCL and stay builtins. The double kernels, which exist for
  * accuracy and not for speed, keep the builtins. Error bounds (float, against the double
  * builtins over their whole input ranges, tests/test_callfree.cpp): cf_sincos_turns 2 ulp of 1,
- * cf_log 2 ulp, cf_log1p 4 ulp (3.3 measured), cf_expm1 3 ulp (2.8), cf_asinh 2 ulp (1.1),
- * cf_erfc_pos 7 ulp (6.7). */
+ * cf_log 1 ulp (0.74 measured), cf_log1m 1 ulp (0.83), cf_log1p 3 ulp (2.4), cf_expm1 3 ulp (2.1),
+ * cf_asinh 2 ulp (1.02), cf_erfc_pos 7 ulp (6.7). */
 #ifndef FACET_MATH_CALLFREE_H
 #define FACET_MATH_CALLFREE_H
 #include "../real.h"
@@ -18,9 +18,11 @@ FACET_INLINE void cf_sincos_turns(real t, real* s, real* c) {
 }
 FACET_INLINE real cf_log(real x) { return log(x); }
 FACET_INLINE real cf_log1p(real x) { return log1p(x); }
+FACET_INLINE real cf_log1m(real s) { return log1p(-s); }
 FACET_INLINE real cf_expm1(real x) { return expm1(x); }
 FACET_INLINE real cf_asinh(real x) { return asinh(x); }
 FACET_INLINE real cf_erfc_pos(real x) { return erfc(x); }
+FACET_INLINE real cf_atan2_pos(real y, real x) { return atan2(y, x); }
 
 #else
 
@@ -43,20 +45,33 @@ FACET_INLINE void cf_sincos_turns(real t, real* s, real* c) {
   *c = ((q + 1) & 2) ? -cc : cc;
 }
 
-/* ln x for x > 0 (0 gives ln FLT_MIN, not −inf; callers never pass it): x = m 2^e with
- * m ∈ [√½, √2) from the bits, ln m = 2 atanh(s), s = (m − 1)/(m + 1), |s| <= 0.172, by its series
- * to s⁹ (error < 2e-9 relative), and e ln 2 in two parts so that it adds exactly. */
+/* ln(1 + f) + k ln 2 for 1 + f ∈ [√½, √2), f exact: s = f/(2 + f), ln(1 + f) = 2 atanh(s) =
+ * f − hfsq + s (hfsq + R(s²)) with hfsq = f²/2, in the arrangement of FreeBSD's e_logf.c (fdlibm),
+ * whose rounding errors stay below an ulp; R by Horner (fdlibm's two halves are an SLP pair). */
+FACET_INLINE real cf_log_reduced(real f, real k) {
+  const real s = f / (R(2.0) + f), z = s * s;
+  const real r = z * fma(z, fma(z, fma(z, R(0.24279078841), R(0.28498786688)), R(0.40000972152)), R(0.66666662693));
+  const real hfsq = R(0.5) * f * f;
+  return fma(k, R(6.9313812256e-01), ((s * (hfsq + r) + k * R(9.0580006145e-06)) - hfsq) + f);
+}
+
+/* ln x for x > 0 (0 gives ln FLT_MIN, not −inf; callers never pass it): x = m 2^k with
+ * m ∈ [√½, √2) from the bits, f = m − 1 exact. */
 FACET_INLINE real cf_log(real x) {
   const int bits = as_int(fmax(x, (real)FACET_REAL_MIN));
-  int e = ((bits >> 23) & 0xff) - 127;
+  int k = ((bits >> 23) & 0xff) - 127;
   real m = as_float((bits & 0x007fffff) | 0x3f800000);
   const int big = m > R(1.41421356);
   m = big ? R(0.5) * m : m;
-  e += big;
-  const real s = (m - R(1.0)) / (m + R(1.0)), s2 = s * s;
-  const real p = s2 * fma(s2, fma(s2, fma(s2, R(2.0) / R(9.0), R(2.0) / R(7.0)), R(0.4)), R(2.0) / R(3.0));
-  const real ef = (real)e;
-  return fma(ef, R(0.693145752), fma(s, p, R(2.0) * s) + ef * R(1.42860677e-6));
+  k += big;
+  return cf_log_reduced(m - R(1.0), (real)k);
+}
+
+/* ln(1 − s) for s ∈ [0, ½] without rounding 1 − s: f = −s below 1 − √½, and above it
+ * 2(1 − s) = 1 + f with f = 1 − 2s, exact by Sterbenz's lemma. */
+FACET_INLINE real cf_log1m(real s) {
+  const int big = s > R(0.29289322);
+  return cf_log_reduced(big ? R(1.0) - R(2.0) * s : -s, big ? R(-1.0) : R(0.0));
 }
 
 /* ln(1 + x) for x > −1, accurate for small |x|: with w = 1 + x rounded, ln w · x/(w − 1) corrects
@@ -92,6 +107,23 @@ FACET_INLINE real cf_erfc_pos(real x) {
   /* Past x = 10 erfc is below float's range, and lo (up to ulp(x²)) could overflow exp. The two
    * exps multiply through an fma (mul_unpaired, real.h): as a product they are a pair for SLP. */
   return hi < R(100.0) ? t * mul_unpaired(exp(-hi), exp(p - lo)) : R(0.0);
+}
+
+/* atan2(y, x) for y >= 0 (an angle in [0, π]): t = min/max of y and |x|, so t ∈ [0, 1] and
+ * atan t = t + t³ P(t²) with P of degree 8, a relative-error fit on [0, 1] (2.6e-9 before float
+ * rounding); then π/2 − atan t where y > |x|, π − that where x < 0, with π/2 and π in two parts. */
+FACET_INLINE real cf_atan2_pos(real y, real x) {
+  const real ax = fabs(x);
+  const int steep = y > ax;
+  const real t = (steep ? ax : y) / fmax(steep ? y : ax, (real)FACET_REAL_MIN);
+  const real z = t * t;
+  const real p = fma(z, fma(z, fma(z, fma(z, fma(z, fma(z, fma(z, fma(z, R(-0.0017936190124601126), R(0.010914593935012817)),
+                                                                   R(-0.0311778262257576)), R(0.05795757472515106)),
+                                                 R(-0.0840344950556755)), R(0.10952185839414597)),
+                               R(-0.14264242351055145)), R(0.19998548924922943)), R(-0.33333298563957214));
+  const real a = fma(t * z, p, t);
+  const real b = steep ? R(1.57079637) - (a + R(4.37113883e-8)) : a; /* π/2 = 1.57079637 − 4.37e-8 */
+  return x < R(0.0) ? R(3.14159274) - (b + R(8.74227766e-8)) : b;    /* π = 3.14159274 − 8.74e-8 */
 }
 
 #endif
