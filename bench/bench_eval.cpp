@@ -134,9 +134,9 @@ int main(int argc, char** argv) {
       o.specialized = specialized;
       evaluator.launch(m, pairs, out, o).wait();  // warm-up: build and first-launch compile
       for (auto _ : s) {
-        cl::Event ev = evaluator.launch(m, pairs, out, o);
+        const Launched ev = evaluator.launch(m, pairs, out, o);
         ev.wait();
-        s.SetIterationTime(event_seconds(ev));
+        s.SetIterationTime(ev.seconds());
       }
       s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
     })->UseManualTime()->Unit(benchmark::kMillisecond);

@@ -19,10 +19,9 @@
 #define FACET_SAMPLER_ID sampler
 #endif
 
-/* The record's widths clamped once more (a no-op on resolved widths). An empirical codegen choice:
- * PoCL does not vectorize this kernel, and with the clamp its scalar code runs the uniform and
- * cosine samplers 7% faster (32 against 30 Msamples/s, bench_integrate); in eval the same clamp
- * costs GGX 7%, so it lives here only. */
+/* The record's widths clamped once more (a no-op on resolved widths). It was added as a codegen
+ * choice while this kernel was scalar (its uniform and cosine samplers ran 7% faster with it,
+ * bench_integrate); in eval the same clamp cost GGX 7%, so it lives here only. */
 FACET_FN facet_lobe integrate_lobe(__constant const real* p) {
   facet_lobe a = facet_lobe_from_params(p);
   a.ax = width_clamp(a.ax);

@@ -21,16 +21,19 @@ FACET_FN void aov_put(__global float* aov, uint n, uint i, int plane, real v, in
   aov[plane * n + i] = lit ? (float)v : 0.0f;
 }
 
-/* Pixels 0 .. count, or with `indexed` the pixels index[0 .. count] (the host's one launch per
+#define FACET_SHADE_ARGS                                                                             \
+  __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,     \
+      __constant int *models, int n_materials, __constant real *lights, int n_lights, real cx, real cy, \
+      real cz, uint n, __global const uint *index, uint count, int indexed, __global float *out,        \
+      __global uchar *status, int aov_planes, __global float *aov
+#define FACET_SHADE_PASS                                                                                 \
+  planes, plane_at, channels, materials, models, n_materials, lights, n_lights, cx, cy, cz, n, index, count, \
+      indexed, out, status, aov_planes, aov
+
+/* Work-item gid shades pixel gid, or with `indexed` pixel index[gid] (the host's one launch per
  * model of a scene that mixes models). out: 4 planes (R, G, B, A); status: one per pixel; aov
  * (when aov_planes > 0): FACET_AOV_LIST. */
-__kernel void facet_shade(__global const float* planes, __constant int* plane_at, int channels,
-                          __constant real* materials, __constant int* models, int n_materials,
-                          __constant real* lights, int n_lights, real cx, real cy, real cz, uint n,
-                          __global const uint* index, uint count, int indexed,
-                          __global float* out, __global uchar* status, int aov_planes, __global float* aov) {
-  const uint gid = get_global_id(0);
-  if (gid >= count) return;
+FACET_INLINE void shade_pixel(uint gid, FACET_SHADE_ARGS) {
   const uint i = indexed ? index[gid] : gid;
   const facet_pixel px = {planes, plane_at, n, i, channels};
   const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
@@ -78,4 +81,13 @@ __kernel void facet_shade(__global const float* planes, __constant int* plane_at
     aov_put(aov, n, i, FACET_AOV_G, sumG, lit);
     aov_put(aov, n, i, FACET_AOV_F, sumF, lit);
   }
+}
+
+/* The bulk kernel has no bounds test (the host launches it over the whole work-groups in count),
+ * the _tail kernel takes the rest: a test would make PoCL gather every scene parameter on every
+ * iteration (kernels/eval.cl says why). */
+__kernel void facet_shade(FACET_SHADE_ARGS) { shade_pixel(get_global_id(0), FACET_SHADE_PASS); }
+__kernel void facet_shade_tail(FACET_SHADE_ARGS) {
+  const uint gid = get_global_id(0);
+  if (gid < count) shade_pixel(gid, FACET_SHADE_PASS);
 }

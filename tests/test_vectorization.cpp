@@ -126,8 +126,8 @@ bool pocl_x86() {
 
 Directions some_pairs() {
   Directions d;
-  for (int i = 0; i < 256; ++i) {
-    const double t = 0.1 + 0.003 * i;
+  for (int i = 0; i < 333; ++i) {  // two work-groups and a tail: the bulk and the _tail kernels
+    const double t = 0.1 + 0.0025 * i;
     d.lx.push_back(std::sin(t)), d.ly.push_back(0), d.lz.push_back(std::cos(t));
     d.vx.push_back(-std::sin(t) * 0.5), d.vy.push_back(0.3), d.vz.push_back(std::sqrt(1 - 0.25 * std::sin(t) * std::sin(t) - 0.09));
   }

@@ -33,27 +33,40 @@ std::string Evaluator::variant(const Material& m, const EvalOptions& o) {
                      precision_name(o.precision), o.fast_math ? " fast-math" : "");
 }
 
-cl::Event Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs, cl::Buffer& out,
-                            const EvalOptions& o) {
+double Launched::seconds() const {
+  double s = 0;
+  for (const auto& e : events) s += event_seconds(e);
+  return s;
+}
+
+Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs, cl::Buffer& out,
+                           const EvalOptions& o) {
   if (o.precision != pairs.precision) throw std::logic_error("Evaluator::launch: precision of the pairs differs");
   const Material& m = rm.material;
   const cl::Program& program = cache_.get(eval_program_key(m, o));
-  cl::Kernel kernel(program, o.terms ? "facet_eval_terms" : "facet_eval");
+  const std::string name = o.terms ? "facet_eval_terms" : "facet_eval";
   cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
-  for (int i = 0; i < 3; ++i) kernel.setArg(i, pairs.l[i]), kernel.setArg(3 + i, pairs.v[i]);
-  kernel.setArg(6, out);
-  kernel.setArg(7, params);
-  kernel.setArg(8, int(m.ndf));
-  kernel.setArg(9, int(m.masking));
-  kernel.setArg(10, int(m.fresnel));
-  kernel.setArg(11, int(m.diffuse));
-  kernel.setArg(12, cl_uint(pairs.n));
-  // 128 work-items along x: PoCL vectorizes across a work-group (docs/pocl.md).
+  // 128 work-items along x: PoCL vectorizes across a work-group (docs/pocl.md). The bulk kernel
+  // takes the whole work-groups, the _tail kernel the rest (kernels/eval.cl).
   const size_t local = std::min<size_t>(128, rt_.info.max_work_group);
-  const size_t global = (pairs.n + local - 1) / local * local;
-  cl::Event ev;
-  rt_.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &ev);
-  return ev;
+  const size_t bulk = pairs.n / local * local;
+  Launched r;
+  for (const bool tail : {false, true}) {
+    if (tail ? bulk == pairs.n : bulk == 0) continue;
+    cl::Kernel kernel(program, (tail ? name + "_tail" : name).c_str());
+    for (int i = 0; i < 3; ++i) kernel.setArg(i, pairs.l[i]), kernel.setArg(3 + i, pairs.v[i]);
+    kernel.setArg(6, out);
+    kernel.setArg(7, params);
+    kernel.setArg(8, int(m.ndf));
+    kernel.setArg(9, int(m.masking));
+    kernel.setArg(10, int(m.fresnel));
+    kernel.setArg(11, int(m.diffuse));
+    kernel.setArg(12, cl_uint(pairs.n));
+    r.events.emplace_back();
+    rt_.queue.enqueueNDRangeKernel(kernel, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
+                                   cl::NDRange(local), nullptr, &r.events.back());
+  }
+  return r;
 }
 
 EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOptions& o) {
@@ -68,7 +81,7 @@ EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOpti
   const DevicePairs pairs(rt_, d, o.precision);
   const size_t bytes = r.planes.size() * real_size(o.precision);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, bytes);
-  const cl::Event ev = launch(rm, pairs, out, o);
+  const Launched ev = launch(rm, pairs, out, o);
   if (o.precision == Precision::Double) {
     rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, bytes, r.planes.data());
   } else {
@@ -76,7 +89,7 @@ EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOpti
     rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, bytes, host.data());
     std::copy(host.begin(), host.end(), r.planes.begin());
   }
-  r.seconds = event_seconds(ev);
+  r.seconds = ev.seconds();
   return r;
 }
 

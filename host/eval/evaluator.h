@@ -44,6 +44,16 @@ struct DevicePairs {
   cl::Buffer l[3], v[3];
 };
 
+// The events of one evaluation: the bulk launch and, when n is not a whole number of
+// work-groups, the tail's (kernels/eval.cl).
+struct Launched {
+  std::vector<cl::Event> events;
+  void wait() const {
+    for (const auto& e : events) e.wait();
+  }
+  double seconds() const;  // device time, summed
+};
+
 class Evaluator {
  public:
   Evaluator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
@@ -51,8 +61,8 @@ class Evaluator {
   EvalResult run(const Material& m, const Directions& d, const EvalOptions& o = {});
 
   // Enqueues one evaluation of resident pairs into `out` (3 planes, or 10 with terms, of the
-  // pairs' precision) and returns its event. o.precision must match the pairs'.
-  cl::Event launch(const ResolvedMaterial& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o);
+  // pairs' precision) and returns its events. o.precision must match the pairs'.
+  Launched launch(const ResolvedMaterial& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o);
   // The variant's description: source, specialization, precision.
   static std::string variant(const Material& m, const EvalOptions& o);
 

@@ -241,32 +241,37 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   std::vector<cl::Buffer> indices;
   std::vector<cl::Event> events;
   for (const Launch& l : launches) {
-    cl::Kernel k(cache_.get(l.key), "facet_shade");
     const bool indexed = !l.index.empty();
     indices.push_back(indexed ? input(l.index) : input(std::vector<cl_uint>{0}));
     const size_t count = indexed ? l.index.size() : n;
-    // The arguments of kernels/shade.cl's facet_shade, in order.
-    int a = 0;
-    k.setArg(a++, planes);
-    k.setArg(a++, plane_at);
-    k.setArg(a++, cl_int(channel_bits(g, nullptr)));
-    k.setArg(a++, mbuf);
-    k.setArg(a++, mod);
-    k.setArg(a++, cl_int(models.size() / FACET_MODEL_FIELD_COUNT));
-    k.setArg(a++, lbuf);
-    k.setArg(a++, cl_int(scene.lights.size()));
-    for (double c : scene.camera) k.setArg(a++, float(c));
-    k.setArg(a++, cl_uint(n));
-    k.setArg(a++, indices.back());
-    k.setArg(a++, cl_uint(count));
-    k.setArg(a++, cl_int(indexed));
-    k.setArg(a++, out);
-    k.setArg(a++, status);
-    k.setArg(a++, cl_int(aov_planes));
-    k.setArg(a++, aov);
-    const size_t local = 128, global = std::max<size_t>(1, (count + local - 1) / local) * local;
-    events.emplace_back();
-    rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local), nullptr, &events.back());
+    // The bulk kernel over the whole work-groups, the _tail kernel over the rest (kernels/shade.cl).
+    const size_t local = 128, bulk = count / local * local;
+    for (const bool tail : {false, true}) {
+      if (tail ? bulk == count : bulk == 0) continue;
+      cl::Kernel k(cache_.get(l.key), tail ? "facet_shade_tail" : "facet_shade");
+      // The arguments of kernels/shade.cl's FACET_SHADE_ARGS, in order.
+      int a = 0;
+      k.setArg(a++, planes);
+      k.setArg(a++, plane_at);
+      k.setArg(a++, cl_int(channel_bits(g, nullptr)));
+      k.setArg(a++, mbuf);
+      k.setArg(a++, mod);
+      k.setArg(a++, cl_int(models.size() / FACET_MODEL_FIELD_COUNT));
+      k.setArg(a++, lbuf);
+      k.setArg(a++, cl_int(scene.lights.size()));
+      for (double c : scene.camera) k.setArg(a++, float(c));
+      k.setArg(a++, cl_uint(n));
+      k.setArg(a++, indices.back());
+      k.setArg(a++, cl_uint(count));
+      k.setArg(a++, cl_int(indexed));
+      k.setArg(a++, out);
+      k.setArg(a++, status);
+      k.setArg(a++, cl_int(aov_planes));
+      k.setArg(a++, aov);
+      events.emplace_back();
+      rt_.queue.enqueueNDRangeKernel(k, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
+                                     cl::NDRange(local), nullptr, &events.back());
+    }
   }
   r.rgba.resize(4 * n);
   r.status.resize(n);
