@@ -68,6 +68,7 @@ add_library(facet_core STATIC
   host/check/stiff_integrals.cpp
   host/check/tolerance_sweep.cpp
   host/check/check_report.cpp
+  host/core/interrupt.cpp
   host/core/parse.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp

@@ -69,9 +69,9 @@ int main(int argc, char** argv) {
     fr.push_back({{dir / fmt::format("gbuf.{:04d}.exr", f)}, dir / fmt::format("out.{:04d}.exr", f), ""});
   BatchOptions o;
   o.force = true;
-  run_batch(shader, scene, {fr[0]}, o, "");  // warm-up
+  run_batch(shader, scene, {fr[0]}, o);  // warm-up
   double t0 = now();
-  const BatchReport r = run_batch(shader, scene, fr, o, "");
+  const BatchReport r = run_batch(shader, scene, fr, o);
   const double batch = now() - t0;
   if (r.failed) fmt::print("warning: {} frames failed\n", r.failed);
 

@@ -130,7 +130,8 @@ FACET_INLINE facet_material pixel_material(facet_pixel px, int mid, int lit, __c
 
 /* Pixel px: models holds FACET_MODEL_FIELD_COUNT ints per material id, materials FACET_P_COUNT reals
  * (id 0, the background, is never shaded). Rejected pixels get material 0 and a unit normal, so that
- * every lane stays finite; their status says why. */
+ * their BRDF stays finite (a non-finite position only makes their view NaN, which the selects in
+ * shade.cl keep out of the output); their status says why. */
 FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const real* materials,
                                             __constant const int* models, int n_materials, v3 camera) {
   facet_surface s;
@@ -140,14 +141,20 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
   const real nx = AT(NORMAL, 0), ny = AT(NORMAL, 1), nz = AT(NORMAL, 2);
   const real nlen2 = nx * nx + ny * ny + nz * nz;
   const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
+  /* The position (or the depth or view direction it was made from, host/shade/shader.cpp). */
+  const real px_ = AT(POSITION, 0), py_ = AT(POSITION, 1), pz_ = AT(POSITION, 2);
+  /* x·0 is NaN exactly when x is not finite: one compare, not three (an SLP pair, docs/pocl.md). */
+  const real zero_unless_bad = fma(px_, R(0.0), fma(py_, R(0.0), pz_ * R(0.0)));
+  const int position_ok = zero_unless_bad == R(0.0);
   s.status = id == 0                 ? FACET_STATUS_BACKGROUND
              : !known                ? FACET_STATUS_UNKNOWN_MATERIAL
              : !normal_ok            ? FACET_STATUS_BAD_NORMAL
+             : !position_ok          ? FACET_STATUS_BAD_POSITION
              : !pixel_values_ok(px) ? FACET_STATUS_BAD_VALUE
                                      : FACET_STATUS_OK;
   const int lit = s.status == FACET_STATUS_OK;
   pixel_frame(px, lit ? nlen2 : R(1.0), &s);
-  s.P = v3_make(AT(POSITION, 0), AT(POSITION, 1), AT(POSITION, 2));
+  s.P = v3_make(px_, py_, pz_); /* a rejected lane's NaN never reaches the output (shade.cl selects) */
   s.v = to_local(normalized(v3_make(camera.x - s.P.x, camera.y - s.P.y, camera.z - s.P.z)), s.T, s.B, s.N);
   s.mat = pixel_material(px, lit ? id : 0, lit, materials, models);
   return s;

@@ -41,7 +41,7 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     Shader shader(session.rt, session.cache);
     BatchOptions o;
     o.force = true;
-    const BatchReport r = run_batch(shader, scene, {Frame{{gpath}, opath, gpath.string()}}, o, spath.string());
+    const BatchReport r = run_batch(shader, scene, {Frame{{gpath}, opath, gpath.string()}}, o);
     if (r.failed) throw std::runtime_error(r.frames.front().message);
     Image shaded = read_exr(opath);
     write_preview(ppath, shaded);

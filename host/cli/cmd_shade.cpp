@@ -1,6 +1,7 @@
 // facet shade: batch-shade G-buffer EXRs with a scene file.
 #include <unistd.h>
 
+#include <cstring>
 #include <memory>
 
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 
 #include "cl/session.h"
 #include "cli/commands.h"
+#include "core/interrupt.h"
 #include "shade/batch.h"
 
 namespace facet::cli {
@@ -16,7 +18,7 @@ namespace {
 struct ShadeArgs {
   std::vector<std::string> inputs, channels;
   std::string scene, output, shard, compression;
-  bool aov = false, as_float = false, force = false, json = false, generic = false;
+  bool aov = false, as_float = false, force = false, json = false, generic = false, strict = false;
   long long jobs = 2;
 };
 }  // namespace
@@ -35,12 +37,15 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--compression", a->compression,
                   "EXR compression: none, rle, zips, zip (default), piz, pxr24, b44, b44a, dwaa[:LEVEL], "
                   "dwab[:LEVEL] (or the scene's)");
-  cmd->add_flag("--force", a->force, "Overwrite outputs that are newer than their inputs");
+  cmd->add_flag("--force", a->force, "Shade again frames whose output is up to date (same inputs, scene and options)");
+  cmd->add_flag("--strict", a->strict,
+                "Fail a frame (and write nothing) when any pixel is rejected or clamped to half's range");
   cmd->add_option("--jobs", a->jobs, "Frames encoding in parallel behind the one shading, 1 to 64 (default 2)");
   cmd->add_option("--shard", a->shard, "I/N: shade only frames with index % N == I (render-farm array jobs)");
   cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of one specialized to the scene");
   cmd->add_flag("--json", a->json, "Print a JSON report");
   cmd->callback([a, &global] {
+    install_interrupt_handlers();  // SIGINT/SIGTERM: stop at a frame boundary, report, exit 128 + signal
     Scene scene = read_scene(a->scene);
     for (const auto& c : a->channels) apply_channel_override(scene.channels, c);
     check_integer_range("--jobs", a->jobs, 1, 64);
@@ -57,32 +62,51 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     o.shade.specialized = !a->generic;
     o.exr = {!(a->as_float || scene.output.as_float), compression};
     o.force = a->force;
+    o.strict = a->strict;
     o.jobs = int(a->jobs);
     o.progress = !a->json && isatty(STDERR_FILENO);
     std::string variant;
     shade_program_key(scene, o.shade, &variant);
     if (global.verbose && !a->json) fmt::print("kernel   {}\ndevice   {}\nframes   {}\n", variant, session.rt.info.name, frames.size());
-    const BatchReport r = run_batch(shader, scene, frames, o, a->scene);
+    const BatchReport r = run_batch(shader, scene, frames, o);
     if (a->json) {
       nlohmann::json fs = nlohmann::json::array();
-      for (const auto& f : r.frames)
+      for (const auto& f : r.frames) {
+        nlohmann::json pixels;
+#define FACET_STATUS_JSON_(e, name) pixels[name] = f.pixels[FACET_STATUS_##e];
+        FACET_STATUS_LIST(FACET_STATUS_JSON_)
+#undef FACET_STATUS_JSON_
         fs.push_back({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", f.message},
-                      {"kernel", f.kernel},
-                      {"seconds", f.seconds}, {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
+                      {"kernel", f.kernel}, {"seconds", f.seconds}, {"pixels", pixels},
+                      {"unknown_material_ids", f.unknown_ids}, {"clamped_to_half", f.clamped},
+                      {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
+      }
       fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},
-                                        {"failed", r.failed}, {"wall_seconds", r.wall_seconds}, {"frames", fs}}
+                                        {"failed", r.failed}, {"not_started", r.not_started},
+                                        {"interrupted_by", r.interrupted ? strsignal(r.interrupted) : ""},
+                                        {"stale_temporaries_removed", r.stale_removed},
+                                        {"wall_seconds", r.wall_seconds}, {"frames", fs}}
                              .dump(2));
     } else {
       for (const auto& f : r.frames)
         if (global.verbose && !f.kernel.empty()) fmt::print("{}: {}\n", f.name, f.kernel);
       for (const auto& f : r.frames)
-        if (f.status != "shaded" || !f.message.empty())
+        if (f.status != "not started" && (f.status != "shaded" || !f.message.empty()))
           fmt::print(stderr, "facet: {}: {} {}: {}\n", f.status == "failed" ? "error" : "warning", f.name, f.status,
                      f.message + (f.status == "skipped" ? " (use --force)" : ""));
-      fmt::print("{} shaded, {} skipped, {} failed in {:.2f} s ({})\n", r.shaded, r.skipped, r.failed, r.wall_seconds,
-                 variant);
+      if (r.stale_removed)
+        fmt::print(stderr, "facet: removed {} temporary file(s) left by processes that no longer run\n", r.stale_removed);
+      fmt::print("{} shaded, {} skipped, {} failed{} in {:.2f} s ({})\n", r.shaded, r.skipped, r.failed,
+                 r.interrupted ? fmt::format(", {} not started", r.not_started) : "", r.wall_seconds, variant);
     }
     std::fflush(stdout);  // the report first, then the error line on stderr
+    if (r.interrupted) {
+      fmt::print(stderr, "facet: interrupted by {}: {} frames shaded and written whole, {} not started; run the "
+                         "same command again to finish\n",
+                 strsignal(r.interrupted), r.shaded, r.not_started);
+      global.exit_status = 128 + r.interrupted;  // 130 for SIGINT, 143 for SIGTERM
+      return;
+    }
     if (r.failed) throw std::runtime_error(fmt::format("{} of {} frames failed", r.failed, frames.size()));
   });
 }

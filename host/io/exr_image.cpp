@@ -90,4 +90,13 @@ Image read_exr(const std::filesystem::path& path) {
   return img;
 }
 
+std::map<std::string, std::string> read_exr_attributes(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), OIIO::geterror()));
+  std::map<std::string, std::string> meta;
+  for (const auto& a : in->spec().extra_attribs)
+    if (a.type() == OIIO::TypeDesc::STRING) meta[a.name().string()] = a.get_string();
+  return meta;
+}
+
 }  // namespace facet

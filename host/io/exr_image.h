@@ -33,4 +33,7 @@ void write_preview(const std::filesystem::path& path, const Image& linear);
 // Reads an EXR (all channels as float); throws naming the file on failure.
 Image read_exr(const std::filesystem::path& path);
 
+// The string attributes of an EXR's header, without reading its pixels; throws naming the file.
+std::map<std::string, std::string> read_exr_attributes(const std::filesystem::path& path);
+
 }  // namespace facet

@@ -4,17 +4,24 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <deque>
 #include <future>
+#include <map>
+#include <set>
 #include <regex>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/field_error.h"
+#include "core/hash.h"
+#include "core/interrupt.h"
 #include "core/parse.h"
+#include "io/atomic_file.h"
 
 namespace facet {
 
@@ -46,7 +53,14 @@ std::string substitute(const std::string& pattern, const std::string& number) {
 }
 
 fs::path output_for(const std::string& output, const fs::path& first_input, const std::string& number, bool single) {
-  if (output.find('#') != std::string::npos) return substitute(output, number);
+  if (output.find('#') != std::string::npos) {
+    if (number.empty())
+      throw std::invalid_argument(fmt::format(
+          "{}: the output pattern {} has #s for a frame number, but this input has none (give the inputs as a "
+          "#-pattern, or -o a folder)",
+          first_input.string(), output));
+    return substitute(output, number);
+  }
   if (single && !fs::is_directory(output) && fs::path(output).has_extension()) return output;
   std::string stem = first_input.stem().string();
   return fs::path(output) / (stem + ".shaded.exr");
@@ -99,7 +113,29 @@ std::vector<Frame> expand_frames(const std::vector<std::string>& inputs, const s
   const bool single = frames.size() == 1;
   for (auto& f : frames)
     if (f.output.empty()) f.output = output_for(output, f.inputs[0], "", single);
+  check_outputs(frames);
   return frames;
+}
+
+void check_outputs(const std::vector<Frame>& frames) {
+  auto canonical = [](const fs::path& p) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(p, ec);
+    return ec ? fs::absolute(p).lexically_normal() : c;
+  };
+  std::map<fs::path, const Frame*> inputs, outputs;
+  for (const auto& f : frames)
+    for (const auto& in : f.inputs) inputs.emplace(canonical(in), &f);
+  for (const auto& f : frames) {
+    const fs::path out = canonical(f.output);
+    if (auto it = inputs.find(out); it != inputs.end())
+      throw std::invalid_argument(fmt::format("{}: the output {} is an input (of {}): it would replace the G-buffer",
+                                              f.name, f.output.string(), it->second->name));
+    if (auto [it, fresh] = outputs.emplace(out, &f); !fresh)
+      throw std::invalid_argument(fmt::format("{} and {} both map to the output {}: give -o a #-pattern or a folder "
+                                              "that tells them apart",
+                                              it->second->name, f.name, f.output.string()));
+  }
 }
 
 namespace {
@@ -128,25 +164,62 @@ GBuffer read_frame(const Frame& f, const ChannelMap& map) { return read_gbuffer(
 
 namespace {
 
-// An output is finished when it exists and is newer than every input and the scene file.
-bool up_to_date(const Frame& f, const std::string& scene_path) {
+// An output is finished when its header holds the key of the inputs and settings that made it.
+bool up_to_date(const Frame& f, const std::string& key) {
   std::error_code ec;
-  if (!fs::exists(f.output, ec)) return false;
-  const auto out = fs::last_write_time(f.output, ec);
-  if (ec) return false;
-  std::vector<fs::path> deps = f.inputs;
-  if (!scene_path.empty()) deps.push_back(scene_path);
-  for (const auto& d : deps) {
-    const auto t = fs::last_write_time(d, ec);
-    if (ec || t > out) return false;
+  if (!fs::is_regular_file(f.output, ec)) return false;
+  try {
+    const auto meta = read_exr_attributes(f.output);
+    const auto it = meta.find("facet:output_key");
+    return it != meta.end() && it->second == key;
+  } catch (const std::exception&) {
+    return false;  // unreadable: shade it again
   }
-  return true;
 }
 
 struct Loaded {
   GBuffer g;
   std::string error;
 };
+
+// Half's largest finite value: a lit value beyond it would be written as Inf.
+constexpr float kHalfMax = 65504.0f;
+
+// Clamps the output planes to ±kHalfMax; returns how many pixels had a value beyond it.
+size_t clamp_to_half(ShadeResult& r) {
+  const size_t n = size_t(r.width) * r.height;
+  size_t clamped = 0;
+  for (size_t i = 0; i < n; ++i) {
+    bool any = false;
+    auto fix = [&](float& v) {
+      if (std::abs(v) > kHalfMax) v = std::copysign(kHalfMax, v), any = true;
+    };
+    for (int c = 0; c < 4; ++c) fix(r.rgba[c * n + i]);
+    for (size_t c = 0; c < r.aov.size() / std::max<size_t>(1, n); ++c) fix(r.aov[c * n + i]);
+    clamped += any;
+  }
+  return clamped;
+}
+
+// "" when every pixel is shaded or background; else what was rejected or clamped, and how often.
+std::string pixel_warning(const FrameReport& f) {
+  std::vector<std::string> parts;
+  for (const auto& [id, count] : f.unknown_ids)
+    parts.push_back(fmt::format("{} with material id {}, which the scene does not define", count, id));
+  if (size_t c = f.pixels[FACET_STATUS_BAD_NORMAL]) parts.push_back(fmt::format("{} with a zero, NaN or Inf normal", c));
+  if (size_t c = f.pixels[FACET_STATUS_BAD_POSITION])
+    parts.push_back(fmt::format("{} with a non-finite position (or depth, or view direction)", c));
+  if (size_t c = f.pixels[FACET_STATUS_BAD_VALUE])
+    parts.push_back(fmt::format("{} with a roughness outside [0, {:g}], a negative or non-finite colour, or a "
+                                "non-finite metallic or anisotropy",
+                                c, limits::roughness.hi));
+  std::string msg;
+  if (!parts.empty()) msg = fmt::format("pixels left transparent: {}", fmt::join(parts, "; "));
+  if (f.clamped)
+    msg += fmt::format("{}{} pixels beyond half's range written as ±{:g} (--float keeps them)", msg.empty() ? "" : "; ",
+                       f.clamped, kHalfMax);
+  return msg;
+}
 
 void draw_progress(size_t done, size_t total, double elapsed) {
   const int width = 30;
@@ -160,21 +233,39 @@ void draw_progress(size_t done, size_t total, double elapsed) {
 
 }  // namespace
 
-BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Frame>& frames, const BatchOptions& o,
-                      const std::string& scene_path) {
+std::string output_key(const Frame& f, const Scene& scene, const BatchOptions& o) {
+  std::string s = fmt::format("facet {}|scene {}|aov {}|specialized {}|half {}|compression {}", FACET_VERSION,
+                              scene.source_hash, o.shade.aovs, o.shade.specialized, o.exr.half, o.exr.compression);
+  for (const auto& [role, names] : scene.channels.names) s += fmt::format("|role {}:{}", int(role), fmt::join(names, ","));
+  for (const auto& in : f.inputs) {
+    std::error_code ec;
+    const auto size = fs::file_size(in, ec);
+    const auto mtime = fs::last_write_time(in, ec).time_since_epoch().count();
+    s += fmt::format("|input {} {} {}", fs::weakly_canonical(in, ec).string(), size, mtime);
+  }
+  return fmt::format("fnv1a64:{:016x}", fnv1a(s));
+}
+
+BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Frame>& frames, const BatchOptions& o) {
   BatchReport report;
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  std::set<fs::path> folders;
+  for (const auto& f : frames) folders.insert(f.output.has_parent_path() ? f.output.parent_path() : fs::path("."));
+  for (const auto& dir : folders) report.stale_removed += remove_stale_temporaries(dir);
   std::vector<const Frame*> todo;
+  std::vector<std::string> keys;
   for (const auto& f : frames) {
-    if (!o.force && up_to_date(f, scene_path)) {
+    const std::string key = output_key(f, scene, o);
+    if (!o.force && up_to_date(f, key)) {
       FrameReport skipped;
       skipped.name = f.name, skipped.output = f.output.string(), skipped.status = "skipped";
-      skipped.message = "output is newer than its inputs";
+      skipped.message = "up to date: made from the same inputs, scene and options";
       report.frames.push_back(skipped);
       ++report.skipped;
     } else {
       todo.push_back(&f);
+      keys.push_back(key);
     }
   }
   auto load = [&](const Frame* f) {
@@ -200,6 +291,17 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     writing.pop_front();
   };
   for (size_t k = 0; k < todo.size(); ++k) {
+    if (interrupt_signal()) {  // stop at a frame boundary: what is encoding finishes below
+      report.interrupted = interrupt_signal();
+      for (size_t r = k; r < todo.size(); ++r) {
+        FrameReport fr;
+        fr.name = todo[r]->name, fr.output = todo[r]->output.string(), fr.status = "not started";
+        fr.message = "interrupted before this frame";
+        report.frames.push_back(fr);
+        ++report.not_started;
+      }
+      break;
+    }
     const Frame& f = *todo[k];
     Loaded cur = next.get();
     if (k + 1 < todo.size()) next = std::async(std::launch::async, load, todo[k + 1]);
@@ -214,15 +316,22 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
         ShadeResult r = shader.shade(scene, cur.g, o.shade);
         fr.seconds = r.seconds, fr.bad_normals = r.bad_normals, fr.bad_values = r.bad_values;
         fr.kernel = r.variant;
-        if (r.bad_normals || r.bad_values)
-          fr.message = fmt::format("{} pixels with a zero/NaN/Inf normal and {} with a roughness outside [0, {:g}] or a "
-                                   "negative/NaN colour were left transparent",
-                                   r.bad_normals, r.bad_values, limits::roughness.hi);
+        fr.pixels = r.counts, fr.unknown_ids = r.unknown_ids;
+        if (o.exr.half) fr.clamped = clamp_to_half(r);
+        fr.message = pixel_warning(fr);
+        if (o.strict && !fr.message.empty()) {
+          fr.status = "failed";
+          fr.message += " (--strict: not written)";
+          report.frames.push_back(fr);
+          ++report.failed;
+          if (o.progress) draw_progress(k + 1, todo.size(), elapsed());
+          continue;
+        }
         report.frames.push_back(fr);
         ++report.shaded;
         const size_t idx = report.frames.size() - 1;
         const std::string variant = r.variant;
-        auto write = [&, r = std::move(r), out = f.output, variant]() -> std::string {
+        auto write = [&, r = std::move(r), out = f.output, variant, key = keys[k]]() -> std::string {
           try {
             Image img;
             img.width = r.width, img.height = r.height;
@@ -239,7 +348,7 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
               for (size_t c = 4; c < nc; ++c) img.pixels[i * nc + c] = r.aov[(c - 4) * n + i];
             }
             img.meta = {{"facet:version", FACET_VERSION}, {"facet:scene_hash", scene.source_hash},
-                        {"facet:kernel_variant", variant}};
+                        {"facet:kernel_variant", variant}, {"facet:output_key", key}};
             if (out.has_parent_path()) fs::create_directories(out.parent_path());
             write_exr(out, img, o.exr);
             return "";
@@ -257,7 +366,9 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     }
     if (o.progress) draw_progress(k + 1, todo.size(), elapsed());
   }
+  if (next.valid()) next.wait();  // a decode started for a frame that the interrupt left out
   while (!writing.empty()) finish_one();
+  if (report.interrupted) remove_live_temporaries();
   if (o.progress && !todo.empty()) std::fprintf(stderr, "\n");
   report.wall_seconds = elapsed();
   return report;

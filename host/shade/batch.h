@@ -3,7 +3,9 @@
 // frame, shading of the current one and encoding of finished ones overlap; bad frames are
 // reported and skipped; finished outputs are skipped (resumable); shards split a sequence.
 #include <filesystem>
+#include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,12 @@ struct Frame {
 // the #s standing for the zero-padded frame number); per-pass files joined by '+' ("n.####.exr+
 // p.####.exr"). output: a folder (created; each frame's output is its first input's stem +
 // ".shaded.exr"), a pattern with #s, or a file name for a single frame. Throws naming the
-// argument when nothing matches, and FieldError "output" when output is empty.
+// argument when nothing matches, and FieldError "output" when output is empty. Before any work,
+// throws std::invalid_argument naming both frames when two map to one output, naming the frame
+// when its output is one of the inputs or a #-pattern output meets an input with no frame number.
 std::vector<Frame> expand_frames(const std::vector<std::string>& inputs, const std::string& output);
+// The output checks of expand_frames, for frames built otherwise.
+void check_outputs(const std::vector<Frame>& frames);
 
 // "I/N": keep frames with index % N == I (0 <= I < N). Throws FieldError "shard" on a bad value.
 std::vector<Frame> shard(const std::vector<Frame>& frames, const std::string& spec);
@@ -34,25 +40,37 @@ GBuffer read_frame(const Frame& f, const ChannelMap& map);
 struct BatchOptions {
   ShadeOptions shade;
   ExrOptions exr{true, "zip"};
-  bool force = false;    // overwrite outputs newer than their inputs
+  bool force = false;    // shade again outputs that are up to date
   int jobs = 2;          // frames in flight for encoding
+  bool strict = false;   // a frame with rejected or clamped pixels fails (and writes nothing)
   bool progress = false; // a progress bar on stderr
 };
 
 struct FrameReport {
-  std::string name, output, status, message;  // status: shaded, skipped, failed
+  std::string name, output, status, message;  // status: shaded, skipped, failed, not started
   std::string kernel;                         // the variant that shaded it
   double seconds = 0;                         // device time
   size_t bad_normals = 0, bad_values = 0;
+  std::array<size_t, FACET_STATUS_COUNT> pixels{};  // per status (ShadeResult::counts)
+  std::map<std::string, size_t> unknown_ids;        // pixels per material id the scene lacks
+  size_t clamped = 0;  // pixels with a value beyond half's range, written as ±65504 (half output)
 };
 
 struct BatchReport {
   std::vector<FrameReport> frames;
   double wall_seconds = 0;
-  size_t shaded = 0, skipped = 0, failed = 0;
+  size_t shaded = 0, skipped = 0, failed = 0, not_started = 0;
+  int interrupted = 0;       // the signal (SIGINT, SIGTERM) that stopped the batch, or 0
+  size_t stale_removed = 0;  // temporaries of dead processes removed from the output folders
 };
 
-BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Frame>& frames, const BatchOptions& o,
-                      const std::string& scene_path);
+// The key stored in each output's header (facet:output_key): a hash of the inputs (path, size,
+// modification time), the scene file, the channel map, the shading and output options and the
+// facet version. A frame whose output holds the same key is skipped (resumable batches).
+std::string output_key(const Frame& f, const Scene& scene, const BatchOptions& o);
+
+// Shades the frames that are not up to date. On SIGINT/SIGTERM (core/interrupt.h) it starts no
+// further frame, finishes the encodes in flight, and reports the rest as "not started".
+BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Frame>& frames, const BatchOptions& o);
 
 }  // namespace facet

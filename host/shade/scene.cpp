@@ -10,6 +10,8 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "core/hash.h"
+
 #include "core/parse.h"
 #include "io/exr_image.h"
 #include "io/text_file.h"
@@ -123,12 +125,6 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (j.contains("diffuse")) m.diffuse = FACET_DIFFUSE_LAMBERT, m.diffuse_albedo = c.triple(j["diffuse"], path + ".diffuse", true);
   wrap("masking", [&] { validate(m); });
   return m;
-}
-
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ull;
-  return h;
 }
 
 }  // namespace

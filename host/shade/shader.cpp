@@ -283,8 +283,14 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   }
   rt_.queue.finish();
   for (const cl::Event& ev : events) r.seconds += event_seconds(ev);
-  r.bad_normals = size_t(std::count(r.status.begin(), r.status.end(), uint8_t(FACET_STATUS_BAD_NORMAL)));
-  r.bad_values = size_t(std::count(r.status.begin(), r.status.end(), uint8_t(FACET_STATUS_BAD_VALUE)));
+  const std::vector<float>* ids = g.has(Role::Material) ? &g.planes.at(Role::Material)[0] : nullptr;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t st = r.status[i];
+    if (st < FACET_STATUS_COUNT) ++r.counts[st];
+    if (st == FACET_STATUS_UNKNOWN_MATERIAL) ++r.unknown_ids[ids ? fmt::format("{:g}", (*ids)[i]) : "1"];
+  }
+  r.bad_normals = r.counts[FACET_STATUS_BAD_NORMAL];
+  r.bad_values = r.counts[FACET_STATUS_BAD_VALUE];
   return r;
 }
 

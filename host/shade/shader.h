@@ -1,6 +1,8 @@
 #pragma once
 // Shades a G-buffer with a scene on the OpenCL device (kernels/shade.cl).
+#include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,9 +22,14 @@ struct ShadeResult {
   std::vector<float> rgba;  // 4 planes
   std::vector<float> aov;   // FACET_AOV_COUNT planes when requested (FACET_AOV_LIST)
   std::vector<uint8_t> status;  // per pixel, FACET_STATUS_* as the kernel decided it
-  size_t bad_normals = 0;   // pixels of a scene material with a zero, NaN or Inf normal: left transparent
-  size_t bad_values = 0;    // ... with a usable normal but a roughness outside [0, 3.16], a negative or
-                            // non-finite colour, or a non-finite metallic or anisotropy: left transparent
+  // Pixels per status (FACET_STATUS_LIST): every pixel is counted once. Rejected pixels are left
+  // transparent: an unknown material id, a zero/NaN/Inf normal, a non-finite position (or the
+  // depth or view direction it came from), a roughness outside [0, 3.16], a negative or
+  // non-finite colour, or a non-finite metallic or anisotropy.
+  std::array<size_t, FACET_STATUS_COUNT> counts{};
+  std::map<std::string, size_t> unknown_ids;  // pixels per material id the scene does not define
+  size_t bad_normals = 0;   // counts[FACET_STATUS_BAD_NORMAL]
+  size_t bad_values = 0;    // counts[FACET_STATUS_BAD_VALUE]
   double seconds = 0;       // device time
   std::string variant;      // what the kernel was specialized to
 };

@@ -163,7 +163,7 @@ enum facet_light_field { FACET_LIGHT_FIELD_LIST(FACET_ENUM_LIGHT_FIELD_) FACET_L
 /* What the shading kernel made of each pixel (its status plane). X(ENUM_SUFFIX, "name") */
 #define FACET_STATUS_LIST(X)                                                                    \
   X(OK, "ok") X(BACKGROUND, "background") X(UNKNOWN_MATERIAL, "unknown material")               \
-  X(BAD_NORMAL, "bad normal") X(BAD_VALUE, "bad value")
+  X(BAD_NORMAL, "bad normal") X(BAD_POSITION, "bad position") X(BAD_VALUE, "bad value")
 #define FACET_ENUM_STATUS_(e, s) FACET_STATUS_##e,
 enum facet_status { FACET_STATUS_LIST(FACET_ENUM_STATUS_) FACET_STATUS_COUNT };
 

@@ -1,0 +1,314 @@
+// Batches never lose a frame: outputs that would collide or replace an input are refused before
+// any work; the up-to-date check is a key of the inputs and options stored in each output;
+// temporaries are unique per writer and the leftovers of dead processes are removed; SIGTERM
+// stops at a frame boundary (exit 143), and a batch killed at a random moment resumes with
+// exactly the missing frames, every output readable.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "io/exr_image.h"
+#include "support/cli_run.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace facet::test {
+namespace {
+
+const std::string kData = std::string(FACET_TEST_DATA) + "/blender/";
+const std::string kScene = kData + "material_row.scene.json";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("facet-safety-" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string frame_name(const std::string& stem, int f) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s.%04d.exr", stem.c_str(), f);
+  return buf;
+}
+
+size_t temporaries_in(const fs::path& d) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(d)) n += e.path().filename().string().find(".facet-tmp-") != std::string::npos;
+  return n;
+}
+
+TEST(BatchSafety, CollidingOutputsAreRefusedBeforeAnyWork) {
+  const fs::path d = fresh_dir("collide");
+  fs::create_directories(d / "a"), fs::create_directories(d / "b"), fs::create_directories(d / "in");
+  for (const char* f : {"a/g.exr", "b/g.exr", "in/x.exr", "in/y.exr"}) fs::copy_file(kData + "material_row.exr", d / f);
+  const std::string sc = " --scene " + kScene;
+  // The README's old example: a folder of frames into a #-pattern.
+  CliRun r = facet("shade " + (d / "in").string() + sc + " -o " + (d / "shaded.####.exr").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("has #s for a frame number"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("x.exr"), std::string::npos) << r.out;
+  // Two inputs with the same stem into one folder, and one input given twice.
+  r = facet("shade " + (d / "a/g.exr").string() + " " + (d / "b/g.exr").string() + sc + " -o " + (d / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("a/g.exr and " + (d / "b/g.exr").string() + " both map to"), std::string::npos) << r.out;
+  r = facet("shade " + (d / "a/g.exr").string() + " " + (d / "a/g.exr").string() + sc + " -o " + (d / "out").string() +
+            " --jobs 1");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("both map to"), std::string::npos) << r.out;
+  // The output is the input.
+  r = facet("shade " + (d / "a/g.exr").string() + sc + " -o " + (d / "a/g.exr").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("is an input"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out")) << "nothing is written when the frames are refused";
+  EXPECT_EQ(read_exr(d / "a/g.exr").channels, read_exr(kData + "material_row.exr").channels);
+}
+
+TEST(BatchSafety, OtherOptionsOrInputsShadeAgain) {
+  const fs::path d = fresh_dir("key");
+  for (int f = 1; f <= 2; ++f) fs::copy_file(kData + "material_row.exr", d / frame_name("g", f));
+  const std::string args =
+      "shade " + (d / "g.####.exr").string() + " --scene " + kScene + " -o " + (d / "o.####.exr").string() + " --json";
+  auto run = [&](const std::string& extra) {
+    const CliRun r = facet(args + extra);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out);
+  };
+  EXPECT_EQ(run("")["shaded"], 2);
+  EXPECT_EQ(run("")["skipped"], 2);
+  EXPECT_EQ(run(" --aov")["shaded"], 2) << "other output options";
+  EXPECT_EQ(run(" --aov")["skipped"], 2);
+  EXPECT_EQ(run(" --aov --float")["shaded"], 2);
+  EXPECT_EQ(run(" --aov --float --generic")["shaded"], 2) << "another kernel";
+  // An input replaced by another file (same size, later time) is shaded again; the other is not.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  fs::copy_file(kData + "material_row.exr", d / frame_name("g", 1), fs::copy_options::overwrite_existing);
+  const auto j = run(" --aov --float --generic");
+  EXPECT_EQ(j["shaded"], 1);
+  EXPECT_EQ(j["skipped"], 1);
+  // A corrupt output is not up to date.
+  std::ofstream(d / frame_name("o", 2), std::ios::trunc) << "not an EXR";
+  EXPECT_EQ(run(" --aov --float --generic")["shaded"], 1);
+  EXPECT_EQ(read_exr(d / frame_name("o", 2)).channels.size(), 13u);
+}
+
+// The host part of a temporary's name, as atomic_file.cpp spells it.
+std::string host_tag() {
+  char buf[256] = {};
+  gethostname(buf, sizeof buf - 1);
+  std::string s;
+  for (const char* p = buf; *p && s.size() < 64; ++p) s += std::isalnum(static_cast<unsigned char>(*p)) ? *p : '_';
+  return s.empty() ? "host" : s;
+}
+
+pid_t dead_pid() {
+  const pid_t p = fork();
+  if (p == 0) _exit(0);
+  waitpid(p, nullptr, 0);
+  return p;
+}
+
+TEST(BatchSafety, LeftoversOfDeadProcessesAreRemovedOthersKept) {
+  const fs::path d = fresh_dir("stale");
+  fs::copy_file(kData + "material_row.exr", d / "g.exr");
+  const pid_t dead = dead_pid();
+  const std::string h = host_tag();
+  const std::vector<std::string> stale = {".o.facet-tmp-" + h + "-" + std::to_string(dead) + "-0.exr",
+                                          ".o.facet-tmp-" + std::to_string(dead) + ".exr"};  // the older form
+  const std::vector<std::string> kept = {".o.facet-tmp-" + h + "-" + std::to_string(::getpid()) + "-7.exr",  // live
+                                         ".o.facet-tmp-otherhost-" + std::to_string(dead) + "-0.exr",         // elsewhere
+                                         "notes.facet-tmp-1.txt"};                                            // not ours
+  for (const auto& n : stale) std::ofstream(d / n) << "partial";
+  for (const auto& n : kept) std::ofstream(d / n) << "partial";
+  const CliRun r = facet("shade " + (d / "g.exr").string() + " --scene " + kScene + " -o " + (d / "o.exr").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("removed 2 temporary file(s)"), std::string::npos) << r.out;
+  for (const auto& n : stale) EXPECT_FALSE(fs::exists(d / n)) << n;
+  for (const auto& n : kept) EXPECT_TRUE(fs::exists(d / n)) << n;
+}
+
+TEST(BatchSafety, ConcurrentWritersOfOneNameGetTheirOwnTemporaries) {
+  const fs::path d = fresh_dir("concurrent");
+  std::vector<std::thread> writers;
+  std::vector<std::string> seen(8);
+  for (int k = 0; k < 8; ++k)
+    writers.emplace_back([&, k] {
+      write_atomically(d / "same.txt", [&](const fs::path& tmp) {
+        seen[size_t(k)] = tmp.string();
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // all eight in flight at once
+        std::ofstream(tmp) << k;
+      });
+    });
+  for (auto& t : writers) t.join();
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(std::unique(seen.begin(), seen.end()), seen.end()) << "a temporary shared by two writers";
+  EXPECT_EQ(temporaries_in(d), 0u);
+  std::ifstream in(d / "same.txt");
+  int v = -1;
+  in >> v;
+  EXPECT_GE(v, 0);  // one whole write won
+}
+
+// Starts facet with args (split on spaces), stdout and stderr to log.
+pid_t spawn_facet(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> all = {FACET_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, FACET_BINARY, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// 20 frames; a signal at a random moment; then the resume. Every output present is whole, and
+// the resume shades exactly the frames without one.
+void kill_and_resume(int sig, const std::string& name) {
+  const fs::path d = fresh_dir(name);
+  const int frames = 20;
+  for (int f = 1; f <= frames; ++f) fs::copy_file(kData + "material_row.exr", d / frame_name("g", f));
+  const std::vector<std::string> args = {"shade", (d / "g.####.exr").string(), "--scene", kScene,
+                                         "-o", (d / "o.####.exr").string(), "--jobs", "2"};
+  // A first, uninterrupted frame gives the time per frame and warms the kernel cache.
+  const CliRun warm = facet("shade " + (d / frame_name("g", 1)).string() + " --scene " + kScene + " -o " +
+                            (d / "warm.exr").string());
+  ASSERT_EQ(warm.status, 0) << warm.out;
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = spawn_facet(args, d / "full.log");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(d / "full.log");
+  for (int f = 1; f <= frames; ++f) fs::remove(d / frame_name("o", f));
+
+  std::random_device rd;
+  const unsigned seed = rd();
+  std::mt19937 rng(seed);
+  const double at = std::uniform_real_distribution<double>(0.15, 0.85)(rng) * full;
+  SCOPED_TRACE("signal " + std::to_string(sig) + " after " + std::to_string(at) + " s of a " + std::to_string(full) +
+               " s batch (seed " + std::to_string(seed) + ")");
+  pid = spawn_facet(args, d / "killed.log");
+  std::this_thread::sleep_for(std::chrono::duration<double>(at));
+  kill(pid, sig);
+  waitpid(pid, &status, 0);
+  const std::string log = slurp(d / "killed.log");
+  if (sig == SIGTERM) {
+    ASSERT_TRUE(WIFEXITED(status)) << log;
+    if (WEXITSTATUS(status) != 0) {  // 0: the signal came while the last frame was being shaded
+      EXPECT_EQ(WEXITSTATUS(status), 143) << log;
+      EXPECT_NE(log.find("interrupted by"), std::string::npos) << log;
+    }
+    EXPECT_EQ(temporaries_in(d), 0u) << "an orderly stop leaves no temporary";
+  } else {
+    EXPECT_TRUE(WIFSIGNALED(status)) << log;
+  }
+  int present = 0;
+  for (int f = 1; f <= frames; ++f)
+    if (fs::exists(d / frame_name("o", f))) {
+      ++present;
+      EXPECT_NO_THROW(read_exr(d / frame_name("o", f))) << frame_name("o", f) << " is not whole";
+    }
+  const CliRun r = facet("shade " + (d / "g.####.exr").string() + " --scene " + kScene + " -o " +
+                         (d / "o.####.exr").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["skipped"], present);
+  EXPECT_EQ(j["shaded"], frames - present);
+  for (int f = 1; f <= frames; ++f) EXPECT_NO_THROW(read_exr(d / frame_name("o", f))) << f;
+  EXPECT_EQ(temporaries_in(d), 0u) << "the resume removes what a killed process left";
+}
+
+int channel_of(const Image& img, const std::string& name) {
+  for (size_t c = 0; c < img.channels.size(); ++c)
+    if (img.channels[c] == name) return int(c);
+  ADD_FAILURE() << "no channel " << name;
+  return 0;
+}
+
+// Every pixel is counted once: shaded, background, or its reason; unknown ids per id; values
+// beyond half's range are clamped and counted; --strict fails the frame and writes nothing.
+TEST(BatchSafety, EveryPixelIsAccountedFor) {
+  const fs::path d = fresh_dir("pixels");
+  Image img = read_exr(kData + "material_row.exr");
+  const size_t nc = img.channels.size(), n = size_t(img.width) * img.height;
+  const int m = channel_of(img, "ViewLayer.IndexMA.X"), px = channel_of(img, "ViewLayer.Position.X");
+  size_t expect_bg = 0, id7 = 0, id9 = 0, bad_pos = 0;
+  for (size_t i = 0; i < n; ++i) {
+    float* p = &img.pixels[i * nc];
+    if (p[m] < 0.5f) {
+      ++expect_bg;
+      continue;
+    }
+    if (i % 11 == 0) p[m] = 7, ++id7;
+    else if (i % 13 == 0) p[m] = 9, ++id9;
+    else if (i % 17 == 0) p[px] = NAN, ++bad_pos;
+  }
+  write_exr(d / "g.exr", img);
+  std::ifstream src(kScene);
+  auto scene = nlohmann::json::parse(src);
+  scene["lights"][0]["irradiance"] = 1e9;  // lit pixels beyond half's 65504
+  std::ofstream(d / "bright.json") << scene.dump();
+  const std::string base = "shade " + (d / "g.exr").string() + " -o " + (d / "o.exr").string();
+  CliRun r = facet(base + " --scene " + (d / "bright.json").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto f = nlohmann::json::parse(r.out)["frames"][0];
+  const auto& pixels = f["pixels"];
+  size_t total = 0;
+  for (const auto& [k, v] : pixels.items()) total += v.get<size_t>();
+  EXPECT_EQ(total, n);
+  EXPECT_EQ(pixels["background"], expect_bg);
+  EXPECT_EQ(pixels["unknown material"], id7 + id9);
+  EXPECT_EQ(f["unknown_material_ids"]["7"], id7);
+  EXPECT_EQ(f["unknown_material_ids"]["9"], id9);
+  EXPECT_EQ(pixels["bad position"], bad_pos);
+  EXPECT_GT(f["clamped_to_half"].get<size_t>(), 1000u);
+  EXPECT_NE(f["message"].get<std::string>().find("material id 7, which the scene does not define"), std::string::npos);
+  const Image out = read_exr(d / "o.exr");
+  float peak = 0;
+  for (float v : out.pixels) {
+    ASSERT_TRUE(std::isfinite(v));
+    peak = std::max(peak, v);
+  }
+  EXPECT_EQ(peak, 65504.0f);
+  // The text report warns; --strict fails the frame and leaves no output.
+  r = facet(base + " --scene " + (d / "bright.json").string() + " --force");
+  EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
+  fs::remove(d / "o.exr");
+  r = facet(base + " --scene " + (d / "bright.json").string() + " --strict");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--strict: not written"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "o.exr"));
+  // A clean frame passes --strict.
+  r = facet("shade " + kData + "material_row.exr -o " + (d / "clean.exr").string() + " --scene " + kScene + " --strict");
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+TEST(BatchSafety, SigtermStopsAtAFrameBoundaryAndTheResumeFinishes) { kill_and_resume(SIGTERM, "term"); }
+TEST(BatchSafety, SigkillAtARandomMomentLosesNoFrame) { kill_and_resume(SIGKILL, "kill"); }
+
+}  // namespace
+}  // namespace facet::test
