@@ -77,7 +77,8 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
         FACET_STATUS_LIST(FACET_STATUS_JSON_)
 #undef FACET_STATUS_JSON_
         fs.push_back({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", f.message},
-                      {"kernel", f.kernel}, {"seconds", f.seconds}, {"pixels", pixels},
+                      {"kernel", f.kernel}, {"seconds", f.seconds}, {"decode_seconds", f.decode_seconds},
+                      {"shade_seconds", f.shade_seconds}, {"encode_seconds", f.encode_seconds}, {"pixels", pixels},
                       {"unknown_material_ids", f.unknown_ids}, {"clamped_to_half", f.clamped},
                       {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
       }

@@ -180,7 +180,17 @@ bool up_to_date(const Frame& f, const std::string& key) {
 struct Loaded {
   GBuffer g;
   std::string error;
+  double seconds = 0;  // decode, wall
 };
+
+struct Written {
+  std::string error;
+  double seconds = 0;  // conversion and encode, wall
+};
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 // Half's largest finite value: a lit value beyond it would be written as Inf.
 constexpr float kHalfMax = 65504.0f;
@@ -270,22 +280,25 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
   }
   auto load = [&](const Frame* f) {
     Loaded l;
+    const auto t = std::chrono::steady_clock::now();
     try {
       l.g = read_frame(*f, scene.channels);
     } catch (const std::exception& e) {
       l.error = e.what();
     }
+    l.seconds = since(t);
     return l;
   };
   // Pipeline: the next frame decodes while this one shades; up to `jobs` frames encode behind.
   std::future<Loaded> next;
   if (!todo.empty()) next = std::async(std::launch::async, load, todo[0]);
-  std::deque<std::pair<size_t, std::future<std::string>>> writing;  // report index, error or ""
+  std::deque<std::pair<size_t, std::future<Written>>> writing;  // report index, outcome
   auto finish_one = [&] {
     auto& [idx, fut] = writing.front();
-    const std::string err = fut.get();
-    if (!err.empty()) {
-      report.frames[idx].status = "failed", report.frames[idx].message = err;
+    const Written w = fut.get();
+    report.frames[idx].encode_seconds = w.seconds;
+    if (!w.error.empty()) {
+      report.frames[idx].status = "failed", report.frames[idx].message = w.error;
       --report.shaded, ++report.failed;
     }
     writing.pop_front();
@@ -307,13 +320,16 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     if (k + 1 < todo.size()) next = std::async(std::launch::async, load, todo[k + 1]);
     FrameReport fr;
     fr.name = f.name, fr.output = f.output.string(), fr.status = "shaded";
+    fr.decode_seconds = cur.seconds;
     if (!cur.error.empty()) {
       fr.status = "failed", fr.message = cur.error;
       report.frames.push_back(fr);
       ++report.failed;
     } else {
       try {
+        const auto shade_start = std::chrono::steady_clock::now();
         ShadeResult r = shader.shade(scene, cur.g, o.shade);
+        fr.shade_seconds = since(shade_start);
         fr.seconds = r.seconds, fr.bad_normals = r.bad_normals, fr.bad_values = r.bad_values;
         fr.kernel = r.variant;
         fr.pixels = r.counts, fr.unknown_ids = r.unknown_ids;
@@ -331,7 +347,8 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
         ++report.shaded;
         const size_t idx = report.frames.size() - 1;
         const std::string variant = r.variant;
-        auto write = [&, r = std::move(r), out = f.output, variant, key = keys[k]]() -> std::string {
+        auto write = [&, r = std::move(r), out = f.output, variant, key = keys[k]]() -> Written {
+          const auto t = std::chrono::steady_clock::now();
           try {
             Image img;
             img.width = r.width, img.height = r.height;
@@ -351,9 +368,9 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
                         {"facet:kernel_variant", variant}, {"facet:output_key", key}};
             if (out.has_parent_path()) fs::create_directories(out.parent_path());
             write_exr(out, img, o.exr);
-            return "";
+            return {"", since(t)};
           } catch (const std::exception& e) {
-            return e.what();
+            return {e.what(), since(t)};
           }
         };
         writing.emplace_back(idx, std::async(std::launch::async, std::move(write)));

@@ -50,6 +50,7 @@ struct FrameReport {
   std::string name, output, status, message;  // status: shaded, skipped, failed, not started
   std::string kernel;                         // the variant that shaded it
   double seconds = 0;                         // device time
+  double decode_seconds = 0, shade_seconds = 0, encode_seconds = 0;  // wall, per stage
   size_t bad_normals = 0, bad_values = 0;
   std::array<size_t, FACET_STATUS_COUNT> pixels{};  // per status (ShadeResult::counts)
   std::map<std::string, size_t> unknown_ids;        // pixels per material id the scene lacks

@@ -83,6 +83,36 @@ struct FileChannels {
   std::map<std::string, std::vector<float>> planes;   // the wanted ones it has
 };
 
+// Reads the wanted channels of one part. Each read_image or read_scanlines call decodes every
+// compressed block it touches in full (a ZIP block holds all channels of 16 scanlines), so the
+// part is read once, in bands of scanlines covering the range of wanted channels, and each band
+// is split into the planes: one decode per block, and only a band's worth of other channels in
+// memory. Tiled parts are read whole over the same channel range.
+void read_part(OIIO::ImageInput& in, int sub, const std::string& path, const std::vector<int>& chans,
+               std::vector<std::vector<float>*>& planes) {
+  const OIIO::ImageSpec& spec = in.spec();
+  const int c0 = *std::min_element(chans.begin(), chans.end()), c1 = *std::max_element(chans.begin(), chans.end()) + 1;
+  const size_t width = size_t(spec.width), span = size_t(c1 - c0);
+  const int band = spec.tile_width > 0 ? spec.height : 256;  // a multiple of ZIP's 16 and PIZ's 32 scanlines
+  std::vector<float> buf(width * size_t(std::min(band, spec.height)) * span);
+  for (int y0 = 0; y0 < spec.height; y0 += band) {
+    const int y1 = std::min(spec.height, y0 + band);
+    const bool ok = spec.tile_width > 0
+                        ? in.read_image(sub, 0, c0, c1, OIIO::TypeDesc::FLOAT, buf.data())
+                        : in.read_scanlines(sub, 0, spec.y + y0, spec.y + y1, 0, c0, c1, OIIO::TypeDesc::FLOAT, buf.data());
+    if (!ok)
+      throw std::runtime_error(fmt::format("{}: reading part {} failed: {}", path, sub, in.geterror()));
+    // Pixel by pixel, so that the band is read in order once (not once per plane, strided).
+    const size_t count = size_t(y1 - y0) * width, off = size_t(y0) * width;
+    std::vector<float*> dst(chans.size());
+    for (size_t k = 0; k < chans.size(); ++k) dst[k] = planes[k]->data() + off;
+    for (size_t i = 0; i < count; ++i) {
+      const float* px = buf.data() + i * span - c0;
+      for (size_t k = 0; k < chans.size(); ++k) dst[k][i] = px[chans[k]];
+    }
+  }
+}
+
 FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
   FileChannels f;
   f.path = path.string();
@@ -90,19 +120,24 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
   if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", f.path, OIIO::geterror()));
   for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
     const OIIO::ImageSpec& spec = in->spec();
+    if (spec.deep)
+      throw std::runtime_error(fmt::format("{}: part {} is a deep image; facet shades flat G-buffers (flatten it "
+                                           "first, e.g. oiiotool {} --flatten -o flat.exr)",
+                                           f.path, sub, f.path));
     if (sub == 0) f.width = spec.width, f.height = spec.height;
     if (spec.width != f.width || spec.height != f.height)
       throw std::runtime_error(fmt::format("{}: part {} is {}x{}, part 0 is {}x{}", f.path, sub, spec.width,
                                            spec.height, f.width, f.height));
+    std::vector<int> chans;
+    std::vector<std::vector<float>*> planes;
     for (int c = 0; c < spec.nchannels; ++c) {
       const std::string& name = spec.channelnames[c];
       f.names.push_back(name);
       if (std::find(wanted.begin(), wanted.end(), name) == wanted.end() || f.planes.count(name)) continue;
-      std::vector<float> plane(size_t(f.width) * f.height);
-      if (!in->read_image(sub, 0, c, c + 1, OIIO::TypeDesc::FLOAT, plane.data()))
-        throw std::runtime_error(fmt::format("{}: reading channel {} failed: {}", f.path, name, in->geterror()));
-      f.planes.emplace(name, std::move(plane));
+      chans.push_back(c);
+      planes.push_back(&f.planes.emplace(name, std::vector<float>(size_t(f.width) * f.height)).first->second);
     }
+    if (!chans.empty()) read_part(*in, sub, f.path, chans, planes);
   }
   return f;
 }
@@ -125,6 +160,9 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
   std::vector<std::string> found;
   for (const auto& f : files) found.insert(found.end(), f.names.begin(), f.names.end());
   const std::string where = paths.size() == 1 ? paths[0].string() : fmt::format("{} (+{} files)", paths[0].string(), paths.size() - 1);
+  std::map<std::string, int> uses;
+  for (const auto& [role, names] : map.names)
+    for (const auto& name : names) ++uses[name];
   for (const auto& r : roles()) {
     const auto it = map.names.find(r.role);
     if (it == map.names.end()) {
@@ -133,8 +171,8 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
     }
     std::vector<std::vector<float>> planes;
     for (const auto& name : it->second) {
-      const std::vector<float>* plane = nullptr;
-      for (const auto& f : files)
+      std::vector<float>* plane = nullptr;
+      for (auto& f : files)
         if (auto p = f.planes.find(name); p != f.planes.end()) {
           plane = &p->second;
           break;
@@ -146,7 +184,9 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
                                              where, name, r.name, overridden ? ", from an override" : "",
                                              fmt::join(it->second, ", "), fmt::join(found, ", ")));
       }
-      planes.push_back(*plane);
+      // Moved on its last use (a channel may serve two roles): a 1080p plane is 8 MB.
+      if (--uses[name] == 0) planes.push_back(std::move(*plane));
+      else planes.push_back(*plane);
     }
     if (!planes.empty()) g.planes[r.role] = std::move(planes);
   }
