@@ -69,6 +69,7 @@ add_library(facet_core STATIC
   host/check/tolerance_sweep.cpp
   host/check/check_report.cpp
   host/core/interrupt.cpp
+  host/core/memory.cpp
   host/core/parse.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp

@@ -307,6 +307,50 @@ TEST(BatchSafety, EveryPixelIsAccountedFor) {
   EXPECT_EQ(r.status, 0) << r.out;
 }
 
+// A frame whose declared size does not fit the budget is refused from its header, naming the
+// file, the size and the flag; the rest of the batch goes on; a bad size is a flag error.
+TEST(BatchSafety, FramesBeyondTheMemoryBudgetAreRefusedFromTheirHeader) {
+  const fs::path d = fresh_dir("memory");
+  fs::copy_file(kData + "material_row.exr", d / "g.exr");
+  const std::string base = "shade " + (d / "g.exr").string() + " --scene " + kScene + " -o " + (d / "o.exr").string();
+  CliRun r = facet(base + " --max-memory 1M");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("g.exr: declares 320x240 pixels"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(--max-memory)"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "o.exr"));
+  r = facet(base + " --max-memory 64M");
+  EXPECT_EQ(r.status, 0) << r.out;
+  for (const char* bad : {"0", "-5G", "8X", "lots"}) {
+    r = facet(base + " --force --max-memory " + bad);
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_NE(r.out.find("--max-memory"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("expected a size"), std::string::npos) << r.out;
+  }
+}
+
+// Mistakes a user makes on the way in get a message that names the thing, before any work.
+TEST(BatchSafety, ClearMessagesForCommonMistakes) {
+  const fs::path d = fresh_dir("messages");
+  fs::copy_file(kData + "material_row.exr", d / "g.exr");
+  std::ofstream(d / "file") << "x";
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"frobnicate", "unknown subcommand 'frobnicate'; expected one of: devices, eval"},
+      {"shade " + (d / "g.exr").string() + " --scene " + d.string() + " -o " + (d / "o.exr").string(),
+       d.string() + ": is a folder, not a file"},
+      {"shade " + (d / "g.exr").string() + " --scene " + kScene + " -o " + (d / "file/o.exr").string(),
+       "output folder " + (d / "file").string() + " cannot be created"},
+      {"integrate table --mu-size 4 --alpha-size 4 -o " + d.string() + "/", "is a folder; -o takes a file prefix"},
+      {"integrate table --mu-size 4 --alpha-size 4 -o " + (d / "nowhere/t").string(), "does not exist"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = facet(c.args);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
 TEST(BatchSafety, SigtermStopsAtAFrameBoundaryAndTheResumeFinishes) { kill_and_resume(SIGTERM, "term"); }
 TEST(BatchSafety, SigkillAtARandomMomentLosesNoFrame) { kill_and_resume(SIGKILL, "kill"); }
 

@@ -1,4 +1,5 @@
 // facet integrate QUANTITY: hemisphere integrals with their error estimates and costs.
+#include <filesystem>
 #include <cmath>
 #include <memory>
 
@@ -16,6 +17,19 @@
 namespace facet::cli {
 
 namespace {
+
+// -o is a prefix (PREFIX.exr, PREFIX.csv) in a folder that exists.
+void check_output_prefix(const std::string& prefix) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (prefix.back() == '/' || fs::is_directory(prefix, ec))
+    throw std::invalid_argument(fmt::format("--output {}: is a folder; -o takes a file prefix (it writes PREFIX.exr "
+                                            "and PREFIX.csv), e.g. -o {}/table",
+                                            prefix, prefix.substr(0, prefix.find_last_not_of('/') + 1)));
+  const fs::path dir = fs::path(prefix).has_parent_path() ? fs::path(prefix).parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec))
+    throw std::invalid_argument(fmt::format("--output {}: folder {} does not exist", prefix, dir.string()));
+}
 
 struct IntegrateArgs {
   MaterialFlags material;
@@ -89,6 +103,7 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
       fmt::print("{}", write_integration_report(a->report, r.material, in, r.effort.options, a->json));
       return;
     }
+    if (!a->output.empty()) check_output_prefix(a->output);  // before the work, not after
     const IntegrateOutcome o = run_request(in, r);
     if (o.table && !a->output.empty()) write_albedo_table(a->output, *o.table);
     nlohmann::json j = integrate_json(o);

@@ -10,6 +10,7 @@
 #include "cl/session.h"
 #include "cli/commands.h"
 #include "core/interrupt.h"
+#include "core/memory.h"
 #include "shade/batch.h"
 
 namespace facet::cli {
@@ -17,7 +18,7 @@ namespace facet::cli {
 namespace {
 struct ShadeArgs {
   std::vector<std::string> inputs, channels;
-  std::string scene, output, shard, compression;
+  std::string scene, output, shard, compression, max_memory;
   bool aov = false, as_float = false, force = false, json = false, generic = false, strict = false;
   long long jobs = 2;
 };
@@ -38,6 +39,9 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
                   "EXR compression: none, rle, zips, zip (default), piz, pxr24, b44, b44a, dwaa[:LEVEL], "
                   "dwab[:LEVEL] (or the scene's)");
   cmd->add_flag("--force", a->force, "Shade again frames whose output is up to date (same inputs, scene and options)");
+  cmd->add_option("--max-memory", a->max_memory,
+                  "Memory for the frames in flight, e.g. 8G or 512M (default: half the machine's); a frame that "
+                  "cannot fit is refused before it is read");
   cmd->add_flag("--strict", a->strict,
                 "Fail a frame (and write nothing) when any pixel is rejected or clamped to half's range");
   cmd->add_option("--jobs", a->jobs, "Frames encoding in parallel behind the one shading, 1 to 64 (default 2)");
@@ -63,6 +67,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     o.exr = {!(a->as_float || scene.output.as_float), compression};
     o.force = a->force;
     o.strict = a->strict;
+    if (!a->max_memory.empty()) o.max_memory = parse_memory_size(a->max_memory, "--max-memory");
     o.jobs = int(a->jobs);
     o.progress = !a->json && isatty(STDERR_FILENO);
     std::string variant;

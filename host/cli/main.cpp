@@ -1,9 +1,13 @@
 // facet: microfacet BRDFs on OpenCL devices. One binary, git-style subcommands.
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/commands.h"
 #include "cli/flag_errors.h"
@@ -41,6 +45,16 @@ int main(int argc, char** argv) {
   facet::cli::register_shade(app, global);
   facet::cli::register_demo(app, global);
   facet::cli::register_check(app, global);
+  // A first word that is neither an option nor a subcommand: CLI11 would only say that a
+  // subcommand is required.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), std::string(argv[1])) == names.end()) {
+      facet::cli::print_error(fmt::format("unknown subcommand '{}'; expected one of: {}", argv[1], fmt::join(names, ", ")));
+      return 1;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ConversionError& e) {

@@ -84,6 +84,16 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   }
 }
 
+void check_writable_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error(fmt::format("output folder {} cannot be created: {}", dir.string(),
+                                         ec ? ec.message() : "a file of that name exists"));
+  const fs::path tmp = create_temporary(dir, dir / "write-check.tmp");
+  fs::remove(tmp, ec);
+}
+
 size_t remove_live_temporaries() {
   std::lock_guard<std::mutex> lock(g_mutex);
   size_t n = 0;

@@ -15,6 +15,10 @@ namespace facet {
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 
+// Creates `dir` if needed and proves that a file can be created in it (a temporary, removed at
+// once); throws naming the folder and the reason otherwise. For checks before long work.
+void check_writable_folder(const std::filesystem::path& dir);
+
 // Removes the temporaries that this process is writing now (after an interrupt, from the main
 // thread, once no writer runs). Returns how many.
 size_t remove_live_temporaries();

@@ -20,6 +20,7 @@
 #include "core/field_error.h"
 #include "core/hash.h"
 #include "core/interrupt.h"
+#include "core/memory.h"
 #include "core/parse.h"
 #include "io/atomic_file.h"
 
@@ -160,7 +161,9 @@ std::vector<Frame> shard(const std::vector<Frame>& frames, const std::string& sp
   return out;
 }
 
-GBuffer read_frame(const Frame& f, const ChannelMap& map) { return read_gbuffer(f.inputs, map); }
+GBuffer read_frame(const Frame& f, const ChannelMap& map, size_t max_bytes) {
+  return read_gbuffer(f.inputs, map, max_bytes);
+}
 
 namespace {
 
@@ -262,7 +265,10 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   std::set<fs::path> folders;
   for (const auto& f : frames) folders.insert(f.output.has_parent_path() ? f.output.parent_path() : fs::path("."));
-  for (const auto& dir : folders) report.stale_removed += remove_stale_temporaries(dir);
+  for (const auto& dir : folders) {
+    check_writable_folder(dir);  // before any frame is shaded
+    report.stale_removed += remove_stale_temporaries(dir);
+  }
   std::vector<const Frame*> todo;
   std::vector<std::string> keys;
   for (const auto& f : frames) {
@@ -278,11 +284,13 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
       keys.push_back(key);
     }
   }
+  const size_t budget = o.max_memory ? o.max_memory : std::max<size_t>(physical_memory_bytes() / 2, size_t(1) << 30);
+  size_t jobs = size_t(std::max(1, o.jobs));  // encodes in flight, lowered below to what the budget holds
   auto load = [&](const Frame* f) {
     Loaded l;
     const auto t = std::chrono::steady_clock::now();
     try {
-      l.g = read_frame(*f, scene.channels);
+      l.g = read_frame(*f, scene.channels, budget / 2);
     } catch (const std::exception& e) {
       l.error = e.what();
     }
@@ -347,6 +355,9 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
         ++report.shaded;
         const size_t idx = report.frames.size() - 1;
         const std::string variant = r.variant;
+        // An encode holds the planar result and its interleaved copy: 2 × channels × 4 bytes a pixel.
+        const size_t encode_bytes = 2 * (r.rgba.size() + r.aov.size()) * sizeof(float);
+        const size_t decoded = cur.g.bytes();
         auto write = [&, r = std::move(r), out = f.output, variant, key = keys[k]]() -> Written {
           const auto t = std::chrono::steady_clock::now();
           try {
@@ -373,8 +384,10 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
             return {e.what(), since(t)};
           }
         };
+        if (encode_bytes > 0 && budget > 2 * decoded)
+          jobs = std::clamp<size_t>((budget - 2 * decoded) / encode_bytes, 1, size_t(std::max(1, o.jobs)));
         writing.emplace_back(idx, std::async(std::launch::async, std::move(write)));
-        while (int(writing.size()) > std::max(1, o.jobs)) finish_one();
+        while (writing.size() > jobs) finish_one();
       } catch (const std::exception& e) {
         fr.status = "failed", fr.message = e.what();
         report.frames.push_back(fr);

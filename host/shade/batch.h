@@ -35,7 +35,7 @@ void check_outputs(const std::vector<Frame>& frames);
 std::vector<Frame> shard(const std::vector<Frame>& frames, const std::string& spec);
 
 // Reads and merges the per-pass files of a frame; all must have the same size.
-GBuffer read_frame(const Frame& f, const ChannelMap& map);
+GBuffer read_frame(const Frame& f, const ChannelMap& map, size_t max_bytes = 0);
 
 struct BatchOptions {
   ShadeOptions shade;
@@ -43,6 +43,10 @@ struct BatchOptions {
   bool force = false;    // shade again outputs that are up to date
   int jobs = 2;          // frames in flight for encoding
   bool strict = false;   // a frame with rejected or clamped pixels fails (and writes nothing)
+  // Bytes for the frames in flight (0: half the machine's memory). A frame's decoded channels
+  // may take half of it (the device copy takes as much again); the encodes behind are limited
+  // to what the rest holds.
+  size_t max_memory = 0;
   bool progress = false; // a progress bar on stderr
 };
 

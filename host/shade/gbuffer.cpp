@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "core/field_error.h"
+#include "core/memory.h"
 #include "core/parse.h"
 
 namespace facet {
@@ -113,7 +114,8 @@ void read_part(OIIO::ImageInput& in, int sub, const std::string& path, const std
   }
 }
 
-FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
+// `budget` (0: none) is what the planes of this file may take; it shrinks by what they take.
+FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted, size_t& budget) {
   FileChannels f;
   f.path = path.string();
   auto in = OIIO::ImageInput::open(f.path);
@@ -129,27 +131,38 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
       throw std::runtime_error(fmt::format("{}: part {} is {}x{}, part 0 is {}x{}", f.path, sub, spec.width,
                                            spec.height, f.width, f.height));
     std::vector<int> chans;
-    std::vector<std::vector<float>*> planes;
     for (int c = 0; c < spec.nchannels; ++c) {
       const std::string& name = spec.channelnames[c];
       f.names.push_back(name);
       if (std::find(wanted.begin(), wanted.end(), name) == wanted.end() || f.planes.count(name)) continue;
-      chans.push_back(c);
-      planes.push_back(&f.planes.emplace(name, std::vector<float>(size_t(f.width) * f.height)).first->second);
+      if (std::find_if(chans.begin(), chans.end(), [&](int k) { return spec.channelnames[k] == name; }) == chans.end())
+        chans.push_back(c);
     }
-    if (!chans.empty()) read_part(*in, sub, f.path, chans, planes);
+    if (chans.empty()) continue;
+    // Checked against the header before any allocation (a small file may declare a huge image).
+    const double need = double(spec.width) * double(spec.height) * double(chans.size()) * sizeof(float);
+    if (budget && need > double(budget))
+      throw std::runtime_error(fmt::format("{}: declares {}x{} pixels; its {} wanted channels need {} decoded, over "
+                                           "the memory budget of {} left for this frame (--max-memory)",
+                                           f.path, spec.width, spec.height, chans.size(), format_bytes(need),
+                                           format_bytes(double(budget))));
+    if (budget) budget -= size_t(need);
+    std::vector<std::vector<float>*> planes;
+    for (int c : chans)
+      planes.push_back(&f.planes.emplace(spec.channelnames[c], std::vector<float>(size_t(f.width) * f.height)).first->second);
+    read_part(*in, sub, f.path, chans, planes);
   }
   return f;
 }
 
 }  // namespace
 
-GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map) {
+GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map, size_t max_bytes) {
   std::vector<std::string> wanted;
   for (const auto& [role, names] : map.names) wanted.insert(wanted.end(), names.begin(), names.end());
   std::vector<FileChannels> files;
   for (const auto& p : paths) {
-    files.push_back(read_channels(p, wanted));
+    files.push_back(read_channels(p, wanted, max_bytes));
     if (files.back().width != files.front().width || files.back().height != files.front().height)
       throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}: per-pass files must match in size",
                                            files.back().path, files.back().width, files.back().height,
@@ -199,8 +212,8 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
   return g;
 }
 
-GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map) {
-  return read_gbuffer(std::vector<std::filesystem::path>{path}, map);
+GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map, size_t max_bytes) {
+  return read_gbuffer(std::vector<std::filesystem::path>{path}, map, max_bytes);
 }
 
 }  // namespace facet

@@ -51,15 +51,22 @@ struct GBuffer {
   std::map<Role, std::vector<std::vector<float>>> planes;
   bool has(Role r) const { return planes.count(r) > 0; }
   size_t pixels() const { return size_t(width) * height; }
+  size_t bytes() const {  // of the decoded planes
+    size_t n = 0;
+    for (const auto& [role, ps] : planes) n += ps.size() * pixels() * sizeof(float);
+    return n;
+  }
 };
 
 // Reads the mapped channels of an EXR (every subimage is searched). A missing channel of a
 // required or overridden role throws, naming the file, the role, the channel, what the map
 // expects and the channels found; a preset's optional role that is absent is left out.
-GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map);
+// max_bytes (0: none) bounds the decoded planes: a file whose header declares more is refused
+// before anything is allocated, naming the file, its size and --max-memory.
+GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map, size_t max_bytes = 0);
 
 // The same over several files (one EXR per pass): each channel comes from the first file that
 // has it; every file must have the same size.
-GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map);
+GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const ChannelMap& map, size_t max_bytes = 0);
 
 }  // namespace facet
