@@ -37,3 +37,9 @@ add_dependencies(test_batch_safety facet)
 facet_test(test_stability)
 facet_test(test_cli)
 add_dependencies(test_cli facet)
+
+# facet shade as a Slurm array job on a single-node Slurm started by the test (exit 77 = skipped,
+# with the reason, where Slurm cannot run).
+add_test(NAME Slurm.ArrayJob COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:facet>
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(Slurm.ArrayJob PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
