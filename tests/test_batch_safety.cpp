@@ -11,6 +11,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -18,6 +19,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <OpenImageIO/imageio.h>
 
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
@@ -349,6 +352,41 @@ TEST(BatchSafety, ClearMessagesForCommonMistakes) {
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << "\n" << r.out;
   }
+}
+
+// A material id stored as a UINT channel (OpenEXR's integer type) is read as its value, not as
+// OpenImageIO's normalized float: the image matches the float-id G-buffer's.
+TEST(BatchSafety, IntegerChannelsAreReadAsTheirValues) {
+  const fs::path d = fresh_dir("uint");
+  const Image img = read_exr(kData + "material_row.exr");
+  const int m = channel_of(img, "ViewLayer.IndexMA.X");
+  const size_t nc = img.channels.size(), n = size_t(img.width) * img.height;
+  OIIO::ImageSpec spec(img.width, img.height, int(nc), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = img.channels;
+  spec.channelformats.assign(nc, OIIO::TypeDesc::FLOAT);
+  spec.channelformats[size_t(m)] = OIIO::TypeDesc::UINT;
+  std::vector<uint32_t> native(n * nc);  // every channel 4 bytes: floats as their bits, the id as an integer
+  for (size_t i = 0; i < n * nc; ++i) {
+    if (i % nc == size_t(m)) native[i] = uint32_t(img.pixels[i]);
+    else std::memcpy(&native[i], &img.pixels[i], 4);
+  }
+  const std::string path = (d / "uint_ids.exr").string();
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UNKNOWN, native.data()));
+  ASSERT_TRUE(out->close());
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_EQ(in->spec().channelformat(m), OIIO::TypeDesc::UINT);
+  in.reset();
+  for (const auto& [src, dst] : {std::pair{path, "a.exr"}, {kData + "material_row.exr", "b.exr"}}) {
+    const CliRun r = facet("shade " + src + " --scene " + kScene + " -o " + (d / dst).string() + " --float");
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  const Image a = read_exr(d / "a.exr"), b = read_exr(d / "b.exr");
+  double lit = 0;
+  for (size_t i = 0; i < n; ++i) lit += b.pixels[4 * i + 3];
+  EXPECT_GT(lit, 5000);
+  EXPECT_EQ(a.pixels, b.pixels);
 }
 
 TEST(BatchSafety, SigtermStopsAtAFrameBoundaryAndTheResumeFinishes) { kill_and_resume(SIGTERM, "term"); }

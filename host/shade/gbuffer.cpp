@@ -151,6 +151,16 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
     for (int c : chans)
       planes.push_back(&f.planes.emplace(spec.channelnames[c], std::vector<float>(size_t(f.width) * f.height)).first->second);
     read_part(*in, sub, f.path, chans, planes);
+    // OpenImageIO converts integer channels to float normalized (id 4 of a UINT channel would
+    // read as 9.3e-10); read those again as UINT and take their values (exact up to 2^24).
+    for (size_t k = 0; k < chans.size(); ++k) {
+      if (spec.channelformat(chans[k]).basetype != OIIO::TypeDesc::UINT) continue;
+      std::vector<uint32_t> u(planes[k]->size());
+      if (!in->read_image(sub, 0, chans[k], chans[k] + 1, OIIO::TypeDesc::UINT, u.data()))
+        throw std::runtime_error(fmt::format("{}: reading channel {} failed: {}", f.path, spec.channelnames[chans[k]],
+                                             in->geterror()));
+      std::transform(u.begin(), u.end(), planes[k]->begin(), [](uint32_t v) { return float(v); });
+    }
   }
   return f;
 }
