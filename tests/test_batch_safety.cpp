@@ -336,6 +336,10 @@ TEST(BatchSafety, ClearMessagesForCommonMistakes) {
   const fs::path d = fresh_dir("messages");
   fs::copy_file(kData + "material_row.exr", d / "g.exr");
   std::ofstream(d / "file") << "x";
+  const std::string cam = R"("camera": {"position": [0, 0, 1]}, "lights": [{"type": "point", "position": [0, 0, 1], "intensity": 1}])";
+  std::ofstream(d / "dup.json") << "{" << cam << R"(, "materials": {"1": {"ndf": "ggx", "ndf": "beckmann"}}})";
+  std::ofstream(d / "same_id.json") << "{" << cam << R"(, "materials": {"1": {"ndf": "ggx"}, "01": {"ndf": "beckmann"}}})";
+  std::ofstream(d / "u16.json", std::ios::binary) << std::string("\xff\xfe{\0}\0", 6);
   struct Case {
     std::string args, expect;
   } cases[] = {
@@ -346,6 +350,12 @@ TEST(BatchSafety, ClearMessagesForCommonMistakes) {
        "output folder " + (d / "file").string() + " cannot be created"},
       {"integrate table --mu-size 4 --alpha-size 4 -o " + d.string() + "/", "is a folder; -o takes a file prefix"},
       {"integrate table --mu-size 4 --alpha-size 4 -o " + (d / "nowhere/t").string(), "does not exist"},
+      {"shade " + (d / "g.exr").string() + " --scene " + (d / "dup.json").string() + " -o " + (d / "o.exr").string(),
+       "dup.json: materials.1.ndf appears twice"},
+      {"shade " + (d / "g.exr").string() + " --scene " + (d / "same_id.json").string() + " -o " + (d / "o.exr").string(),
+       "is the same material id as materials.01 (1)"},
+      {"shade " + (d / "g.exr").string() + " --scene " + (d / "u16.json").string() + " -o " + (d / "o.exr").string(),
+       "u16.json: is UTF-16; save it as UTF-8"},
   };
   for (const auto& c : cases) {
     const CliRun r = facet(c.args);

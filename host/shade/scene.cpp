@@ -1,10 +1,13 @@
 #include "shade/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -129,14 +132,56 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& name) {
-  Ctx c{name};
-  json j;
+// JSON that means one thing: UTF-8 only (a UTF-16 or UTF-32 file is named as such; a UTF-8 BOM
+// is skipped), and no key twice in one object (nlohmann would keep the last one silently).
+json parse_json_once(const std::string& text, const std::string& name) {
+  auto starts = [&](const char* bom, size_t n) { return text.size() >= n && text.compare(0, n, bom, n) == 0; };
+  if (starts("\xff\xfe\x00\x00", 4) || starts("\x00\x00\xfe\xff", 4))
+    throw std::runtime_error(fmt::format("{}: is UTF-32; save it as UTF-8", name));
+  if (starts("\xff\xfe", 2) || starts("\xfe\xff", 2))
+    throw std::runtime_error(fmt::format("{}: is UTF-16; save it as UTF-8", name));
+  struct Open {
+    bool array;
+    std::string name;  // the key it is the value of ("" for an array's elements)
+    std::set<std::string> keys;
+  };
+  std::vector<Open> open;
+  std::string last_key;
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    const bool in_array = !open.empty() && open.back().array;
+    switch (event) {
+    case json::parse_event_t::object_start:
+    case json::parse_event_t::array_start:
+      open.push_back({event == json::parse_event_t::array_start, in_array ? "" : last_key, {}});
+      break;
+    case json::parse_event_t::object_end:
+    case json::parse_event_t::array_end:
+      open.pop_back();
+      break;
+    case json::parse_event_t::key:
+      last_key = parsed.get<std::string>();
+      if (!open.back().keys.insert(last_key).second) {
+        std::string where;
+        for (size_t i = 1; i < open.size(); ++i)
+          if (!open[i].name.empty()) where += open[i].name + ".";
+        throw std::runtime_error(fmt::format("{}: {}{} appears twice; each key may be given once", name, where, last_key));
+      }
+      break;
+    default:
+      break;
+    }
+    return true;
+  };
   try {
-    j = json::parse(text);
+    return json::parse(text, check);
   } catch (const json::exception& e) {  // parse errors, and numbers beyond double (1e400)
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", name, e.what()));
   }
+}
+
+Scene parse_scene(const std::string& text, const std::string& name) {
+  Ctx c{name};
+  const json j = parse_json_once(text, name);
   c.object(j, "(top level)");
   c.only(j, "", {"camera", "lights", "materials", "channels", "output"});
   Scene s;
@@ -198,10 +243,15 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   }
   const json& mats = c.need(j, "materials", "");
   if (!mats.is_object() || mats.empty()) c.fail("materials", "expected an object of material id → material");
+  std::map<long, std::string> id_keys;
   for (const auto& [key, value] : mats.items()) {
     char* end = nullptr;
     const long id = std::strtol(key.c_str(), &end, 10);
-    if (key.empty() || *end || id < 1 || id > 65535) c.fail("materials." + key, "material ids are integers 1 to 65535");
+    if (key.empty() || *end || id < 1 || id > 65535 || !std::isdigit(static_cast<unsigned char>(key[0])))
+      c.fail("materials." + key, "material ids are integers 1 to 65535");
+    if (auto [it, fresh] = id_keys.emplace(id, key); !fresh)  // "1" and "01" are one id
+      c.fail("materials." + key, fmt::format("is the same material id as materials.{} ({}); each id may be given once",
+                                             it->second, id));
     s.materials[int(id)] = parse_material(c, value, "materials." + key);
   }
   if (j.contains("channels")) {
