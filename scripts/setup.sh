@@ -13,7 +13,7 @@ packages=(
   libmpfr-dev libgmp-dev                                                          # the 100-bit oracle of facet check
   libgtest-dev libbenchmark-dev                                                   # tests, benchmarks
   llvm-15                                                                         # llvm-dis-15: the vectorization guard reads PoCL's IR
-  slurm-wlm munge                                                                 # the Slurm array-job test (tests/slurm_array.sh)
+  slurm-wlm munge python3                                                         # the Slurm array-job test (tests/slurm_array.sh)
 )
 
 missing=()
