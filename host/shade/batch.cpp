@@ -336,8 +336,10 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
     } else {
       try {
         const auto shade_start = std::chrono::steady_clock::now();
-        ShadeResult r = shader.shade(scene, cur.g, o.shade);
+        const size_t decoded = cur.g.bytes();
+        ShadeResult r = shader.shade(scene, std::move(cur.g), o.shade);  // frees the planes as they upload
         fr.shade_seconds = since(shade_start);
+        cur.g = GBuffer{};
         fr.seconds = r.seconds, fr.bad_normals = r.bad_normals, fr.bad_values = r.bad_values;
         fr.kernel = r.variant;
         fr.pixels = r.counts, fr.unknown_ids = r.unknown_ids;
@@ -357,7 +359,6 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
         const std::string variant = r.variant;
         // An encode holds the planar result and its interleaved copy: 2 × channels × 4 bytes a pixel.
         const size_t encode_bytes = 2 * (r.rgba.size() + r.aov.size()) * sizeof(float);
-        const size_t decoded = cur.g.bytes();
         auto write = [&, r = std::move(r), out = f.output, variant, key = keys[k]]() -> Written {
           const auto t = std::chrono::steady_clock::now();
           try {

@@ -210,7 +210,11 @@ std::vector<Launch> plan_launches(const Scene& scene, const GBuffer& g, const Sh
 
 }  // namespace
 
-ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
+ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) { return run(scene, g, nullptr, o); }
+
+ShadeResult Shader::shade(const Scene& scene, GBuffer&& g, const ShadeOptions& o) { return run(scene, g, &g, o); }
+
+ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, const ShadeOptions& o) {
   if (g.has(Role::Metallic) && !g.has(Role::BaseColor))
     throw std::runtime_error("the G-buffer has a metallic channel but no base color");
   ShadeResult r;
@@ -222,8 +226,15 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
   InputPlanes in;
   gather_planes(scene, g, in);
   cl::Buffer planes(rt_.context, CL_MEM_READ_ONLY, in.sources.size() * n * sizeof(float));
-  for (size_t p = 0; p < in.sources.size(); ++p)
-    rt_.queue.enqueueWriteBuffer(planes, CL_FALSE, p * n * sizeof(float), n * sizeof(float), in.sources[p]);
+  for (size_t p = 0; p < in.sources.size(); ++p) {
+    rt_.queue.enqueueWriteBuffer(planes, release ? CL_TRUE : CL_FALSE, p * n * sizeof(float), n * sizeof(float),
+                                 in.sources[p]);
+    if (!release) continue;
+    // On the device now: free the host plane (the material ids stay: they are counted below).
+    for (auto& [role, ps] : release->planes)
+      for (auto& plane : ps)
+        if (role != Role::Material && plane.data() == in.sources[p]) std::vector<float>().swap(plane);
+  }
   std::vector<float> materials;
   std::vector<cl_int> models;
   material_records(scene, materials, models);

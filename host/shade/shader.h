@@ -53,8 +53,12 @@ class Shader {
  public:
   Shader(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
   ShadeResult shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o = {});
+  // The same, freeing each input plane once it is on the device (all but the material ids), so
+  // that a batch holds a frame's planes once at its peak, not twice.
+  ShadeResult shade(const Scene& scene, GBuffer&& g, const ShadeOptions& o = {});
 
  private:
+  ShadeResult run(const Scene& scene, const GBuffer& g, GBuffer* release, const ShadeOptions& o);
   Runtime& rt_;
   ProgramCache& cache_;
 };
