@@ -200,7 +200,7 @@ constexpr float kHalfMax = 65504.0f;
 
 // Clamps the output planes to ±kHalfMax; returns how many pixels had a value beyond it.
 size_t clamp_to_half(ShadeResult& r) {
-  const size_t n = size_t(r.width) * r.height;
+  const size_t n = size_t(r.width) * r.height, aov_planes = n ? r.aov.size() / n : 0;
   size_t clamped = 0;
   for (size_t i = 0; i < n; ++i) {
     bool any = false;
@@ -208,7 +208,7 @@ size_t clamp_to_half(ShadeResult& r) {
       if (std::abs(v) > kHalfMax) v = std::copysign(kHalfMax, v), any = true;
     };
     for (int c = 0; c < 4; ++c) fix(r.rgba[c * n + i]);
-    for (size_t c = 0; c < r.aov.size() / std::max<size_t>(1, n); ++c) fix(r.aov[c * n + i]);
+    for (size_t c = 0; c < aov_planes; ++c) fix(r.aov[c * n + i]);
     clamped += any;
   }
   return clamped;
