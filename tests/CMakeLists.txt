@@ -43,3 +43,8 @@ add_dependencies(test_cli facet)
 add_test(NAME Slurm.ArrayJob COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:facet>
                                      ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(Slurm.ArrayJob PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# facet shade onto a full tmpfs (exit 77 = skipped, with the reason, where none can be mounted).
+add_test(NAME Batch.NoSpaceLeft COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_space.sh $<TARGET_FILE:facet>
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(Batch.NoSpaceLeft PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -331,6 +331,43 @@ TEST(BatchSafety, FramesBeyondTheMemoryBudgetAreRefusedFromTheirHeader) {
   }
 }
 
+// A 1 MB file whose header declares a huge image (its dataWindow and displayWindow patched) is
+// refused from the header, before any plane is allocated: at 30000² with a budget, and at
+// 100000² with the default budget (half the machine's memory, far below the 480 GB it needs).
+TEST(BatchSafety, AHugeDeclaredSizeIsRefusedBeforeAllocation) {
+  const fs::path d = fresh_dir("huge");
+  std::ifstream in(kData + "material_row.exr", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto patched = [&](int32_t side) {
+    std::string b = bytes;
+    int found = 0;
+    for (const std::string attr : {std::string("dataWindow\0box2i\0", 17), std::string("displayWindow\0box2i\0", 20)}) {
+      const size_t at = b.find(attr);
+      if (at == std::string::npos) continue;
+      const int32_t box[4] = {0, 0, side - 1, side - 1};
+      std::memcpy(&b[at + attr.size() + 4], box, sizeof box);  // after the attribute's size field
+      ++found;
+    }
+    EXPECT_EQ(found, 2);
+    return b;
+  };
+  for (const auto& [side, flag] : {std::pair<int32_t, std::string>{30000, " --max-memory 4G"}, {100000, ""}}) {
+    const fs::path g = d / ("g" + std::to_string(side) + ".exr");
+    std::ofstream(g, std::ios::binary) << patched(side);
+    const auto t0 = std::chrono::steady_clock::now();
+    const CliRun r = facet("shade " + g.string() + " --scene " + kScene + " -o " + (d / "o.exr").string() + flag);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(r.status, 0);
+    const std::string dims = std::to_string(side) + "x" + std::to_string(side);
+    EXPECT_NE(r.out.find(g.string() + ": declares " + dims + " pixels"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(--max-memory)"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(d / "o.exr"));
+    // Not a timing test: a read of the planes would take minutes, a refusal from the header
+    // takes a program build.
+    EXPECT_LT(seconds, 60.0) << r.out;
+  }
+}
+
 // Mistakes a user makes on the way in get a message that names the thing, before any work.
 TEST(BatchSafety, ClearMessagesForCommonMistakes) {
   const fs::path d = fresh_dir("messages");

@@ -1,6 +1,7 @@
 #include "io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/statvfs.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -55,6 +56,21 @@ fs::path create_temporary(const fs::path& dir, const fs::path& path) {
   throw std::runtime_error(fmt::format("{}: no free temporary name in folder {}", path.string(), dir.string()));
 }
 
+// Bytes an unprivileged writer may still use in `dir`'s file system, or -1 when unknown.
+long long free_bytes(const fs::path& dir) {
+  struct statvfs st {};
+  if (::statvfs(dir.c_str(), &st) != 0) return -1;
+  return static_cast<long long>(st.f_bavail) * static_cast<long long>(st.f_frsize);
+}
+
+// A writer (OpenImageIO here) reports a full disk in its own words, or not at all; errno and the
+// free space left beside the partial file say it for sure.
+bool looks_full(const fs::path& dir, int err) {
+  constexpr long long kSlack = 1 << 20;  // less than a MiB free after a failed write: full
+  const long long left = free_bytes(dir);
+  return err == ENOSPC || err == EDQUOT || (left >= 0 && left < kSlack);
+}
+
 bool process_is_gone(long pid) { return pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH; }
 
 }  // namespace
@@ -72,10 +88,22 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
     std::lock_guard<std::mutex> lock(g_mutex);
     g_live.erase(tmp);
   };
+  errno = 0;
   try {
     write(tmp);
     fs::rename(tmp, path);
     forget();
+  } catch (const std::exception& e) {
+    const bool full = looks_full(dir, errno);
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    forget();
+    if (full)
+      throw NoSpaceError(fmt::format("{}: no space left on the device of folder {} ({} bytes free after the partial "
+                                     "file was removed); nothing was written. Free space or give -o another folder. "
+                                     "(The writer said: {})",
+                                     path.string(), dir.string(), free_bytes(dir), e.what()));
+    throw;
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

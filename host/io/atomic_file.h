@@ -5,13 +5,20 @@
 // the leftovers of a dead process from the work of a live one.
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace facet {
 
+// A write that failed because the output's file system is full: a batch stops starting frames.
+struct NoSpaceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Calls write(tmp_path) and renames tmp_path to path if it returns without throwing; removes
 // the temporary file otherwise. The temporary keeps path's extension (OpenImageIO picks the
-// format from it). Throws naming the folder when it does not exist or cannot be written.
+// format from it). Throws naming the folder when it does not exist or cannot be written, and
+// NoSpaceError (naming the folder and its free bytes) when the write failed on a full device.
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 

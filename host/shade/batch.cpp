@@ -188,7 +188,8 @@ struct Loaded {
 
 struct Written {
   std::string error;
-  double seconds = 0;  // conversion and encode, wall
+  double seconds = 0;     // conversion and encode, wall
+  bool no_space = false;  // the output device is full: starting more frames would only fail
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -301,6 +302,7 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
   std::future<Loaded> next;
   if (!todo.empty()) next = std::async(std::launch::async, load, todo[0]);
   std::deque<std::pair<size_t, std::future<Written>>> writing;  // report index, outcome
+  std::string out_of_space;  // the first encode's no-space message
   auto finish_one = [&] {
     auto& [idx, fut] = writing.front();
     const Written w = fut.get();
@@ -309,15 +311,24 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
       report.frames[idx].status = "failed", report.frames[idx].message = w.error;
       --report.shaded, ++report.failed;
     }
+    if (w.no_space) out_of_space = w.error;
     writing.pop_front();
   };
+  // Finished encodes are collected as soon as they are done, so that a full disk stops the batch
+  // at the next frame boundary rather than after every remaining frame has been shaded.
+  auto collect_done = [&] {
+    while (!writing.empty() &&
+           writing.front().second.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+      finish_one();
+  };
   for (size_t k = 0; k < todo.size(); ++k) {
-    if (interrupt_signal()) {  // stop at a frame boundary: what is encoding finishes below
+    collect_done();
+    if (interrupt_signal() || !out_of_space.empty()) {  // stop at a frame boundary: encodes in flight finish below
       report.interrupted = interrupt_signal();
       for (size_t r = k; r < todo.size(); ++r) {
         FrameReport fr;
         fr.name = todo[r]->name, fr.output = todo[r]->output.string(), fr.status = "not started";
-        fr.message = "interrupted before this frame";
+        fr.message = report.interrupted ? "interrupted before this frame" : "not started: the output device is full";
         report.frames.push_back(fr);
         ++report.not_started;
       }
@@ -381,6 +392,8 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
             if (out.has_parent_path()) fs::create_directories(out.parent_path());
             write_exr(out, img, o.exr);
             return {"", since(t)};
+          } catch (const NoSpaceError& e) {
+            return {e.what(), since(t), true};
           } catch (const std::exception& e) {
             return {e.what(), since(t)};
           }
