@@ -36,6 +36,8 @@ facet_test(test_batch_safety)
 add_dependencies(test_batch_safety facet)
 facet_test(test_stability)
 facet_test(test_cli)
+facet_test(test_parsers)
+add_dependencies(test_parsers facet)
 add_dependencies(test_cli facet)
 
 # facet shade as a Slurm array job on a single-node Slurm started by the test (exit 77 = skipped,

@@ -25,6 +25,17 @@ std::string conversion_message(const CLI::App& app, const CLI::ConversionError& 
   return fmt::format("{} '{}' is not a valid {}", flag, value, type == "INT" || type == "UINT" ? "integer" : "number");
 }
 
+// An empty value ("--compression ''", "--scene ''") is a mistake for every option that takes one:
+// each would otherwise mean its default, or fail later with a less clear message.
+void refuse_empty_values(CLI::App& app) {
+  static const CLI::Validator non_empty(
+      [](std::string& v) { return v.empty() ? std::string("an empty value; give one, or leave the flag out") : std::string(); },
+      "", "non-empty");
+  for (CLI::Option* o : app.get_options())
+    if (o->get_type_size() != 0 && o->get_name() != "--help" && o->get_name() != "--help-all") o->check(non_empty);
+  for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) refuse_empty_values(*sub);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +56,7 @@ int main(int argc, char** argv) {
   facet::cli::register_shade(app, global);
   facet::cli::register_demo(app, global);
   facet::cli::register_check(app, global);
+  refuse_empty_values(app);
   // A first word that is neither an option nor a subcommand: CLI11 would only say that a
   // subcommand is required.
   if (argc > 1 && argv[1][0] != '-') {

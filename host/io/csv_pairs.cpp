@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -12,7 +13,24 @@
 
 namespace facet {
 
-Directions parse_pairs_csv(const std::string& text, const std::string& name) {
+namespace {
+
+// A field as a spreadsheet may export it: "0.5" with its quotes.
+std::string unquoted(const std::string& f) {
+  return f.size() >= 2 && f.front() == '"' && f.back() == '"' ? trim(f.substr(1, f.size() - 2)) : f;
+}
+
+// The separator a line seems to use instead of ',' (for the message), or 0.
+char other_separator(const std::string& line) {
+  for (char c : {';', '\t', '|'})
+    if (line.find(c) != std::string::npos) return c;
+  return 0;
+}
+
+}  // namespace
+
+Directions parse_pairs_csv(const std::string& raw, const std::string& name) {
+  const std::string text = utf8_text(raw, name);
   Directions d;
   std::istringstream in(text);
   std::string line;
@@ -22,19 +40,30 @@ Directions parse_pairs_csv(const std::string& text, const std::string& name) {
     ++number;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto fields = split_trimmed(t, ',');
+    std::vector<std::string> fields = split_trimmed(t, ',');
+    for (auto& f : fields) f = unquoted(f);
+    auto wrong_count = [&] {
+      const char sep = other_separator(t);
+      return std::runtime_error(fmt::format(
+          "{}:{}: expected 6 comma-separated numbers wi_x,wi_y,wi_z,wo_x,wo_y,wo_z, got {} field{}{}", name, number,
+          fields.size(), fields.size() == 1 ? "" : "s",
+          sep ? fmt::format(" ('{}' separates them? use ',')", sep == '\t' ? std::string("\\t") : std::string(1, sep))
+              : std::string()));
+    };
     double v[6];
-    // A header is a first line whose first field is no number ("nan" and "inf" are numbers: the
-    // direction check rejects them, naming the line).
+    // A header is a first line of 6 fields whose first is no number ("nan" and "inf" are numbers:
+    // the direction check rejects them, naming the line).
     const bool may_be_header = first;
     first = false;
-    if (may_be_header && !parse_number(fields[0], v[0])) continue;
-    if (fields.size() != 6)
-      throw std::runtime_error(fmt::format("{}:{}: expected 6 numbers wi_x,wi_y,wi_z,wo_x,wo_y,wo_z, got {} fields",
-                                           name, number, fields.size()));
+    if (may_be_header && !parse_number(fields[0], v[0])) {
+      if (fields.size() != 6) throw wrong_count();
+      continue;
+    }
+    if (fields.size() != 6) throw wrong_count();
     for (int i = 0; i < 6; ++i)
       if (!parse_number(fields[i], v[i]))
-        throw std::runtime_error(fmt::format("{}:{}: field {} '{}' is not a number", name, number, i + 1, fields[i]));
+        throw std::runtime_error(
+            fmt::format("{}:{}: field {} '{}' is not a number", name, number, i + 1, printable(fields[i])));
     try {
       d.push(checked_direction({v[0], v[1], v[2]}, "wi"), checked_direction({v[3], v[4], v[5]}, "wo"));
     } catch (const std::invalid_argument& e) {

@@ -45,6 +45,17 @@ bool pattern_regex(const std::string& file, std::regex& re, size_t& width) {
   return true;
 }
 
+// A pattern holds one run of #s, the frame number; "o.##.##.exr" would fill only the first.
+void check_one_run(const std::string& what, const std::string& s) {
+  const size_t a = s.find('#');
+  if (a == std::string::npos) return;
+  const size_t b = s.find_first_not_of('#', a);
+  if (b != std::string::npos && s.find('#', b) != std::string::npos)
+    throw std::invalid_argument(fmt::format("{} '{}': has more than one run of #s; a pattern has one, the frame number "
+                                            "(e.g. shaded.####.exr)",
+                                            what, s));
+}
+
 std::string substitute(const std::string& pattern, const std::string& number) {
   const size_t a = pattern.find('#');
   if (a == std::string::npos) return pattern;
@@ -71,9 +82,20 @@ fs::path output_for(const std::string& output, const fs::path& first_input, cons
 
 std::vector<Frame> expand_frames(const std::vector<std::string>& inputs, const std::string& output) {
   if (output.empty()) throw FieldError("output", "is required: a folder, a pattern with #s or a file");
+  check_one_run("--output", output);
   std::vector<Frame> frames;
   for (const std::string& arg : inputs) {
+    std::error_code ec;
+    if (fs::is_regular_file(arg, ec)) {  // a file of that name wins over '+' and '#' (a+b.exr, take#2.exr)
+      frames.push_back({{arg}, {}, arg});
+      continue;
+    }
     const auto parts = split(arg, '+');
+    for (const auto& part : parts) {
+      if (part.empty())
+        throw std::invalid_argument(fmt::format("{}: an empty pass file name between '+'s; expected a.exr+b.exr", arg));
+      check_one_run("input", part);
+    }
     const fs::path first(parts[0]);
     std::regex re;
     size_t width = 0;

@@ -132,14 +132,10 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
 
 }  // namespace
 
-// JSON that means one thing: UTF-8 only (a UTF-16 or UTF-32 file is named as such; a UTF-8 BOM
-// is skipped), and no key twice in one object (nlohmann would keep the last one silently).
-json parse_json_once(const std::string& text, const std::string& name) {
-  auto starts = [&](const char* bom, size_t n) { return text.size() >= n && text.compare(0, n, bom, n) == 0; };
-  if (starts("\xff\xfe\x00\x00", 4) || starts("\x00\x00\xfe\xff", 4))
-    throw std::runtime_error(fmt::format("{}: is UTF-32; save it as UTF-8", name));
-  if (starts("\xff\xfe", 2) || starts("\xfe\xff", 2))
-    throw std::runtime_error(fmt::format("{}: is UTF-16; save it as UTF-8", name));
+// JSON that means one thing: UTF-8 only (utf8_text), and no key twice in one object (nlohmann
+// would keep the last one silently).
+json parse_json_once(const std::string& raw, const std::string& name) {
+  const std::string text = utf8_text(raw, name);
   struct Open {
     bool array;
     std::string name;  // the key it is the value of ("" for an array's elements)
