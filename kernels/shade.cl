@@ -51,11 +51,15 @@ FACET_INLINE void shade_pixel(uint gid, FACET_SHADE_ARGS) {
                        (L[FACET_LIGHT_F_TYPE] == (real)FACET_LIGHT_POINT));
     const v3 at = v3_make(L[FACET_LIGHT_F_VX], L[FACET_LIGHT_F_VY], L[FACET_LIGHT_F_VZ]);
     const v3 lw = point ? v3_make(at.x - s.P.x, at.y - s.P.y, at.z - s.P.z) : at;
-    const real falloff = point ? R(1.0) / fmax(v3_dot(lw, lw), (real)FACET_TINY) : R(1.0);
-    const v3 l = to_local(normalized(lw), s.T, s.B, s.N);
+    /* I/d² as (I q) (q / |q lw|²), q = far_scale(lw): no overflow of d² for a light or a pixel
+     * far away. */
+    const real q = point ? far_scale(lw) : R(1.0);
+    const v3 lq = v3_scale(lw, q);
+    const real d2 = fmax(v3_dot(lq, lq), (real)FACET_TINY);
+    const v3 l = to_local(v3_scale(lq, rsqrt(d2)), s.T, s.B, s.N);
     const facet_terms t = facet_brdf(s.mat, l, s.v);
-    const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? falloff * l.z : R(0.0);
-    const rgb E = rgb_make(L[FACET_LIGHT_F_R] * e, L[FACET_LIGHT_F_G] * e, L[FACET_LIGHT_F_B] * e);
+    const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? (point ? q / d2 : R(1.0)) * l.z : R(0.0);
+    const rgb E = rgb_make(L[FACET_LIGHT_F_R] * q * e, L[FACET_LIGHT_F_G] * q * e, L[FACET_LIGHT_F_B] * q * e);
     Ls = rgb_add(Ls, rgb_make(t.spec.r * E.r, t.spec.g * E.g, t.spec.b * E.b));
     Ld = rgb_add(Ld, rgb_make(t.broad.r * E.r, t.broad.g * E.g, t.broad.b * E.b));
     sumD += t.D;

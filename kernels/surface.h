@@ -33,9 +33,16 @@ FACET_FN void basis(v3 n, v3* t, v3* b) {
 
 FACET_FN v3 to_local(v3 w, v3 t, v3 b, v3 n) { return v3_make(v3_dot(w, t), v3_dot(w, b), v3_dot(w, n)); }
 
+/* 1, or 2^-64 (exact) where |w|² is beyond 2^100: |w|² overflows float from |w| ≈ 1.8e19 (a far
+ * pixel or light), and scaled it stays finite for every |w| up to float's largest. A select on
+ * the dot product, not the largest |component|: that max-reduction is what PoCL's SLP pass pairs. */
+FACET_FN real far_scale(v3 w) { return v3_dot(w, w) > (real)0x1p100 ? (real)0x1p-64 : R(1.0); }
+
+FACET_FN v3 v3_scale(v3 w, real s) { return v3_make(w.x * s, w.y * s, w.z * s); }
+
 FACET_FN v3 normalized(v3 w) {
-  const real inv = rsqrt(fmax(v3_dot(w, w), (real)FACET_TINY));
-  return v3_make(w.x * inv, w.y * inv, w.z * inv);
+  const v3 u = v3_scale(w, far_scale(w));
+  return v3_scale(u, rsqrt(fmax(v3_dot(u, u), (real)FACET_TINY)));
 }
 
 /* A colour from a G-buffer: non-negative and finite (false for NaN). */

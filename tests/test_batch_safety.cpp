@@ -219,7 +219,13 @@ void kill_and_resume(int sig, const std::string& name) {
   kill(pid, sig);
   waitpid(pid, &status, 0);
   const std::string log = slurp(d / "killed.log");
-  if (sig == SIGTERM) {
+  if (sig == SIGTERM && WIFSIGNALED(status)) {
+    // The signal came before main() installed the handler: while the shared libraries load
+    // (OpenImageIO's many; most of a second on a slow machine). Then nothing was started.
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(log, "") << "killed by SIGTERM after it had begun";
+    for (int f = 1; f <= frames; ++f) EXPECT_FALSE(fs::exists(d / frame_name("o", f))) << frame_name("o", f);
+  } else if (sig == SIGTERM) {
     ASSERT_TRUE(WIFEXITED(status)) << log;
     if (WEXITSTATUS(status) != 0) {  // 0: the signal came while the last frame was being shaded
       EXPECT_EQ(WEXITSTATUS(status), 143) << log;

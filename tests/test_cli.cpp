@@ -111,7 +111,7 @@ TEST(Cli, AlphaZeroIsTheNarrowestLobe) {
 TEST(Cli, BadCsvLineLeavesNoOutput) {
   const fs::path dir = temp_dir(), in = dir / "bad.csv", out = dir / "bad-out.csv";
   std::ofstream(in) << "0,0,1,0,0,1\n0,0,1,0,0\n";
-  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:2: expected 6 numbers");
+  expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:2: expected 6 comma-separated numbers");
   EXPECT_FALSE(fs::exists(out));
   std::ofstream(in) << "0,0,1,0,0,1\n0,0,1,x,0,1\n";
   expect_error("eval --csv " + in.string() + " --output " + out.string(), "bad.csv:2: field 4 'x' is not a number");

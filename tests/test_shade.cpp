@@ -9,6 +9,7 @@
 #include <random>
 #include <set>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -231,6 +232,66 @@ TEST(ShadePixels, PerPixelParametersMatchTheReference) {
     for (int c = 0; c < 3; ++c)
       // Float shading of float inputs: the tolerance of test_kernel_vs_reference's smooth cases.
       EXPECT_NEAR(s.rgba[c * n + i], want[c], 2e-5 * std::max(want[c], 1e-3)) << "pixel " << i << " channel " << c;
+  }
+}
+
+// The ends of the other per-pixel ranges against the double reference: metallic 0 and 1 and
+// values beyond (clamped to [0, 1]), base colours 0, 1 and HDR 10, normals at grazing view
+// (n·v from 1e-3 to just below 0), positions and point lights out to 1e30 (1/d² below float's
+// range: the light's contribution underflows to 0, never to NaN). Every pixel is ok and finite.
+TEST(ShadePixels, RangeEndsOfColoursMetallicAndGeometryMatchTheReference) {
+  const double metallic[] = {-0.5, 0, 1, 1.5}, base[] = {0, 1, 10};
+  const double nv[] = {0.7, 1e-3, 1e-6, 0, -1e-6};
+  const double far[] = {0.2, 1e18, 3e19, 1e30, -1e30};
+  const int n = int(std::size(metallic) * std::size(base) * std::size(nv) * std::size(far));
+  const glm::dvec3 camera(0.3, -2, 3);
+  GBuffer g;
+  g.width = n, g.height = 1;
+  auto planes = [&](int k) { return std::vector<std::vector<float>>(k, std::vector<float>(n)); };
+  auto N = planes(3), P = planes(3), M = planes(1), Rg = planes(1), Base = planes(3), Met = planes(1), T = planes(3);
+  for (int i = 0; i < n; ++i) {
+    int k = i;
+    const double mt = metallic[k % std::size(metallic)];
+    k /= int(std::size(metallic));
+    const double b = base[k % std::size(base)];
+    k /= int(std::size(base));
+    const double cos_v = nv[k % std::size(nv)];
+    k /= int(std::size(nv));
+    const double x = far[k % std::size(far)];
+    const glm::dvec3 p(x, 0.1, 0);
+    // A normal at angle acos(cos_v) from the view direction, in the plane of the view and +y.
+    const glm::dvec3 v = glm::normalize(camera - p), side = glm::normalize(glm::cross(v, glm::dvec3(0, 0, 1)));
+    const glm::dvec3 nn = cos_v * v + std::sqrt(1 - cos_v * cos_v) * glm::normalize(glm::cross(side, v));
+    for (int c = 0; c < 3; ++c) N[c][i] = float(nn[c]), P[c][i] = float(p[c]), Base[c][i] = float(b * (0.5 + 0.25 * c));
+    M[0][i] = 1, Rg[0][i] = 0.5f, Met[0][i] = float(mt);
+    T[0][i] = 1, T[1][i] = 0.3f, T[2][i] = 0.2f;
+  }
+  g.planes = {{Role::Normal, N},    {Role::Position, P}, {Role::Material, M}, {Role::Roughness, Rg},
+              {Role::BaseColor, Base}, {Role::Metallic, Met}, {Role::Tangent, T}};
+  const Scene scene = parse_scene(R"({"camera": {"position": [0.3, -2, 3]},
+      "lights": [{"type": "directional", "direction": [0.3, 0.2, 1], "irradiance": [2, 1.5, 1]},
+                 {"type": "point", "position": [-1, 1, 2], "intensity": 5},
+                 {"type": "point", "position": [1e30, 0, 1e29], "intensity": 1e30}])"
+                                  R"(, "materials": {"1": {"ndf": "ggx", "masking": "smith-correlated", "fresnel": "schlick"}}})",
+                                  "ends.json");
+  Shader shader(runtime(), programs());
+  const ShadeResult s = shader.shade(scene, g, {});
+  EXPECT_EQ(s.counts[FACET_STATUS_OK], size_t(n));
+  for (int i = 0; i < n; ++i) {
+    Material m = scene.materials.at(1);
+    const double mt = std::clamp<double>(Met[0][i], 0, 1);
+    m.alpha_x = m.alpha_y = 0.25;
+    for (int c = 0; c < 3; ++c) m.f0[c] = 0.04 * (1 - mt) + Base[c][i] * mt, m.diffuse_albedo[c] = Base[c][i] * (1 - mt);
+    m.diffuse = FACET_DIFFUSE_LAMBERT;
+    const glm::dvec3 want = reference_radiance(scene, m, g, size_t(i));
+    for (int c = 0; c < 3; ++c) {
+      const float got = s.rgba[c * n + i];
+      ASSERT_TRUE(std::isfinite(got)) << "pixel " << i;
+      // Float shading of float inputs; at grazing view, n·v itself carries float's 6e-8.
+      EXPECT_NEAR(got, want[c], 2e-5 * std::max(want[c], 1e-3))
+          << "pixel " << i << " metallic " << Met[0][i] << " base " << Base[c][i] << " x " << P[0][i] << " n.v "
+          << glm::dot(glm::dvec3(N[0][i], N[1][i], N[2][i]), glm::normalize(camera - glm::dvec3(P[0][i], P[1][i], P[2][i])));
+    }
   }
 }
 

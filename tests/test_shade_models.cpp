@@ -148,3 +148,40 @@ TEST(ShadeModels, PerPixelWidthsMatchTheReference) {
 
 }  // namespace
 }  // namespace facet::test
+
+namespace facet::test {
+namespace {
+
+// Every documented range end of the per-pixel channels, for every model, shades to the double
+// reference under the documented rules: roughness 0 and 3.16 (α = 10) and the widths where the
+// α → 0 policies start; anisotropy ±1 (a zero width along one axis) and values beyond, which
+// clamp to ±1. Every pixel is ok and finite.
+TEST(ShadeModels, RangeEndsOfRoughnessAndAnisotropyMatchTheReference) {
+  Shader shader(runtime(), programs());
+  const double rs[] = {0, 1e-3, 0.0387, 0.3, 1, 1.78, 3.16};
+  const double ans[] = {-1, -0.99, 0, 0.99, 1, 2.5, -4};
+  const int n = int(std::size(rs) * std::size(ans));
+  for (facet_ndf ndf : all_models()) {
+    const Scene scene = one_material(ndf, ndf == FACET_NDF_BLINN_PHONG || ndf == FACET_NDF_ASHIKHMIN_SHIRLEY ? 50 : 0.2);
+    GBuffer g = random_row(n, 0.5, 0.5, true, 29 + ndf);
+    for (int i = 0; i < n; ++i) {
+      g.planes.at(Role::Roughness)[0][i] = float(rs[i / std::size(ans)]);
+      g.planes.at(Role::Anisotropy)[0][i] = float(ans[i % std::size(ans)]);
+    }
+    const ShadeResult s = shader.shade(scene, g, {});
+    EXPECT_EQ(s.counts[FACET_STATUS_OK], size_t(n)) << ndf_name(ndf);
+    for (int i = 0; i < n; ++i) {
+      const double r = g.planes.at(Role::Roughness)[0][i], an = std::clamp<double>(g.planes.at(Role::Anisotropy)[0][i], -1, 1);
+      const glm::dvec3 want = reference_radiance(scene, pixel_material(scene.materials.at(1), r, an), g, size_t(i));
+      for (int c = 0; c < 3; ++c) {
+        const float got = s.rgba[c * n + i];
+        ASSERT_TRUE(std::isfinite(got)) << ndf_name(ndf) << " r " << r << " anisotropy " << an;
+        EXPECT_NEAR(got, want[c], 2e-5 * std::max(want[c], 1e-3))
+            << ndf_name(ndf) << " r " << r << " anisotropy " << g.planes.at(Role::Anisotropy)[0][i] << " channel " << c;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace facet::test

@@ -12,9 +12,11 @@
 namespace facet::test {
 namespace {
 
-TEST(Specialization, SameResultsAsGeneric) {
+// The NDFs of even or odd number (two ctest entries: each within its timeout on a cold kernel
+// cache and a slow machine).
+void same_results_as_generic(int part) {
   const Directions d = adversarial_pairs();
-  for (int n = 0; n < FACET_NDF_COUNT; ++n)
+  for (int n = part; n < FACET_NDF_COUNT; n += 2)
     for (auto [g, f] : combinations(facet_ndf(n))) {
       Material m = parameter_sets(facet_ndf(n), g, f)[1];
       m.diffuse = FACET_DIFFUSE_LAMBERT;
@@ -30,6 +32,9 @@ TEST(Specialization, SameResultsAsGeneric) {
         }
     }
 }
+
+TEST(Specialization, SameResultsAsGenericEvenNdfs) { same_results_as_generic(0); }
+TEST(Specialization, SameResultsAsGenericOddNdfs) { same_results_as_generic(1); }
 
 TEST(Specialization, KeysAndCache) {
   Material m;

@@ -134,7 +134,13 @@ Directions some_pairs() {
   return d;
 }
 
-std::vector<Material> eval_materials() {
+// The CI set comes in parts (one ctest entry each, so that each stays within its timeout on a slow
+// machine): every NDF × masking with Schlick and no diffuse (the NDFs of even or odd number), and
+// every other Fresnel × diffuse on GGX smith-correlated. FACET_VECTORIZATION_FULL: every
+// combination, in NdfMasking's part 0.
+enum class EvalSet { NdfMasking, FresnelDiffuse };
+
+std::vector<Material> eval_materials(EvalSet set, int part = 0) {
   std::vector<Material> out;
   for (int n = 0; n < FACET_NDF_COUNT; ++n)
     for (int g = 0; g < FACET_MASKING_COUNT; ++g) {
@@ -143,7 +149,10 @@ std::vector<Material> eval_materials() {
         for (int d = 0; d < FACET_DIFFUSE_COUNT; ++d) {
           const bool base = f == FACET_FRESNEL_SCHLICK && d == FACET_DIFFUSE_NONE;
           const bool ggx_row = n == FACET_NDF_GGX && g == FACET_MASKING_SMITH_CORRELATED;
-          if (!full() && !base && !ggx_row) continue;
+          const bool wanted = full() ? set == EvalSet::NdfMasking && part == 0
+                              : set == EvalSet::NdfMasking ? base && n % 2 == part
+                                                           : ggx_row && !base;
+          if (!wanted) continue;
           Material m;
           m.ndf = facet_ndf(n), m.masking = facet_masking(g), m.fresnel = facet_fresnel(f), m.diffuse = facet_diffuse(d);
           out.push_back(m);
@@ -186,15 +195,16 @@ class Guard {
   std::string scalar_, now_vectorized_, listed_;
 };
 
-TEST(Vectorization, EvalKernels) {
+void check_eval(EvalSet set, int part = 0) {
   if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  if (eval_materials(set, part).empty()) GTEST_SKIP() << "FACET_VECTORIZATION_FULL checks every model in part 0";
   Probe probe;
   Guard guard;
   Evaluator ev(runtime(), programs());
   const Directions d = some_pairs();
   for (Precision p : full() ? std::vector<Precision>{Precision::Float, Precision::Double}
                             : std::vector<Precision>{Precision::Float}) {
-    for (const Material& m : eval_materials()) {
+    for (const Material& m : eval_materials(set, part)) {
       const std::string variant = fmt::format("eval {} {}", model_label(m), precision_name(p));
       guard.record(variant, probe.run([&] {
         for (bool terms : {false, true}) ev.run(m, d, {p, true, false, terms});
@@ -204,17 +214,32 @@ TEST(Vectorization, EvalKernels) {
   guard.expect_clean();
 }
 
-TEST(Vectorization, IntegrateKernels) {
+TEST(Vectorization, EvalKernelsEveryNdfAndMaskingA) { check_eval(EvalSet::NdfMasking, 0); }
+TEST(Vectorization, EvalKernelsEveryNdfAndMaskingB) { check_eval(EvalSet::NdfMasking, 1); }
+TEST(Vectorization, EvalKernelsEveryFresnelAndDiffuse) { check_eval(EvalSet::FresnelDiffuse); }
+
+// Every quantity × estimator on GGX smith-correlated / Schlick (ndfs empty), or the albedo of the
+// NDFs `ndfs` with their usual masking, with every sampler on Sobol points and the Gauss-Legendre
+// rule (random points differ from Sobol's only in the model-independent lines that make u1, u2:
+// GGX covers them). FACET_VECTORIZATION_FULL: every estimator and quantity of every eval model.
+void check_integrate(const std::vector<int>& ndfs) {
+  const bool ggx = ndfs.empty();
   if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  if (full() && !ggx) GTEST_SKIP() << "FACET_VECTORIZATION_FULL checks every model in IntegrateKernelsGgx";
   Probe probe;
   Guard guard;
   Integrator in(runtime(), programs());
-  std::vector<Material> models(1);  // GGX / smith-correlated / Schlick
-  if (full()) models = eval_materials();
-  for (int n = 0; n < FACET_NDF_COUNT && !full(); ++n) {  // the albedo of every NDF, its usual masking
-    Material m;
-    m.ndf = facet_ndf(n), m.masking = FACET_NDF_IS_LOBE(n) ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED;
-    if (n != FACET_NDF_GGX) models.push_back(m);
+  std::vector<Material> models;
+  if (full()) {
+    models = eval_materials(EvalSet::NdfMasking);
+  } else if (ggx) {
+    models.resize(1);  // GGX / smith-correlated / Schlick
+  } else {
+    for (int n : ndfs) {
+      Material m;
+      m.ndf = facet_ndf(n), m.masking = FACET_NDF_IS_LOBE(n) ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED;
+      models.push_back(m);
+    }
   }
   for (const Material& m : models)
     for (int q = 0; q < FACET_QUANTITY_COUNT; ++q) {
@@ -222,6 +247,7 @@ TEST(Vectorization, IntegrateKernels) {
       if (q == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN) continue;
       if (!full() && m.ndf != FACET_NDF_GGX && q != FACET_QUANTITY_ALBEDO) continue;
       for (const Estimator& e : all_estimators()) {
+        if (!full() && !ggx && e.points == FACET_POINTS_RANDOM) continue;
         const std::string variant = fmt::format("integrate {} {} {}", model_label(m), quantity_names()[q], e.name());
         guard.record(variant, probe.run([&] {
           in.run({facet_quantity(q), m, {0.5, 0, 0.866}}, e, 4096);
@@ -230,6 +256,18 @@ TEST(Vectorization, IntegrateKernels) {
     }
   guard.expect_clean();
 }
+
+// In three ctest entries, so that each stays well within its timeout on a slow machine.
+std::vector<int> other_ndfs(int part) {
+  std::vector<int> out;
+  for (int n = 0, k = 0; n < FACET_NDF_COUNT; ++n)
+    if (n != FACET_NDF_GGX && k++ % 2 == part) out.push_back(n);
+  return out;
+}
+
+TEST(Vectorization, IntegrateKernelsGgx) { check_integrate({}); }
+TEST(Vectorization, IntegrateKernelsAlbedoOfOtherNdfsA) { check_integrate(other_ndfs(0)); }
+TEST(Vectorization, IntegrateKernelsAlbedoOfOtherNdfsB) { check_integrate(other_ndfs(1)); }
 
 // A 64 × 2 G-buffer facing the camera: normals tilted by up to 0.9 rad, material ids 1 and 2
 // alternating (a one-material scene maps both to the same model).
