@@ -26,7 +26,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
-set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl shade.cl)
+set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl shade.cl shade_env.cl)
 add_executable(facet_embed host/cl/embed_tool.cpp)
 set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
@@ -62,6 +62,8 @@ add_library(facet_core STATIC
   host/shade/gbuffer.cpp
   host/shade/scene.cpp
   host/shade/shader.cpp
+  host/shade/environment.cpp
+  host/shade/env_estimator.cpp
   host/shade/batch.cpp
   host/shade/demo.cpp
   host/check/stability.cpp

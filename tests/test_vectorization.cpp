@@ -26,6 +26,7 @@
 #include "eval/evaluator.h"
 #include "integrate/integrator.h"
 #include "integrate/quantities.h"
+#include "io/exr_image.h"
 #include "shade/shader.h"
 #include "support/device.h"
 
@@ -316,6 +317,32 @@ TEST(Vectorization, ShadeKernels) {
     const Scene s = scene_of(fmt::format(R"("1": {}, "2": {})", material_json(FACET_NDF_GGX), material_json(n)));
     guard.record(fmt::format("shade ggx+{}", ndf_name(facet_ndf(n))), probe.run([&] { shader.shade(s, g); }));
   }
+  guard.expect_clean();
+}
+
+// The environment's reference estimator (kernels/shade_env.cl) for a one-model scene of every
+// NDF: its sample and fold kernels, bulk and tail.
+TEST(Vectorization, EnvironmentShadeKernels) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Shader shader(runtime(), programs());
+  const GBuffer g = small_gbuffer();
+  const fs::path map = fs::temp_directory_path() / ("facet-vec-env-" + std::to_string(::getpid()) + ".exr");
+  Image img;
+  img.width = 16, img.height = 8, img.channels = {"R", "G", "B"};
+  for (int k = 0; k < 16 * 8 * 3; ++k) img.pixels.push_back(float(1 + k % 7));
+  write_exr(map, img, {false, "zip"});
+  ShadeOptions o;
+  o.env.spp = 2;
+  for (int n = 0; n < FACET_NDF_COUNT; ++n) {
+    const Scene s = parse_scene(fmt::format(R"({{"camera": {{"position": [0.3, -2, 3]}}, "environment": {{"map": "{}"}},
+        "materials": {{"1": {}, "2": {}}}}})",
+                                            map.string(), material_json(n), material_json(n)),
+                                "vectorization-env.json");
+    guard.record(fmt::format("shade-env {}", ndf_name(facet_ndf(n))), probe.run([&] { shader.shade(s, g, o); }));
+  }
+  fs::remove(map);
   guard.expect_clean();
 }
 

@@ -20,7 +20,9 @@ struct ShadeArgs {
   std::vector<std::string> inputs, channels;
   std::string scene, output, shard, compression, max_memory;
   bool aov = false, as_float = false, force = false, json = false, generic = false, strict = false;
-  long long jobs = 2;
+  long long jobs = 2, spp = 64, max_spp = 4096;
+  double tol = 0;
+  std::string env_method = "reference";
 };
 }  // namespace
 
@@ -48,11 +50,20 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--shard", a->shard, "I/N: shade only frames with index % N == I (render-farm array jobs)");
   cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of one specialized to the scene");
   cmd->add_flag("--json", a->json, "Print a JSON report");
+  cmd->add_option("--env-method", a->env_method, "Environment estimator: reference (MIS quasi-Monte Carlo, per-pixel error)")
+      ->check(CLI::IsMember({"reference"}));
+  cmd->add_option("--spp", a->spp, "Environment: passes per pixel, each a point of the lobe, cosine and map samplers (default 64)");
+  cmd->add_option("--tol", a->tol, "Environment: add samples until each pixel's relative error estimate is below this");
+  cmd->add_option("--max-spp", a->max_spp, "Environment: the cap on passes per pixel with --tol (default 4096)");
   cmd->callback([a, &global] {
     install_interrupt_handlers();  // SIGINT/SIGTERM: stop at a frame boundary, report, exit 128 + signal
     Scene scene = read_scene(a->scene);
     for (const auto& c : a->channels) apply_channel_override(scene.channels, c);
     check_integer_range("--jobs", a->jobs, 1, 64);
+    check_integer_range("--spp", a->spp, 2, 1 << 20);
+    check_integer_range("--max-spp", a->max_spp, 2, 1 << 24);
+    if (!(a->tol >= 0 && a->tol < 1))
+      throw std::invalid_argument(fmt::format("--tol {:g} is out of range: expected a relative error in [0, 1) (0: off)", a->tol));
     // Checked before any frame is shaded (read_scene checks the scene's own value).
     if (!a->compression.empty()) check_exr_compression(a->compression, "--compression");
     const std::string compression = a->compression.empty() ? scene.output.compression : a->compression;
@@ -64,6 +75,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     // Command-line flags win over the scene file's output options.
     o.shade.aovs = a->aov || scene.output.aov;
     o.shade.specialized = !a->generic;
+    o.shade.env.spp = int(a->spp), o.shade.env.tol = a->tol, o.shade.env.max_spp = int(a->max_spp);
     o.exr = {!(a->as_float || scene.output.as_float), compression};
     o.force = a->force;
     o.strict = a->strict;
@@ -86,6 +98,14 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
                       {"shade_seconds", f.shade_seconds}, {"encode_seconds", f.encode_seconds}, {"pixels", pixels},
                       {"unknown_material_ids", f.unknown_ids}, {"clamped_to_half", f.clamped},
                       {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
+        if (f.environment.present) {
+          const EnvironmentReport& e = f.environment;
+          fs.back()["environment"] = {{"method", "reference"}, {"seconds", e.seconds},
+                                      {"relative_error", {{"median", e.error_median}, {"p90", e.error_p90}, {"max", e.error_max}}},
+                                      {"passes_per_pixel", {{"mean", e.passes_mean}, {"max", e.passes_max}}},
+                                      {"samples_per_pass", 3}, {"unconverged_pixels", e.unconverged},
+                                      {"texels_repaired", {{"nonfinite", e.texels_nonfinite}, {"negative", e.texels_negative}}}};
+        }
       }
       fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},
                                         {"failed", r.failed}, {"not_started", r.not_started},

@@ -23,6 +23,7 @@
 #include "core/memory.h"
 #include "core/parse.h"
 #include "io/atomic_file.h"
+#include "shade/environment.h"
 
 namespace facet {
 
@@ -214,6 +215,27 @@ struct Written {
   bool no_space = false;  // the output device is full: starting more frames would only fail
 };
 
+// The environment estimator's per-pixel errors and passes over the lit pixels, in quantiles.
+EnvironmentReport summarize_environment(const ShadeResult& r) {
+  EnvironmentReport e;
+  e.present = true;
+  e.seconds = r.env_seconds;
+  e.unconverged = r.env_unconverged, e.texels_nonfinite = r.env_nonfinite, e.texels_negative = r.env_negative;
+  std::vector<float> err;
+  double passes = 0;
+  for (size_t i = 0; i < r.status.size(); ++i)
+    if (r.status[i] == FACET_STATUS_OK) {
+      err.push_back(r.env_error[i]);
+      passes += r.env_passes[i];
+      e.passes_max = std::max<size_t>(e.passes_max, r.env_passes[i]);
+    }
+  if (err.empty()) return e;
+  std::sort(err.begin(), err.end());
+  e.passes_mean = passes / double(err.size());
+  e.error_median = err[err.size() / 2], e.error_p90 = err[err.size() * 9 / 10], e.error_max = err.back();
+  return e;
+}
+
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -254,6 +276,12 @@ std::string pixel_warning(const FrameReport& f) {
   if (f.clamped)
     msg += fmt::format("{}{} pixels beyond half's range written as ±{:g} (--float keeps them)", msg.empty() ? "" : "; ",
                        f.clamped, kHalfMax);
+  auto add = [&](const std::string& part) { msg += (msg.empty() ? "" : "; ") + part; };
+  const EnvironmentReport& e = f.environment;
+  if (e.texels_nonfinite || e.texels_negative)
+    add(fmt::format("environment map: {} non-finite and {} negative texels set to 0", e.texels_nonfinite,
+                    e.texels_negative));
+  if (e.unconverged) add(fmt::format("{} pixels above --tol after --max-spp passes", e.unconverged));
   return msg;
 }
 
@@ -273,6 +301,9 @@ std::string output_key(const Frame& f, const Scene& scene, const BatchOptions& o
   std::string s = fmt::format("facet {}|scene {}|aov {}|specialized {}|half {}|compression {}", FACET_VERSION,
                               scene.source_hash, o.shade.aovs, o.shade.specialized, o.exr.half, o.exr.compression);
   for (const auto& [role, names] : scene.channels.names) s += fmt::format("|role {}:{}", int(role), fmt::join(names, ","));
+  if (scene.has_environment)
+    s += fmt::format("|environment {}|spp {} {} tol {:.17g} cap {}", environment_key(scene.environment), o.shade.env.spp,
+                     o.shade.env.randomizations, o.shade.env.tol, o.shade.env.max_spp);
   for (const auto& in : f.inputs) {
     std::error_code ec;
     const auto size = fs::file_size(in, ec);
@@ -377,6 +408,7 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
         fr.kernel = r.variant;
         fr.pixels = r.counts, fr.unknown_ids = r.unknown_ids;
         if (o.exr.half) fr.clamped = clamp_to_half(r);
+        if (r.has_environment) fr.environment = summarize_environment(r);
         fr.message = pixel_warning(fr);
         if (o.strict && !fr.message.empty()) {
           fr.status = "failed";

@@ -50,6 +50,14 @@ struct BatchOptions {
   bool progress = false; // a progress bar on stderr
 };
 
+// The environment estimator on a frame's lit pixels: relative error estimates (median, 90th
+// percentile, max), passes per pixel, pixels left above --tol at the cap, repaired texels.
+struct EnvironmentReport {
+  bool present = false;
+  double seconds = 0, error_median = 0, error_p90 = 0, error_max = 0, passes_mean = 0;
+  size_t passes_max = 0, unconverged = 0, texels_nonfinite = 0, texels_negative = 0;
+};
+
 struct FrameReport {
   std::string name, output, status, message;  // status: shaded, skipped, failed, not started
   std::string kernel;                         // the variant that shaded it
@@ -58,6 +66,7 @@ struct FrameReport {
   size_t bad_normals = 0, bad_values = 0;
   std::array<size_t, FACET_STATUS_COUNT> pixels{};  // per status (ShadeResult::counts)
   std::map<std::string, size_t> unknown_ids;        // pixels per material id the scene lacks
+  EnvironmentReport environment;
   size_t clamped = 0;  // pixels with a value beyond half's range, written as ±65504 (half output)
 };
 

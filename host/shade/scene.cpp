@@ -179,7 +179,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   Ctx c{name};
   const json j = parse_json_once(text, name);
   c.object(j, "(top level)");
-  c.only(j, "", {"camera", "lights", "materials", "channels", "output"});
+  c.only(j, "", {"camera", "lights", "materials", "channels", "output", "environment"});
   Scene s;
   s.source_hash = fmt::format("fnv1a64:{:016x}", fnv1a(text));
   const json& cam = c.object(c.need(j, "camera", ""), "camera");
@@ -213,8 +213,27 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   } else {
     s.camera = c.point(c.need(cam, "position", "camera"), "camera.position");
   }
-  const json& lights = c.need(j, "lights", "");
-  if (!lights.is_array() || lights.empty()) c.fail("lights", "expected a non-empty array");
+  if (j.contains("environment")) {
+    const json& e = c.object(j["environment"], "environment");
+    c.only(e, "environment", {"map", "intensity", "rotation_deg"});
+    const std::string map = c.string(c.need(e, "map", "environment"), "environment.map");
+    if (map.empty()) c.fail("environment.map", "expected the path of an equirectangular EXR");
+    const std::filesystem::path p(map);
+    s.environment.map = p.is_absolute() ? p : std::filesystem::path(name).parent_path() / p;
+    if (e.contains("intensity")) {
+      s.environment.intensity = c.number(e["intensity"], "environment.intensity");
+      c.in_range(s.environment.intensity, 0, Ctx::kFar, "environment.intensity");
+    }
+    if (e.contains("rotation_deg")) {
+      s.environment.rotation_deg = c.number(e["rotation_deg"], "environment.rotation_deg");
+      c.in_range(s.environment.rotation_deg, -360, 360, "environment.rotation_deg");
+    }
+    s.has_environment = true;
+  }
+  static const json kNoLights = json::array();
+  const json& lights = s.has_environment && !j.contains("lights") ? kNoLights : c.need(j, "lights", "");
+  if (!lights.is_array() || (lights.empty() && !s.has_environment))
+    c.fail("lights", s.has_environment ? "expected an array" : "expected a non-empty array (or give an environment)");
   for (size_t i = 0; i < lights.size(); ++i) {
     const std::string p = fmt::format("lights[{}]", i);
     Light l;

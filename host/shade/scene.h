@@ -7,12 +7,16 @@
 //     "materials": {"1": {"ndf": "ggx", "masking": "smith", "fresnel": "none", "roughness": 0.05,
 //                         "diffuse": [0.6, 0.1, 0.1]}, ...},
 //     "channels":  {"preset": "blender", "overrides": {"roughness": "ViewLayer.roughness.X"}},
-//     "output":    {"float": false, "compression": "zip", "aov": false}
+//     "output":    {"float": false, "compression": "zip", "aov": false},
+//     "environment": {"map": "sky.exr", "intensity": 1.0, "rotation_deg": 0}
 //   }
 // Directions point from the surface towards the light; irradiance is on a surface facing it.
 // camera.matrix is world-from-camera (row-major; the camera looks along its −Z, up +Y, as in
 // Blender); with fov_deg (horizontal) it lets a depth channel (distance along −Z) stand in for
 // positions.
+// environment: an equirectangular (lat-long, 2:1) EXR in Blender Cycles' convention (Z up; see
+// shade/environment.h), its path relative to the scene file; intensity scales it (Cycles'
+// strength), rotation_deg turns it about +Z. With an environment, lights may be left out.
 // Material fields: ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior,
 // eta, k, diffuse (adds Lambert); channels override them per pixel (roughness: α = r²). Their ranges
 // are limits:: of model/material.h; a Blinn-Phong material given alpha or roughness and no exponent
@@ -34,12 +38,20 @@ struct Light {
   std::array<double, 3> rgb{1, 1, 1};  // irradiance (directional) or intensity (point)
 };
 
+struct EnvironmentSpec {
+  std::filesystem::path map;  // resolved against the scene file's folder
+  double intensity = 1;
+  double rotation_deg = 0;
+};
+
 struct Scene {
   std::array<double, 3> camera{0, 0, 0};
   bool has_matrix = false;
   std::array<std::array<double, 4>, 4> camera_matrix{};  // world from camera
   double fov_deg = 0;                                    // horizontal
   std::vector<Light> lights;
+  bool has_environment = false;
+  EnvironmentSpec environment;
   std::map<int, Material> materials;  // id >= 1
   ChannelMap channels = channel_preset("generic");
   std::string source_hash;            // FNV-1a of the file, for output metadata

@@ -210,6 +210,45 @@ std::vector<Launch> plan_launches(const Scene& scene, const GBuffer& g, const Sh
 
 }  // namespace
 
+namespace {
+
+// Adds the environment's light (the reference estimator) to the lit pixels of r, and its AOVs.
+void add_environment(EnvironmentEstimator& env, const Scene& scene, const std::vector<Launch>& launches,
+                     const EnvPixels& px, const ShadeOptions& o, ShadeResult& r) {
+  std::vector<EnvLaunch> env_launches;
+  for (const Launch& l : launches) {
+    EnvLaunch e{l.key, l.index};
+    e.key.source = "shade_env.cl";
+    // The light count and types do not concern it: one program per model and channel set.
+    e.key.defines.erase(std::remove_if(e.key.defines.begin(), e.key.defines.end(),
+                                       [](const auto& d) { return d.first.rfind("FACET_LIGHT_", 0) == 0; }),
+                        e.key.defines.end());
+    env_launches.push_back(std::move(e));
+  }
+  std::vector<uint8_t> lit(px.n);
+  for (size_t i = 0; i < px.n; ++i) lit[i] = r.status[i] == FACET_STATUS_OK;
+  const EnvResult e = env.run(scene.environment, px, env_launches, lit, o.env);
+  const EnvironmentMap& map = env.map(scene.environment);
+  const size_t n = px.n;
+  for (int c = 0; c < 3; ++c)
+    for (size_t i = 0; i < n; ++i) {
+      r.rgba[c * n + i] += e.spec[c * n + i] + e.broad[c * n + i];
+      if (!r.aov.empty()) {
+        r.aov[(FACET_AOV_DIFFUSE_R + c) * n + i] += e.broad[c * n + i];
+        r.aov[(FACET_AOV_SPECULAR_R + c) * n + i] += e.spec[c * n + i];
+      }
+    }
+  r.has_environment = true;
+  r.env_seconds = e.seconds;
+  r.seconds += e.seconds;
+  r.env_error = e.error;
+  r.env_passes = e.passes;
+  r.env_unconverged = e.unconverged;
+  r.env_nonfinite = map.nonfinite, r.env_negative = map.negative;
+}
+
+}  // namespace
+
 ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) { return run(scene, g, nullptr, o); }
 
 ShadeResult Shader::shade(const Scene& scene, GBuffer&& g, const ShadeOptions& o) { return run(scene, g, &g, o); }
@@ -302,7 +341,12 @@ ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, 
   }
   r.bad_normals = r.counts[FACET_STATUS_BAD_NORMAL];
   r.bad_values = r.counts[FACET_STATUS_BAD_VALUE];
+  if (scene.has_environment) add_environment(env_, scene, launches, {&planes, &plane_at, &mbuf, &mod, channel_bits(g, nullptr),
+                                                                int(models.size() / FACET_MODEL_FIELD_COUNT), scene.camera, n},
+                                             o, r);
   return r;
 }
+
+
 
 }  // namespace facet

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cl/program_cache.h"
+#include "shade/env_estimator.h"
 #include "shade/gbuffer.h"
 #include "shade/scene.h"
 
@@ -15,6 +16,7 @@ namespace facet {
 struct ShadeOptions {
   bool specialized = true;  // one model for every material: fixed by defines, with the light count
   bool aovs = false;        // FACET_AOV_LIST: diffuse RGB, specular RGB, D, G, mean F
+  EnvironmentOptions env;   // the scene's environment, if it has one
 };
 
 struct ShadeResult {
@@ -30,8 +32,16 @@ struct ShadeResult {
   std::map<std::string, size_t> unknown_ids;  // pixels per material id the scene does not define
   size_t bad_normals = 0;   // counts[FACET_STATUS_BAD_NORMAL]
   size_t bad_values = 0;    // counts[FACET_STATUS_BAD_VALUE]
-  double seconds = 0;       // device time
+  double seconds = 0;       // device time (lights and environment)
   std::string variant;      // what the kernel was specialized to
+  // The environment (scene.has_environment): its share of the device time, per pixel the relative
+  // error estimate and the passes taken, the pixels left above --tol at the cap, and the map's
+  // texels repaired to 0.
+  bool has_environment = false;
+  double env_seconds = 0;
+  std::vector<float> env_error;
+  std::vector<uint32_t> env_passes;
+  size_t env_unconverged = 0, env_nonfinite = 0, env_negative = 0;
 };
 
 // The scene's materials grouped by model (ndf, masking, Fresnel), in id order: label and ids.
@@ -51,7 +61,7 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
 
 class Shader {
  public:
-  Shader(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
+  Shader(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache), env_(rt, cache) {}
   ShadeResult shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o = {});
   // The same, freeing each input plane once it is on the device (all but the material ids), so
   // that a batch holds a frame's planes once at its peak, not twice.
@@ -61,6 +71,7 @@ class Shader {
   ShadeResult run(const Scene& scene, const GBuffer& g, GBuffer* release, const ShadeOptions& o);
   Runtime& rt_;
   ProgramCache& cache_;
+  EnvironmentEstimator env_;
 };
 
 }  // namespace facet

@@ -35,4 +35,18 @@ FACET_FN uint sobol_dim1(uint i) {
   return x;
 }
 
+/* Owen's nested uniform scrambling of a point's bits x (MSB first), by Laine and Karras's hash in
+ * Burley's form (2020, "Practical Hash-based Owen Scrambling", listing 2): unlike a digital shift,
+ * it randomizes the bits below the first 2^k points' strata per point, which a discontinuous map
+ * of the point (an alias table) needs. */
+FACET_FN uint owen_scramble(uint x, uint seed) {
+  x = reverse_bits(x);
+  x += seed;
+  x ^= x * 0x6c50b47cu;
+  x ^= x * 0xb82f1e52u;
+  x ^= x * 0xc7afe638u;
+  x ^= x * 0x8d22f6e6u;
+  return reverse_bits(x);
+}
+
 #endif

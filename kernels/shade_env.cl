@@ -1,0 +1,130 @@
+/* Environment lighting of G-buffer pixels, the reference estimator: L = ∫ f(l, v) L_env(l) (n·l) dω
+ * by randomized quasi-Monte Carlo with multiple importance sampling. Each pass (facet_env_sample)
+ * adds one point of each of three strategies to every pixel: the specular lobe's sampler (GGX's
+ * visible normals, the NDF sampler of the others), cosine-weighted (the broad lobes), and the
+ * environment's texels (environment.h), combined by the power heuristic. Points are the 2D Sobol sequence, Owen-scrambled per pixel, randomization and
+ * strategy (a digital shift left the alias table's texel choice the same for all of a pixel's points
+ * below their strata: the error stalled at 2%).
+ * facet_env_fold closes a randomization: its mean joins the running mean and the spread of the
+ * randomizations' means (Welford), from which the host takes each pixel's error estimate.
+ * Pixel set-up, models and specialization as shade.cl (surface.h, specialize.h). */
+#include "environment.h"
+#include "sampling/hemisphere.h"
+#include "sampling/sequences.h"
+#include "surface.h"
+
+#define FACET_ENV_ARGS                                                                                \
+  __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,      \
+      __constant int *models, int n_materials, real cx, real cy, real cz, uint n, __global const uint *index, \
+      uint count, int indexed, __global const float *env_rgb, __global const float *env_p,                 \
+      __global const float *env_q, __global const uint *env_alias, int env_w, int env_h, real env_cr,      \
+      real env_sr, uint seed, uint sample, __global float *acc
+#define FACET_ENV_PASS                                                                                    \
+  planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed, env_rgb, \
+      env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr, seed, sample, acc
+
+/* The specular sampler's density per solid angle of l (0 where it draws none): m = (l + v)/|l + v|,
+ * dω_l = 4 (v·m) dω_m (Walter 2007, eq. 14). */
+FACET_INLINE real spec_pdf(int ndf, facet_lobe a, v3 l, v3 v) {
+  const v3 hm = v3_make(l.x + v.x, l.y + v.y, l.z + v.z);
+  const real len2 = v3_dot(hm, hm);
+  const real inv = rsqrt(fmax(len2, (real)FACET_TINY));
+  const v3 m = v3_make(hm.x * inv, hm.y * inv, hm.z * inv);
+  const real vm = v3_dot(v, m);
+  const real pm = ndf == FACET_NDF_GGX ? ggx_pdf_visible(v, m, a.ax, a.ay) : facet_pdf_ndf(ndf, a, m);
+  return m.z > R(0.0) && vm > R(0.0) ? pm / (R(4.0) * vm) : R(0.0);
+}
+
+FACET_FN v3 to_world(facet_surface s, v3 l) {
+  return v3_make(l.x * s.T.x + l.y * s.B.x + l.z * s.N.x, l.x * s.T.y + l.y * s.B.y + l.z * s.N.y,
+                 l.x * s.T.z + l.y * s.B.z + l.z * s.N.z);
+}
+
+/* A point l (local; lw in world space) of the strategy whose density is p0, against the other two's
+ * p1 and p2: f L cos / p0 times the power heuristic's weight p0² / (p0² + p1² + p2²) (Veach 1997,
+ * eq. 9.15), added to the specular and broad sums. */
+FACET_INLINE void contribute(facet_surface s, facet_env e, v3 l, v3 lw, real p0, real p1, real p2, rgb* spec,
+                             rgb* broad) {
+  const int up = l.z > (real)FACET_COS_MIN;
+  const facet_terms t = facet_brdf(s.mat, l, s.v);
+  const rgb L = env_radiance(e, lw);
+  const real d = p0 * p0 + p1 * p1 + p2 * p2;
+  const real w = up && d > R(0.0) ? l.z * p0 / d : R(0.0);
+  *spec = rgb_add(*spec, rgb_make(t.spec.r * L.r * w, t.spec.g * L.g * w, t.spec.b * L.b * w));
+  *broad = rgb_add(*broad, rgb_make(t.broad.r * L.r * w, t.broad.g * L.g * w, t.broad.b * L.b * w));
+}
+
+FACET_FN real cosine_pdf(v3 l) { return fmax(l.z, R(0.0)) * R(0.31830988618379067); }
+
+FACET_INLINE void env_pass(uint gid, FACET_ENV_ARGS) {
+  const uint i = indexed ? index[gid] : gid;
+  const facet_pixel px = {planes, plane_at, n, i, channels};
+  const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
+  const facet_env e = {env_rgb, env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr};
+  const int ndf = s.mat.ndf; /* FACET_NDF in a specialized build (brdf.h) */
+  const facet_lobe a = s.mat.lobe;
+  const int lit = s.status == FACET_STATUS_OK;
+  const uint h = pcg_hash(i ^ pcg_hash(seed));
+  const uint r0 = reverse_bits(sample), r1 = sobol_dim1(sample);
+  rgb spec = rgb_splat(R(0.0)), broad = rgb_splat(R(0.0));
+  /* The specular lobe's sampler: m, then l = reflect(v, m). */
+  {
+    const real u1 = unit_from_bits(owen_scramble(r0, pcg_hash(h + 1u))), u2 = unit_from_bits(owen_scramble(r1, pcg_hash(h + 2u)));
+    const v3 m = ndf == FACET_NDF_GGX ? ggx_sample_visible(s.v, u1, u2, a.ax, a.ay) : facet_sample_ndf(ndf, a, u1, u2);
+    const real vm = v3_dot(s.v, m);
+    const v3 l = v3_make(R(2.0) * vm * m.x - s.v.x, R(2.0) * vm * m.y - s.v.y, R(2.0) * vm * m.z - s.v.z);
+    const v3 lw = to_world(s, l);
+    contribute(s, e, l, lw, spec_pdf(ndf, a, l, s.v), cosine_pdf(l), env_pdf(e, lw), &spec, &broad);
+  }
+  /* Cosine-weighted (the broad lobes). */
+  {
+    const v3 l = sample_cosine_hemisphere(unit_from_bits(owen_scramble(r0, pcg_hash(h + 3u))),
+                                           unit_from_bits(owen_scramble(r1, pcg_hash(h + 4u))));
+    const v3 lw = to_world(s, l);
+    contribute(s, e, l, lw, cosine_pdf(l), spec_pdf(ndf, a, l, s.v), env_pdf(e, lw), &spec, &broad);
+  }
+  /* The environment's texels. */
+  {
+    real pe;
+    const v3 lw = env_sample(e, owen_scramble(r0, pcg_hash(h + 5u)), unit_from_bits(owen_scramble(r1, pcg_hash(h + 6u))),
+                             unit_from_bits(pcg_hash(sample ^ pcg_hash(h + 7u))), &pe);
+    const v3 l = to_local(lw, s.T, s.B, s.N);
+    contribute(s, e, l, lw, pe, spec_pdf(ndf, a, l, s.v), cosine_pdf(l), &spec, &broad);
+  }
+  acc[i] += lit ? (float)spec.r : 0.0f;
+  acc[n + i] += lit ? (float)spec.g : 0.0f;
+  acc[2 * n + i] += lit ? (float)spec.b : 0.0f;
+  acc[3 * n + i] += lit ? (float)broad.r : 0.0f;
+  acc[4 * n + i] += lit ? (float)broad.g : 0.0f;
+  acc[5 * n + i] += lit ? (float)broad.b : 0.0f;
+}
+
+/* Bulk and tail kernels, as in shade.cl. */
+__kernel void facet_env_sample(FACET_ENV_ARGS) { env_pass(get_global_id(0), FACET_ENV_PASS); }
+__kernel void facet_env_sample_tail(FACET_ENV_ARGS) {
+  const uint gid = get_global_id(0);
+  if (gid < count) env_pass(gid, FACET_ENV_PASS);
+}
+
+/* Ends randomization number reps[i] + 1 of `samples` passes: acc/samples (6 planes: specular RGB,
+ * broad RGB) joins mean (6 planes), m2 gains the spread of the luminance of the total (Welford),
+ * acc is cleared. */
+__kernel void facet_env_fold(uint n, __global const uint* index, uint count, int indexed, uint samples,
+                             __global float* acc, __global float* mean, __global float* m2, __global float* reps) {
+  const uint gid = get_global_id(0);
+  if (gid >= count) return;
+  const uint i = indexed ? index[gid] : gid;
+  const float k = reps[i] + 1.0f, inv = 1.0f / (float)samples;
+  float old_y = 0.0f, new_y = 0.0f, x_y = 0.0f;
+#pragma unroll
+  for (int c = 0; c < 6; ++c) {
+    const float x = acc[c * n + i] * inv, m = mean[c * n + i];
+    const float y = c % 3 == 0 ? 0.2126f : c % 3 == 1 ? 0.7152f : 0.0722f;
+    const float nm = m + (x - m) / k;
+    old_y += y * m, new_y += y * nm, x_y += y * x;
+    mean[c * n + i] = nm;
+    acc[c * n + i] = 0.0f;
+  }
+  m2[i] += (x_y - old_y) * (x_y - new_y);
+  reps[i] = k;
+}
