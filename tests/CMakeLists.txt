@@ -12,8 +12,10 @@ function(facet_test name)
   target_link_libraries(${name} PRIVATE facet_test_support)
   target_compile_definitions(${name} PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
                                              FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds. The timeout
+  # is for a hung test, not a time limit: on a slow 2-core machine with a cold kernel cache the
+  # heaviest entries (KernelVsReference.*) take close to 2 minutes.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 facet_test(test_kernel_vs_reference)
