@@ -1,6 +1,6 @@
 /* Environment lighting of G-buffer pixels, the reference estimator: L = ∫ f(l, v) L_env(l) (n·l) dω
- * by randomized quasi-Monte Carlo with multiple importance sampling. Each pass (facet_env_sample)
- * adds one point of each of three strategies to every pixel: the specular lobe's sampler (GGX's
+ * by randomized quasi-Monte Carlo with multiple importance sampling. Each pass (three launches of
+ * facet_env_sample) adds one point of each of three strategies to every pixel: the specular lobe's sampler (GGX's
  * visible normals, the NDF sampler of the others), cosine-weighted (the broad lobes), and the
  * environment's texels (environment.h), combined by the power heuristic. Points are the 2D Sobol sequence, Owen-scrambled per pixel, randomization and
  * strategy (a digital shift left the alias table's texel choice the same for all of a pixel's points
@@ -18,10 +18,10 @@
       __constant int *models, int n_materials, real cx, real cy, real cz, uint n, __global const uint *index, \
       uint count, int indexed, __global const float *env_rgb, __global const float *env_p,                 \
       __global const float *env_q, __global const uint *env_alias, int env_w, int env_h, real env_cr,      \
-      real env_sr, uint seed, uint sample, __global float *acc
+      real env_sr, uint seed, uint sample, uint strategy, __global float *acc
 #define FACET_ENV_PASS                                                                                    \
   planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed, env_rgb, \
-      env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr, seed, sample, acc
+      env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr, seed, sample, strategy, acc
 
 /* The specular sampler's density per solid angle of l (0 where it draws none): m = (l + v)/|l + v|,
  * dω_l = 4 (v·m) dω_m (Walter 2007, eq. 14). */
@@ -40,22 +40,13 @@ FACET_FN v3 to_world(facet_surface s, v3 l) {
                  l.x * s.T.z + l.y * s.B.z + l.z * s.N.z);
 }
 
-/* A point l (local; lw in world space) of the strategy whose density is p0, against the other two's
- * p1 and p2: f L cos / p0 times the power heuristic's weight p0² / (p0² + p1² + p2²) (Veach 1997,
- * eq. 9.15), added to the specular and broad sums. */
-FACET_INLINE void contribute(facet_surface s, facet_env e, v3 l, v3 lw, real p0, real p1, real p2, rgb* spec,
-                             rgb* broad) {
-  const int up = l.z > (real)FACET_COS_MIN;
-  const facet_terms t = facet_brdf(s.mat, l, s.v);
-  const rgb L = env_radiance(e, lw);
-  const real d = p0 * p0 + p1 * p1 + p2 * p2;
-  const real w = up && d > R(0.0) ? l.z * p0 / d : R(0.0);
-  *spec = rgb_add(*spec, rgb_make(t.spec.r * L.r * w, t.spec.g * L.g * w, t.spec.b * L.b * w));
-  *broad = rgb_add(*broad, rgb_make(t.broad.r * L.r * w, t.broad.g * L.g * w, t.broad.b * L.b * w));
-}
-
 FACET_FN real cosine_pdf(v3 l) { return fmax(l.z, R(0.0)) * R(0.31830988618379067); }
 
+/* One point of one strategy (`strategy`, the same for every work-item of a launch: 0 the lobe's
+ * sampler, 1 cosine, 2 the map's texels; three launches make a pass): f L cos / p_own times the
+ * power heuristic's weight p_own² / (p_spec² + p_cos² + p_env²) (Veach 1997, eq. 9.15), added to
+ * the pixel's specular and broad sums. (The three strategies in one work-item were three alike
+ * BRDF evaluations, which PoCL's SLP pass paired instead of vectorizing the loop.) */
 FACET_INLINE void env_pass(uint gid, FACET_ENV_ARGS) {
   const uint i = indexed ? index[gid] : gid;
   const facet_pixel px = {planes, plane_at, n, i, channels};
@@ -64,39 +55,36 @@ FACET_INLINE void env_pass(uint gid, FACET_ENV_ARGS) {
   const int ndf = s.mat.ndf; /* FACET_NDF in a specialized build (brdf.h) */
   const facet_lobe a = s.mat.lobe;
   const int lit = s.status == FACET_STATUS_OK;
-  const uint h = pcg_hash(i ^ pcg_hash(seed));
-  const uint r0 = reverse_bits(sample), r1 = sobol_dim1(sample);
-  rgb spec = rgb_splat(R(0.0)), broad = rgb_splat(R(0.0));
-  /* The specular lobe's sampler: m, then l = reflect(v, m). */
-  {
-    const real u1 = unit_from_bits(owen_scramble(r0, pcg_hash(h + 1u))), u2 = unit_from_bits(owen_scramble(r1, pcg_hash(h + 2u)));
+  const uint h = pcg_hash(i ^ pcg_hash(seed)), k = 2u * strategy + 1u;
+  const uint b0 = owen_scramble(reverse_bits(sample), pcg_hash(h + k));
+  const real u1 = unit_from_bits(b0), u2 = unit_from_bits(owen_scramble(sobol_dim1(sample), pcg_hash(h + k + 1u)));
+  v3 l, lw;
+  real pe = R(0.0);
+  if (strategy == 0u) { /* m, then l = reflect(v, m) */
     const v3 m = ndf == FACET_NDF_GGX ? ggx_sample_visible(s.v, u1, u2, a.ax, a.ay) : facet_sample_ndf(ndf, a, u1, u2);
     const real vm = v3_dot(s.v, m);
-    const v3 l = v3_make(R(2.0) * vm * m.x - s.v.x, R(2.0) * vm * m.y - s.v.y, R(2.0) * vm * m.z - s.v.z);
-    const v3 lw = to_world(s, l);
-    contribute(s, e, l, lw, spec_pdf(ndf, a, l, s.v), cosine_pdf(l), env_pdf(e, lw), &spec, &broad);
+    l = v3_make(R(2.0) * vm * m.x - s.v.x, R(2.0) * vm * m.y - s.v.y, R(2.0) * vm * m.z - s.v.z);
+    lw = to_world(s, l);
+  } else if (strategy == 1u) {
+    l = sample_cosine_hemisphere(u1, u2);
+    lw = to_world(s, l);
+  } else {
+    lw = env_sample(e, b0, u2, unit_from_bits(pcg_hash(sample ^ pcg_hash(h + 7u))), &pe);
+    l = to_local(lw, s.T, s.B, s.N);
   }
-  /* Cosine-weighted (the broad lobes). */
-  {
-    const v3 l = sample_cosine_hemisphere(unit_from_bits(owen_scramble(r0, pcg_hash(h + 3u))),
-                                           unit_from_bits(owen_scramble(r1, pcg_hash(h + 4u))));
-    const v3 lw = to_world(s, l);
-    contribute(s, e, l, lw, cosine_pdf(l), spec_pdf(ndf, a, l, s.v), env_pdf(e, lw), &spec, &broad);
-  }
-  /* The environment's texels. */
-  {
-    real pe;
-    const v3 lw = env_sample(e, owen_scramble(r0, pcg_hash(h + 5u)), unit_from_bits(owen_scramble(r1, pcg_hash(h + 6u))),
-                             unit_from_bits(pcg_hash(sample ^ pcg_hash(h + 7u))), &pe);
-    const v3 l = to_local(lw, s.T, s.B, s.N);
-    contribute(s, e, l, lw, pe, spec_pdf(ndf, a, l, s.v), cosine_pdf(l), &spec, &broad);
-  }
-  acc[i] += lit ? (float)spec.r : 0.0f;
-  acc[n + i] += lit ? (float)spec.g : 0.0f;
-  acc[2 * n + i] += lit ? (float)spec.b : 0.0f;
-  acc[3 * n + i] += lit ? (float)broad.r : 0.0f;
-  acc[4 * n + i] += lit ? (float)broad.g : 0.0f;
-  acc[5 * n + i] += lit ? (float)broad.b : 0.0f;
+  const real ps = spec_pdf(ndf, a, l, s.v), pc = cosine_pdf(l);
+  pe = strategy == 2u ? pe : env_pdf(e, lw);
+  const real p0 = strategy == 0u ? ps : strategy == 1u ? pc : pe;
+  const facet_terms t = facet_brdf(s.mat, l, s.v);
+  const rgb L = env_radiance(e, lw);
+  const real d = ps * ps + pc * pc + pe * pe;
+  const real w = lit && l.z > (real)FACET_COS_MIN && d > R(0.0) ? l.z * p0 / d : R(0.0);
+  acc[i] += (float)(t.spec.r * L.r * w);
+  acc[n + i] += (float)(t.spec.g * L.g * w);
+  acc[2 * n + i] += (float)(t.spec.b * L.b * w);
+  acc[3 * n + i] += (float)(t.broad.r * L.r * w);
+  acc[4 * n + i] += (float)(t.broad.g * L.g * w);
+  acc[5 * n + i] += (float)(t.broad.b * L.b * w);
 }
 
 /* Bulk and tail kernels, as in shade.cl. */

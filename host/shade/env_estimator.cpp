@@ -80,6 +80,7 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
       const size_t count = active[k].size(), local = 128, bulk = count / local * local;
       const cl::Program& prog = cache_.get(launches[k].key);
       for (int s = 0; s < per; ++s)
+        for (cl_uint strategy = 0; strategy < 3; ++strategy)  // kernels/shade_env.cl: one launch each
         for (const bool tail : {false, true}) {
           if (tail ? bulk == count : bulk == 0) continue;
           cl::Kernel kr(prog, tail ? "facet_env_sample_tail" : "facet_env_sample");
@@ -105,6 +106,7 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
           kr.setArg(a++, float(std::sin(rot)));
           kr.setArg(a++, seed);
           kr.setArg(a++, cl_uint(s));
+          kr.setArg(a++, strategy);
           kr.setArg(a++, acc);
           events.emplace_back();
           rt_.queue.enqueueNDRangeKernel(kr, tail ? cl::NDRange(bulk) : cl::NullRange,
