@@ -107,7 +107,7 @@ __kernel void facet_env_fold(uint n, __global const uint* index, uint count, int
 #pragma unroll
   for (int c = 0; c < 6; ++c) {
     const float x = acc[c * n + i] * inv, m = mean[c * n + i];
-    const float y = c % 3 == 0 ? 0.2126f : c % 3 == 1 ? 0.7152f : 0.0722f;
+    const float y = c % 3 == 0 ? FACET_LUMA_R : c % 3 == 1 ? FACET_LUMA_G : FACET_LUMA_B;
     const float nm = m + (x - m) / k;
     old_y += y * m, new_y += y * nm, x_y += y * x;
     mean[c * n + i] = nm;

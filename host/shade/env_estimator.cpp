@@ -14,8 +14,8 @@ cl::Buffer upload(Runtime& rt, const void* data, size_t bytes) {
                     const_cast<void*>(data));
 }
 
-// Rec. 709 luminance, the weights of kernels/shade_env.cl's facet_env_fold.
-constexpr float kY[3] = {0.2126f, 0.7152f, 0.0722f};
+// The luminance weights of kernels/shade_env.cl's facet_env_fold (shared/model.h).
+constexpr float kY[3] = {FACET_LUMA_R, FACET_LUMA_G, FACET_LUMA_B};
 
 }  // namespace
 

@@ -26,7 +26,7 @@ int find_channel(const OIIO::ImageSpec& spec, const std::string& c) {
   return -1;
 }
 
-double luminance(const float* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; }
+double luminance(const float* p) { return FACET_LUMA_R * p[0] + FACET_LUMA_G * p[1] + FACET_LUMA_B * p[2]; }
 
 // Vose's alias method: q[i] the probability of keeping texel i when it is drawn uniformly, alias[i]
 // the texel taken otherwise; the resulting probabilities are p (Σ = 1).

@@ -124,6 +124,11 @@ enum facet_param { FACET_PARAM_LIST(FACET_ENUM_PARAM_) FACET_P_COUNT = FACET_P_M
 /* The largest roughness accepted (α = r² = 9.99), in flags, scene files and per G-buffer pixel. */
 #define FACET_ROUGHNESS_MAX 3.16f
 #define FACET_COS_MIN 1e-9f
+/* Luminance of linear Rec. 709 RGB (ITU-R BT.709): the environment's sampling weights and the
+ * error estimate of its reference estimator. */
+#define FACET_LUMA_R 0.2126f
+#define FACET_LUMA_G 0.7152f
+#define FACET_LUMA_B 0.0722f
 #define FACET_TINY 1e-30f
 
 /* Shading (kernels/shade.cl, kernels/surface.h, host/shade/). G-buffer roles,
