@@ -38,8 +38,11 @@ python3 - "$work/report.json" << 'PY' || fail "report"
 import json, os, sys
 t = open(sys.argv[1]).read(); j = json.loads(t[t.index("{"):])
 st = [f["status"] for f in j["frames"]]
-assert st[0] == "shaded", st
+# Encoding overlaps the next frame's shading, so two writes can share the device: either one may
+# be the write that hits the limit. One output fits, so one of the first two frames is shaded.
+assert "shaded" in st[:2], st
 assert "failed" in st and any("no space left" in f.get("message", "") for f in j["frames"]), st
+assert all(i > st.index("failed") for i, s in enumerate(st) if s == "not started"), st
 assert st.count("not started") >= 1 and j["not_started"] == st.count("not started"), st
 for f in j["frames"]:
     assert os.path.exists(f["output"]) == (f["status"] == "shaded"), (f["output"], f["status"])
