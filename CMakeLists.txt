@@ -26,7 +26,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
-set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl shade.cl shade_env.cl)
+set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl shade.cl shade_env.cl shade_prefiltered.cl prefilter.cl)
 add_executable(facet_embed host/cl/embed_tool.cpp)
 set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
@@ -58,14 +58,19 @@ add_library(facet_core STATIC
   host/truth/integrate_ref.cpp
   host/report/svg_plot.cpp
   host/report/integration_report.cpp
+  host/report/html.cpp
+  host/report/env_report.cpp
   host/report/integrate_output.cpp
   host/shade/gbuffer.cpp
   host/shade/scene.cpp
   host/shade/shader.cpp
   host/shade/environment.cpp
   host/shade/env_estimator.cpp
+  host/shade/prefilter.cpp
+  host/shade/env_prefiltered.cpp
   host/shade/batch.cpp
   host/shade/demo.cpp
+  host/shade/sky.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
   host/check/tolerance_sweep.cpp

@@ -3,7 +3,12 @@
 // - kernel only, Mpixel/s (device time), specialized (all materials GGX) against generic;
 // - end to end: `run_batch` over N demo G-buffer frames (ZIP EXR, 14 channels) to RGBA half
 //   EXRs, against the I/O floor: every channel of each frame decoded once and an RGBA half EXR
-//   written, with the same overlap of reading the next frame while writing.
+//   written, with the same overlap of reading the next frame while writing;
+// - environment lighting (the demo's G-buffer under the procedural 2048×1024 sky): the
+//   prefiltered estimator's precomputation (16 levels, irradiance, albedo tables; no disk cache),
+//   its kernel rate and its end to end against the same I/O floor; the reference estimator's
+//   Mpixel·pass/s and its samples/s (3 a pass) against a hemisphere integral's samples/s of the same
+//   model (Integrator, rqmc-vndf albedo of GGX).
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -17,7 +22,10 @@
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
 #include "shade/batch.h"
+#include "integrate/integrator.h"
 #include "shade/demo.h"
+#include "shade/prefilter.h"
+#include "shade/sky.h"
 
 using namespace facet;
 namespace fs = std::filesystem;
@@ -67,17 +75,21 @@ int main(int argc, char** argv) {
   std::vector<Frame> fr;
   for (int f = 0; f < frames; ++f)
     fr.push_back({{dir / fmt::format("gbuf.{:04d}.exr", f)}, dir / fmt::format("out.{:04d}.exr", f), ""});
-  BatchOptions o;
-  o.force = true;
-  run_batch(shader, scene, {fr[0]}, o);  // warm-up
-  double t0 = now();
-  const BatchReport r = run_batch(shader, scene, fr, o);
-  const double batch = now() - t0;
-  if (r.failed) fmt::print("warning: {} frames failed\n", r.failed);
+  auto pipeline = [&](const Scene& s, const ShadeOptions& so) {
+    BatchOptions o;
+    o.force = true;
+    o.shade = so;
+    run_batch(shader, s, {fr[0]}, o);  // warm-up
+    const double t0 = now();
+    const BatchReport r = run_batch(shader, s, fr, o);
+    if (r.failed) fmt::print("warning: {} frames failed\n", r.failed);
+    return now() - t0;
+  };
+  const double batch = pipeline(scene, {});
 
   // I/O floor: decode every channel of each input once (read_exr) and write an RGBA half EXR,
   // overlapping the next decode with this frame's encode as the pipeline does.
-  t0 = now();
+  double t0 = now();
   auto load = [&](int f) { return read_exr(fr[f].inputs[0]); };
   std::future<Image> next = std::async(std::launch::async, load, 0);
   for (int f = 0; f < frames; ++f) {
@@ -96,6 +108,71 @@ int main(int argc, char** argv) {
              "  facet shade pipeline: {:.2f} frames/s ({:.3f} s)\n  I/O floor (read + write only): {:.2f} frames/s "
              "({:.3f} s)\n  ratio {:.2f}x of the floor\n",
              frames, frames / batch, batch, frames / floor, floor, batch / floor);
+
+  // Environment lighting.
+  setenv("FACET_CACHE_DIR", (dir / "cache").c_str(), 1);  // a fresh cache: the precomputation runs
+  const fs::path sky = dir / "sky.exr";
+  write_exr(sky, procedural_sky(2048), {false, "zip"});
+  Scene lit = uniform;
+  lit.lights.clear();
+  lit.has_environment = true;
+  lit.environment.map = sky;
+  {
+    const EnvironmentMap env = load_environment(lit.environment);
+    Prefilter pf(session.rt, session.cache);
+    pf.levels(env, FACET_NDF_BECKMANN);  // warm-up: the program build
+    fs::remove_all(dir / "cache");
+    double t = now();
+    const LevelImage levels = pf.levels(env, FACET_NDF_GGX);
+    const double levels_wall = now() - t;
+    t = now();
+    const LevelImage irr = pf.irradiance(env);
+    const double irr_wall = now() - t;
+    double table_seconds = 0;
+    bool cached = true;
+    t = now();
+    pf.albedo_tables(uniform.materials.begin()->second, &table_seconds, &cached);
+    const double table_wall = now() - t;
+    size_t texels = 0;
+    for (size_t k = 1; k < levels.width.size(); ++k) texels += size_t(levels.width[k]) * levels.width[k] / 2;
+    fmt::print("environment, prefiltered precomputation of a 2048x1024 map (no disk cache):\n"
+               "  {} GGX levels ({} to {} wide, {:.2f} Mtexel): {:.3f} s wall ({:.3f} s device)\n"
+               "  irradiance ({} wide): {:.3f} s wall ({:.3f} s device)\n"
+               "  albedo tables of one material (2 x {}x{} integrals): {:.3f} s wall ({:.3f} s device)\n",
+               levels.width.size(), levels.width.back(), levels.width[1], texels * 1e-6, levels_wall, levels.seconds,
+               irr.width[0], irr_wall, irr.seconds, FACET_PF_TABLE_SIZE, FACET_PF_TABLE_SIZE, table_wall, table_seconds);
+  }
+  auto env_kernel = [&](const ShadeOptions& o) {
+    shader.shade(lit, gb, o);  // warm-up: build, precomputation
+    double best = 1e30;
+    for (int k = 0; k < 3; ++k) best = std::min(best, shader.shade(lit, gb, o).env_seconds);
+    return best;
+  };
+  ShadeOptions pf_opts, ref_opts;
+  pf_opts.env.method = EnvMethod::Prefiltered;
+  ref_opts.env.spp = 8, ref_opts.env.randomizations = 2;
+  const double pf_s = env_kernel(pf_opts), ref_s = env_kernel(ref_opts);
+  const double px = double(W) * H, ref_rate = px * ref_opts.env.spp / ref_s;
+  Runtime& rt = session.rt;
+  Integrator integ(rt, session.cache);
+  Integral albedo;
+  albedo.quantity = FACET_QUANTITY_ALBEDO;
+  albedo.material = uniform.materials.begin()->second;
+  albedo.o = {std::sin(0.6), 0, std::cos(0.6)};
+  const Estimator vndf = parse_estimator("rqmc-vndf");
+  integ.run(albedo, vndf, size_t(1) << 22);  // warm-up
+  const Estimate e = integ.run(albedo, vndf, size_t(1) << 22);
+  const double integrate_rate = double(e.samples) / e.seconds;
+  fmt::print("environment, kernel, 1920x1080 (all GGX, best of 3, device time):\n"
+             "  prefiltered: {:.1f} Mpixel/s ({:.4f} s)\n"
+             "  reference, {} passes: {:.2f} Mpixel·pass/s ({:.3f} s), {:.1f} Msamples/s (3 a pass)\n"
+             "  hemisphere integral (rqmc-vndf albedo, same model): {:.1f} Msamples/s   shading/integral {:.2f}x a sample\n"
+             "  prefiltered/reference at {} passes: {:.0f}x faster\n",
+             px / pf_s * 1e-6, pf_s, ref_opts.env.spp, ref_rate * 1e-6, ref_s, 3 * ref_rate * 1e-6, integrate_rate * 1e-6,
+             3 * ref_rate / integrate_rate, ref_opts.env.spp, ref_s / pf_s);
+  const double env_batch = pipeline(lit, pf_opts);
+  fmt::print("environment, end to end, prefiltered, {} frames: {:.2f} frames/s ({:.3f} s), {:.2f}x of the I/O floor\n",
+             frames, frames / env_batch, env_batch, env_batch / floor);
   fs::remove_all(dir);
   return 0;
 }

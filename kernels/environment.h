@@ -55,10 +55,8 @@ FACET_FN rgb env_texel(facet_env e, int i, int j) {
   return rgb_make(e.rgb[k], e.rgb[k + 1], e.rgb[k + 2]);
 }
 
-/* L(d): bilinear between texel centres. */
-FACET_INLINE rgb env_radiance(facet_env e, v3 d) {
-  real u, v, cl;
-  env_uv(e, d, &u, &v, &cl);
+/* The map at (u, v), bilinear between texel centres: periodic in u, clamped in v. */
+FACET_INLINE rgb env_bilinear(facet_env e, real u, real v) {
   const real x = u * (real)e.w - R(0.5), y = (R(1.0) - v) * (real)e.h - R(0.5);
   const real x0 = floor(x), y0 = floor(y), fx = x - x0, fy = y - y0;
   int i0 = (int)x0 % e.w;
@@ -69,6 +67,21 @@ FACET_INLINE rgb env_radiance(facet_env e, v3 d) {
   const real w00 = (R(1.0) - fx) * (R(1.0) - fy), w10 = fx * (R(1.0) - fy), w01 = (R(1.0) - fx) * fy, w11 = fx * fy;
   return rgb_make(w00 * a.r + w10 * b.r + w01 * c.r + w11 * f.r, w00 * a.g + w10 * b.g + w01 * c.g + w11 * f.g,
                   w00 * a.b + w10 * b.b + w01 * c.b + w11 * f.b);
+}
+
+/* L(d). */
+FACET_INLINE rgb env_radiance(facet_env e, v3 d) {
+  real u, v, cl;
+  env_uv(e, d, &u, &v, &cl);
+  return env_bilinear(e, u, v);
+}
+
+/* The unit direction (map space, before the rotation) of the map's (u, v). */
+FACET_INLINE v3 env_direction(real u, real v) {
+  real sl, clat, sphi, cphi;
+  cf_sincos_turns((v - R(0.5)) * R(0.5), &sl, &clat); /* latitude (v − ½) π, in turns */
+  cf_sincos_turns(R(0.5) - u, &sphi, &cphi);          /* φ = 2π (½ − u) */
+  return v3_make(clat * cphi, clat * sphi, sl);
 }
 
 /* The sampling density per solid angle at world direction d (unit). */

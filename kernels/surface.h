@@ -72,8 +72,8 @@ FACET_INLINE int pixel_values_ok(facet_pixel px) {
 }
 
 /* The frame from the normal (|n|² = nlen2 > 0), and the tangent channel made orthogonal to it
- * (Gram-Schmidt) where there is one. */
-FACET_INLINE void pixel_frame(facet_pixel px, real nlen2, facet_surface* s) {
+ * (Gram-Schmidt) where there is one. Returns 1/|n| (finite). */
+FACET_INLINE real pixel_frame(facet_pixel px, real nlen2, facet_surface* s) {
   /* sqrt(1/x), not rsqrt: the normal's rsqrt beside the view's (normalized) was a pair that
    * PoCL's SLP pass packs (docs/pocl.md). */
   const real inv_n = sqrt(R(1.0) / nlen2);
@@ -89,6 +89,7 @@ FACET_INLINE void pixel_frame(facet_pixel px, real nlen2, facet_surface* s) {
       s->B = v3_make(N.y * T.z - N.z * T.y, N.z * T.x - N.x * T.z, N.x * T.y - N.y * T.x);
     }
   }
+  return inv_n;
 }
 
 /* The scene's material of id mid with the pixel's channels in place of its values. Every pixel
@@ -160,9 +161,12 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
              : !pixel_values_ok(px) ? FACET_STATUS_BAD_VALUE
                                      : FACET_STATUS_OK;
   const int lit = s.status == FACET_STATUS_OK;
-  pixel_frame(px, lit ? nlen2 : R(1.0), &s);
+  const real inv_n = pixel_frame(px, lit ? nlen2 : R(1.0), &s);
   s.P = v3_make(px_, py_, pz_); /* a rejected lane's NaN never reaches the output (shade.cl selects) */
-  s.v = to_local(normalized(v3_make(camera.x - s.P.x, camera.y - s.P.y, camera.z - s.P.z)), s.T, s.B, s.N);
+  /* The view made to depend on the frame (inv_n · 0 is +0: inv_n is finite): independent, the
+   * normal's sqrt and the view's rsqrt were a pair that PoCL's SLP pass packed in some kernels. */
+  const v3 to_camera = v3_make(fma(inv_n, R(0.0), camera.x - s.P.x), camera.y - s.P.y, camera.z - s.P.z);
+  s.v = to_local(normalized(to_camera), s.T, s.B, s.N);
   s.mat = pixel_material(px, lit ? id : 0, lit, materials, models);
   return s;
 }

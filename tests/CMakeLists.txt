@@ -2,8 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(facet_test_support STATIC support/device.cpp support/grids.cpp support/compare.cpp support/cli_run.cpp
-  support/shade_reference.cpp)
-target_compile_definitions(facet_test_support PRIVATE FACET_BINARY="$<TARGET_FILE:facet>")
+  support/shade_reference.cpp support/temp_dir.cpp support/env_scenes.cpp)
+target_compile_definitions(facet_test_support PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
+                                                  FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facet_test_support PUBLIC facet_core GTest::gtest GTest::gtest_main)
 
@@ -33,6 +34,8 @@ facet_test(test_samplers)
 facet_test(test_shade)
 facet_test(test_shade_models)
 facet_test(test_shade_env)
+facet_test(test_shade_prefiltered)
+add_dependencies(test_shade_prefiltered facet)
 facet_test(test_batch)
 add_dependencies(test_batch facet)
 facet_test(test_batch_safety)

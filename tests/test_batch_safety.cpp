@@ -25,6 +25,7 @@
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
 #include "support/cli_run.h"
+#include "support/temp_dir.h"
 
 extern char** environ;
 
@@ -35,13 +36,6 @@ namespace {
 
 const std::string kData = std::string(FACET_TEST_DATA) + "/blender/";
 const std::string kScene = kData + "material_row.scene.json";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("facet-safety-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string frame_name(const std::string& stem, int f) {
   char buf[64];
@@ -56,7 +50,7 @@ size_t temporaries_in(const fs::path& d) {
 }
 
 TEST(BatchSafety, CollidingOutputsAreRefusedBeforeAnyWork) {
-  const fs::path d = fresh_dir("collide");
+  const fs::path d = fresh_dir("safety", "collide");
   fs::create_directories(d / "a"), fs::create_directories(d / "b"), fs::create_directories(d / "in");
   for (const char* f : {"a/g.exr", "b/g.exr", "in/x.exr", "in/y.exr"}) fs::copy_file(kData + "material_row.exr", d / f);
   const std::string sc = " --scene " + kScene;
@@ -82,7 +76,7 @@ TEST(BatchSafety, CollidingOutputsAreRefusedBeforeAnyWork) {
 }
 
 TEST(BatchSafety, OtherOptionsOrInputsShadeAgain) {
-  const fs::path d = fresh_dir("key");
+  const fs::path d = fresh_dir("safety", "key");
   for (int f = 1; f <= 2; ++f) fs::copy_file(kData + "material_row.exr", d / frame_name("g", f));
   const std::string args =
       "shade " + (d / "g.####.exr").string() + " --scene " + kScene + " -o " + (d / "o.####.exr").string() + " --json";
@@ -126,7 +120,7 @@ pid_t dead_pid() {
 }
 
 TEST(BatchSafety, LeftoversOfDeadProcessesAreRemovedOthersKept) {
-  const fs::path d = fresh_dir("stale");
+  const fs::path d = fresh_dir("safety", "stale");
   fs::copy_file(kData + "material_row.exr", d / "g.exr");
   const pid_t dead = dead_pid();
   const std::string h = host_tag();
@@ -145,7 +139,7 @@ TEST(BatchSafety, LeftoversOfDeadProcessesAreRemovedOthersKept) {
 }
 
 TEST(BatchSafety, ConcurrentWritersOfOneNameGetTheirOwnTemporaries) {
-  const fs::path d = fresh_dir("concurrent");
+  const fs::path d = fresh_dir("safety", "concurrent");
   std::vector<std::thread> writers;
   std::vector<std::string> seen(8);
   for (int k = 0; k < 8; ++k)
@@ -191,7 +185,7 @@ std::string slurp(const fs::path& p) {
 // 20 frames; a signal at a random moment; then the resume. Every output present is whole, and
 // the resume shades exactly the frames without one.
 void kill_and_resume(int sig, const std::string& name) {
-  const fs::path d = fresh_dir(name);
+  const fs::path d = fresh_dir("safety", name);
   const int frames = 20;
   for (int f = 1; f <= frames; ++f) fs::copy_file(kData + "material_row.exr", d / frame_name("g", f));
   const std::vector<std::string> args = {"shade", (d / "g.####.exr").string(), "--scene", kScene,
@@ -261,7 +255,7 @@ int channel_of(const Image& img, const std::string& name) {
 // Every pixel is counted once: shaded, background, or its reason; unknown ids per id; values
 // beyond half's range are clamped and counted; --strict fails the frame and writes nothing.
 TEST(BatchSafety, EveryPixelIsAccountedFor) {
-  const fs::path d = fresh_dir("pixels");
+  const fs::path d = fresh_dir("safety", "pixels");
   Image img = read_exr(kData + "material_row.exr");
   const size_t nc = img.channels.size(), n = size_t(img.width) * img.height;
   const int m = channel_of(img, "ViewLayer.IndexMA.X"), px = channel_of(img, "ViewLayer.Position.X");
@@ -319,7 +313,7 @@ TEST(BatchSafety, EveryPixelIsAccountedFor) {
 // A frame whose declared size does not fit the budget is refused from its header, naming the
 // file, the size and the flag; the rest of the batch goes on; a bad size is a flag error.
 TEST(BatchSafety, FramesBeyondTheMemoryBudgetAreRefusedFromTheirHeader) {
-  const fs::path d = fresh_dir("memory");
+  const fs::path d = fresh_dir("safety", "memory");
   fs::copy_file(kData + "material_row.exr", d / "g.exr");
   const std::string base = "shade " + (d / "g.exr").string() + " --scene " + kScene + " -o " + (d / "o.exr").string();
   CliRun r = facet(base + " --max-memory 1M");
@@ -341,7 +335,7 @@ TEST(BatchSafety, FramesBeyondTheMemoryBudgetAreRefusedFromTheirHeader) {
 // refused from the header, before any plane is allocated: at 30000² with a budget, and at
 // 100000² with the default budget (half the machine's memory, far below the 480 GB it needs).
 TEST(BatchSafety, AHugeDeclaredSizeIsRefusedBeforeAllocation) {
-  const fs::path d = fresh_dir("huge");
+  const fs::path d = fresh_dir("safety", "huge");
   std::ifstream in(kData + "material_row.exr", std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   auto patched = [&](int32_t side) {
@@ -376,7 +370,7 @@ TEST(BatchSafety, AHugeDeclaredSizeIsRefusedBeforeAllocation) {
 
 // Mistakes a user makes on the way in get a message that names the thing, before any work.
 TEST(BatchSafety, ClearMessagesForCommonMistakes) {
-  const fs::path d = fresh_dir("messages");
+  const fs::path d = fresh_dir("safety", "messages");
   fs::copy_file(kData + "material_row.exr", d / "g.exr");
   std::ofstream(d / "file") << "x";
   const std::string cam = R"("camera": {"position": [0, 0, 1]}, "lights": [{"type": "point", "position": [0, 0, 1], "intensity": 1}])";
@@ -410,7 +404,7 @@ TEST(BatchSafety, ClearMessagesForCommonMistakes) {
 // A material id stored as a UINT channel (OpenEXR's integer type) is read as its value, not as
 // OpenImageIO's normalized float: the image matches the float-id G-buffer's.
 TEST(BatchSafety, IntegerChannelsAreReadAsTheirValues) {
-  const fs::path d = fresh_dir("uint");
+  const fs::path d = fresh_dir("safety", "uint");
   const Image img = read_exr(kData + "material_row.exr");
   const int m = channel_of(img, "ViewLayer.IndexMA.X");
   const size_t nc = img.channels.size(), n = size_t(img.width) * img.height;

@@ -11,6 +11,7 @@
 #include "io/csv_pairs.h"
 #include "shade/batch.h"
 #include "support/cli_run.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -68,13 +69,6 @@ TEST(Parsers, CsvPairsThatMeanSomethingElseAreRejectedByLine) {
   for (const auto& c : cases) EXPECT_NE(error_of(c.text).find(c.expect), std::string::npos) << c.text << "\n" << error_of(c.text);
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("facet-parsers-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 std::string frames_error(const std::vector<std::string>& inputs, const std::string& output) {
   try {
     expand_frames(inputs, output);
@@ -87,7 +81,7 @@ std::string frames_error(const std::vector<std::string>& inputs, const std::stri
 // A file whose name holds '+' or '#' is that file, not passes or a sequence; a pattern has one
 // run of #s; an empty pass name is an error.
 TEST(Parsers, FileNamesWithTheSeparatorCharacters) {
-  const fs::path d = fresh_dir("names");
+  const fs::path d = fresh_dir("parsers", "names");
   for (const char* n : {"a+b.exr", "take#2.exr", "c,d.exr", "g.0001.exr", "g.0002.exr", "n.0001.exr"})
     std::ofstream(d / n) << "x";
   auto one = [&](const std::string& name) {

@@ -13,42 +13,14 @@
 #include "shade/environment.h"
 #include "shade/shader.h"
 #include "support/device.h"
+#include "support/env_scenes.h"
+#include "support/temp_dir.h"
 #include "truth/integrate_ref.h"
 
 namespace fs = std::filesystem;
 
 namespace facet::test {
 namespace {
-
-const std::string kEnvData = std::string(FACET_TEST_DATA) + "/blender_env/";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("facet-env-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// A w × w/2 map of value(u, v) at texel centres, written as an RGB float EXR.
-template <typename F>
-fs::path write_map(const fs::path& path, int w, F value) {
-  Image img;
-  img.width = w, img.height = w / 2, img.channels = {"R", "G", "B"};
-  img.pixels.resize(size_t(img.width) * img.height * 3);
-  for (int j = 0; j < img.height; ++j)
-    for (int i = 0; i < w; ++i) {
-      const auto c = value((i + 0.5) / w, 1 - (j + 0.5) / img.height);
-      for (int k = 0; k < 3; ++k) img.pixels[(size_t(j) * w + i) * 3 + k] = float(c[k]);
-    }
-  write_exr(path, img, {false, "zip"});
-  return path;
-}
-
-EnvironmentSpec spec_of(const fs::path& map, double rotation = 0) {
-  EnvironmentSpec s;
-  s.map = map, s.rotation_deg = rotation;
-  return s;
-}
 
 std::array<double, 3> direction(double theta, double phi) {
   return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
@@ -58,7 +30,7 @@ std::array<double, 3> direction(double theta, double phi) {
 // atan2(y, x) = 2π(0.5 − u) ≈ 0.45π, turned by the rotation; the sampling density integrates to 1 over the
 // sphere and is ∝ luminance where the map is smooth.
 TEST(EnvironmentMap, ConventionAndDensity) {
-  const fs::path d = fresh_dir("convention");
+  const fs::path d = fresh_dir("env", "convention");
   const auto map = write_map(d / "m.exr", 256, [](double u, double v) {
     const double b = 1 + 4 * v + (u > 0.25 && u < 0.3 ? 10 : 0);
     return std::array<double, 3>{b, b, b};
@@ -85,7 +57,7 @@ TEST(EnvironmentMap, ConventionAndDensity) {
 }
 
 TEST(EnvironmentMap, BadMapsAreNamedOrRepaired) {
-  const fs::path d = fresh_dir("bad");
+  const fs::path d = fresh_dir("env", "bad");
   auto error_of = [&](const fs::path& p) {
     try {
       load_environment(spec_of(p));
@@ -116,32 +88,11 @@ TEST(EnvironmentMap, BadMapsAreNamedOrRepaired) {
   for (float x : env.rgb) EXPECT_TRUE(std::isfinite(x) && x >= 0);
 }
 
-// A row of pixels facing the camera at growing angles, one material, under a map.
-GBuffer facing_row(int n) {
-  GBuffer g;
-  g.width = n, g.height = 1;
-  std::vector<std::vector<float>> N(3, std::vector<float>(n)), P(3, std::vector<float>(n, 0.f)), M(1, std::vector<float>(n, 1.f));
-  for (int i = 0; i < n; ++i) {
-    // The view is +z from the origin (camera at (0, 0, 10)); the normal tilts towards +x.
-    const double t = 1.45 * i / (n - 1);
-    N[0][i] = float(std::sin(t)), N[2][i] = float(std::cos(t));
-  }
-  g.planes = {{Role::Normal, N}, {Role::Position, P}, {Role::Material, M}};
-  return g;
-}
-
-Scene furnace_scene(const fs::path& map, const std::string& material) {
-  Scene s = parse_scene(R"({"camera": {"position": [0, 0, 10]}, "environment": {"map": ")" + map.string() +
-                            R"("}, "materials": {"1": )" + material + "}}",
-                        "furnace.json");
-  return s;
-}
-
 // Under a white map (L = 1), a pixel's radiance is its directional albedo ∫ f cos dω: the double
 // reference's, for a GGX and a Beckmann lobe and GGX over Lambert, at views out to 83°. The
 // estimate's own error bar (4 standard errors) covers the actual error on all but 2 of 24 pixels.
 TEST(EnvironmentShade, WhiteFurnaceGivesTheDirectionalAlbedo) {
-  const fs::path d = fresh_dir("furnace");
+  const fs::path d = fresh_dir("env", "furnace");
   const auto white = write_map(d / "white.exr", 64, [](double, double) { return std::array<double, 3>{1, 1, 1}; });
   Shader shader(runtime(), programs());
   const int n = 24;
@@ -160,7 +111,8 @@ TEST(EnvironmentShade, WhiteFurnaceGivesTheDirectionalAlbedo) {
     for (int i = 0; i < n; ++i) {
       const double t = 1.45 * i / (n - 1);
       Material m = scene.materials.at(1);
-      const glm::dvec3 v(-std::sin(t), 0, std::cos(t));  // the view in the pixel's frame (normal +z)
+      const auto vv = facing_row_view(i, n);
+      const glm::dvec3 v(vv[0], vv[1], vv[2]);
       double want = ref::integrate_albedo(m, v).value;
       const double got = r.rgba[i];
       const double rel = std::abs(got - want) / want;
@@ -176,7 +128,7 @@ TEST(EnvironmentShade, WhiteFurnaceGivesTheDirectionalAlbedo) {
 
 // --tol adds randomizations where a pixel is above it, up to the cap.
 TEST(EnvironmentShade, ToleranceAddsSamplesWhereNeeded) {
-  const fs::path d = fresh_dir("tol");
+  const fs::path d = fresh_dir("env", "tol");
   const auto sky = write_map(d / "sky.exr", 128, [](double u, double v) {
     const double sun = std::exp(-300 * ((u - 0.6) * (u - 0.6) + (v - 0.8) * (v - 0.8))) * 200;
     return std::array<double, 3>{0.3 + sun, 0.5 + sun, 1.0 + sun};
@@ -197,17 +149,6 @@ TEST(EnvironmentShade, ToleranceAddsSamplesWhereNeeded) {
   EXPECT_GE(least, 32u);
 }
 
-struct Cycles {
-  Image img;
-  std::map<std::string, int> index;
-  float at(const std::string& channel, size_t i) const { return img.pixels[i * img.channels.size() + index.at(channel)]; }
-};
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v.empty() ? INFINITY : v[v.size() / 2];
-}
-
 // Cycles' env_spheres (1024 spp; its own noise is ~2e-3 median): at 2048 passes (6144 points a
 // pixel) the reference estimator's glossy and diffuse radiance agree to a median relative error
 // within 5e-3, with no bias in the signed differences.
@@ -219,33 +160,11 @@ TEST(EnvironmentShade, MatchesCyclesUnderAnHdrWorld) {
   o.aovs = true;
   o.env.spp = 2048;
   const ShadeResult s = shader.shade(scene, g, o);
-  Cycles ref;
-  ref.img = read_exr(kEnvData + "env_spheres.exr");
-  for (size_t c = 0; c < ref.img.channels.size(); ++c) ref.index[ref.img.channels[c]] = int(c);
-  const size_t n = g.pixels();
-  const int w = g.width, h = g.height;
-  const auto& mat = g.planes.at(Role::Material)[0];
-  std::vector<double> gloss, diffuse, sd, sg, est;
-  const char* rgb = "RGB";
-  for (int y = 1; y < h - 1; ++y)
-    for (int x = 1; x < w - 1; ++x) {
-      const size_t i = size_t(y) * w + x;
-      if (mat[i] < 0.5f) continue;
-      bool interior = true;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) interior = interior && mat[i + dy * w + dx] == mat[i];
-      if (!interior) continue;
-      for (int c = 0; c < 3; ++c) {
-        const std::string ch(1, rgb[c]);
-        const double gl = double(ref.at("ViewLayer.GlossDir." + ch, i)) * ref.at("ViewLayer.GlossCol." + ch, i);
-        const double df = double(ref.at("ViewLayer.DiffDir." + ch, i)) * ref.at("ViewLayer.DiffCol." + ch, i);
-        if (gl > 1e-6) gloss.push_back(std::abs(s.aov[(FACET_AOV_SPECULAR_R + c) * n + i] - gl) / gl);
-        if (df > 1e-6) diffuse.push_back(std::abs(s.aov[(FACET_AOV_DIFFUSE_R + c) * n + i] - df) / df);
-        if (df > 1e-6) sd.push_back((s.aov[(FACET_AOV_DIFFUSE_R + c) * n + i] - df) / df);
-        if (gl > 1e-6) sg.push_back((s.aov[(FACET_AOV_SPECULAR_R + c) * n + i] - gl) / gl);
-        if (c == 0) est.push_back(s.env_error[i]);
-      }
-    }
+  const CyclesComparison c = compare_with_cycles(s, g);
+  const auto &gloss = c.gloss, &diffuse = c.diffuse, &sg = c.gloss_signed, &sd = c.diffuse_signed;
+  std::vector<double> est;
+  for (size_t i = 0; i < g.pixels(); ++i)
+    if (s.status[i] == FACET_STATUS_OK) est.push_back(s.env_error[i]);
   ASSERT_GT(gloss.size(), 5000u);
   ASSERT_GT(diffuse.size(), 2000u);
   const double mg = median(gloss), md = median(diffuse);

@@ -346,5 +346,39 @@ TEST(Vectorization, EnvironmentShadeKernels) {
   guard.expect_clean();
 }
 
+// The prefiltered estimator for a one-model scene of every NDF: the precomputation's kernel
+// (kernels/prefilter.cl: the levels of that NDF, and the irradiance) and the shading kernel
+// (kernels/shade_prefiltered.cl), bulk and tail; with a disk cache of its own, so that all of it
+// is built (the albedo tables' integration kernels are checked with it). In two parts (even and
+// odd NDFs): cold, each NDF builds five programs.
+void check_prefiltered(int part) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Shader shader(runtime(), programs());
+  const GBuffer g = small_gbuffer();
+  const fs::path dir = fs::temp_directory_path() / fmt::format("facet-vec-pf-{}-{}", ::getpid(), part);
+  fs::create_directories(dir);
+  setenv("FACET_CACHE_DIR", (dir / "cache").c_str(), 1);
+  Image img;
+  img.width = 64, img.height = 32, img.channels = {"R", "G", "B"};
+  for (int k = 0; k < 64 * 32 * 3; ++k) img.pixels.push_back(float(1 + k % 7));
+  write_exr(dir / "map.exr", img, {false, "zip"});
+  ShadeOptions o;
+  o.env.method = EnvMethod::Prefiltered;
+  for (int n = part; n < FACET_NDF_COUNT; n += 2) {
+    const Scene s = parse_scene(fmt::format(R"({{"camera": {{"position": [0.3, -2, 3]}}, "environment": {{"map": "{}"}},
+        "materials": {{"1": {}, "2": {}}}}})",
+                                            (dir / "map.exr").string(), material_json(n), material_json(n)),
+                                "vectorization-prefiltered.json");
+    guard.record(fmt::format("shade-prefiltered {}", ndf_name(facet_ndf(n))), probe.run([&] { shader.shade(s, g, o); }));
+  }
+  unsetenv("FACET_CACHE_DIR");
+  fs::remove_all(dir);
+  guard.expect_clean();
+}
+TEST(Vectorization, PrefilteredEnvironmentKernelsA) { check_prefiltered(0); }
+TEST(Vectorization, PrefilteredEnvironmentKernelsB) { check_prefiltered(1); }
+
 }  // namespace
 }  // namespace facet::test

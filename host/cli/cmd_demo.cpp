@@ -11,17 +11,24 @@
 #include "io/exr_image.h"
 #include "shade/batch.h"
 #include "shade/demo.h"
+#include "shade/sky.h"
 
 namespace facet::cli {
 
 void register_demo(CLI::App& app, GlobalOptions& global) {
   auto dir = std::make_shared<std::string>("facet-demo");
   auto size = std::make_shared<std::string>("960x540");
+  auto env = std::make_shared<bool>(false);
+  auto env_method = std::make_shared<std::string>("prefiltered");
   auto* cmd = app.add_subcommand(
       "demo", "Generate a G-buffer of spheres of increasing roughness on a plane, shade it, write EXRs and a PNG preview");
   cmd->add_option("--output,-o", *dir, "Folder for the files (default facet-demo)");
   cmd->add_option("--size", *size, "WIDTHxHEIGHT (default 960x540)");
-  cmd->callback([dir, size, &global] {
+  cmd->add_flag("--env", *env,
+                "Also light it by a procedural HDR sky (demo_sky.exr, 2048x1024) alone: demo_env_shaded.exr and .png");
+  cmd->add_option("--env-method", *env_method, "With --env: prefiltered (default) or reference")
+      ->check(CLI::IsMember({"reference", "prefiltered"}));
+  cmd->callback([dir, size, env, env_method, &global] {
     int w = 0, h = 0, used = 0;  // %n: sscanf stops at trailing text without saying so
     if (std::sscanf(size->c_str(), "%dx%d%n", &w, &h, &used) != 2 || size_t(used) != size->size() || w < 16 ||
         h < 16 || w > 8192 || h > 8192)
@@ -51,6 +58,23 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
                gpath.string(), w, h, g.channels.size(), spath.string());
     fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}\n", opath.string(), r.frames.front().seconds * 1e3,
                session.rt.info.name, variant, ppath.string());
+    if (!*env) return;
+    const fs::path sky = fs::path(*dir) / "demo_sky.exr", espath = fs::path(*dir) / "demo_env_scene.json";
+    const fs::path eopath = fs::path(*dir) / "demo_env_shaded.exr", eppath = fs::path(*dir) / "demo_env_shaded.png";
+    write_exr(sky, procedural_sky(2048), {false, "zip"});
+    write_atomically(espath, [&](const fs::path& tmp) { std::ofstream(tmp) << demo_env_scene_json("demo_sky.exr"); });
+    const Scene env_scene = read_scene(espath);
+    o.shade.env.method = *env_method == "reference" ? EnvMethod::Reference : EnvMethod::Prefiltered;
+    const BatchReport er = run_batch(shader, env_scene, {Frame{{gpath}, eopath, gpath.string()}}, o);
+    if (er.failed) throw std::runtime_error(er.frames.front().message);
+    write_preview(eppath, read_exr(eopath));
+    const EnvironmentReport& e = er.frames.front().environment;
+    fmt::print("sky      {} (procedural, 2048x1024) and {}\nenv-lit  {} in {:.3f} s on the device ({}{}), preview {}\n",
+               sky.string(), espath.string(), eopath.string(), e.seconds, env_method_name(o.shade.env.method),
+               o.shade.env.method == EnvMethod::Prefiltered
+                   ? fmt::format("; precomputation {:.2f} s{}", e.precompute_seconds, e.from_cache ? ", from the disk cache" : "")
+                   : std::string(),
+               eppath.string());
   });
 }
 

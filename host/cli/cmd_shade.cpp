@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "cli/commands.h"
 #include "core/interrupt.h"
 #include "core/memory.h"
+#include "report/env_report.h"
 #include "shade/batch.h"
 
 namespace facet::cli {
@@ -22,7 +24,7 @@ struct ShadeArgs {
   bool aov = false, as_float = false, force = false, json = false, generic = false, strict = false;
   long long jobs = 2, spp = 64, max_spp = 4096;
   double tol = 0;
-  std::string env_method = "reference";
+  std::string env_method = "reference", env_report;
 };
 }  // namespace
 
@@ -33,7 +35,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       "Shade G-buffer EXRs with a scene: files, folders, sequences (gbuf.####.exr) or per-pass files joined by '+'");
   cmd->add_option("inputs", a->inputs, "G-buffer EXRs, folders, sequence patterns, or pass files a.exr+b.exr")->required();
   cmd->add_option("--scene", a->scene, "Scene file (JSON): camera, lights, materials, channels")->required();
-  cmd->add_option("--output,-o", a->output, "Output folder, pattern with #s, or file (one frame)")->required();
+  cmd->add_option("--output,-o", a->output, "Output folder, pattern with #s, or file (one frame); not with --env-report");
   cmd->add_option("--channel", a->channels, "Channel override ROLE=NAME[,NAME...], e.g. roughness=ViewLayer.roughness.X");
   cmd->add_flag("--aov", a->aov, "Also write diffuse, specular, D, G and F channels");
   cmd->add_flag("--float", a->as_float, "Write float instead of half");
@@ -50,11 +52,16 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--shard", a->shard, "I/N: shade only frames with index % N == I (render-farm array jobs)");
   cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of one specialized to the scene");
   cmd->add_flag("--json", a->json, "Print a JSON report");
-  cmd->add_option("--env-method", a->env_method, "Environment estimator: reference (MIS quasi-Monte Carlo, per-pixel error)")
-      ->check(CLI::IsMember({"reference"}));
+  cmd->add_option("--env-method", a->env_method,
+                  "Environment estimator: reference (MIS quasi-Monte Carlo, per-pixel error; default) or prefiltered "
+                  "(split sum, precomputed once per map and model and cached on disk)")
+      ->check(CLI::IsMember({"reference", "prefiltered"}));
   cmd->add_option("--spp", a->spp, "Environment: passes per pixel, each a point of the lobe, cosine and map samplers (default 64)");
   cmd->add_option("--tol", a->tol, "Environment: add samples until each pixel's relative error estimate is below this");
   cmd->add_option("--max-spp", a->max_spp, "Environment: the cap on passes per pixel with --tol (default 4096)");
+  cmd->add_option("--env-report", a->env_report,
+                  "Write DIR/report.html and report.json for one G-buffer: the environment estimators' error against "
+                  "device time, against the reference run to --tol (default 1e-2, at most --max-spp passes)");
   cmd->callback([a, &global] {
     install_interrupt_handlers();  // SIGINT/SIGTERM: stop at a frame boundary, report, exit 128 + signal
     Scene scene = read_scene(a->scene);
@@ -67,6 +74,23 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     // Checked before any frame is shaded (read_scene checks the scene's own value).
     if (!a->compression.empty()) check_exr_compression(a->compression, "--compression");
     const std::string compression = a->compression.empty() ? scene.output.compression : a->compression;
+    if (!a->env_report.empty()) {
+      if (!a->output.empty()) throw std::invalid_argument("--env-report writes a report, not images: leave out -o");
+      std::vector<Frame> one = expand_frames(a->inputs, (std::filesystem::temp_directory_path() / "facet-env-report").string());
+      if (one.size() != 1)
+        throw std::invalid_argument(fmt::format("--env-report takes one G-buffer, got {} frames", one.size()));
+      Session session(global.device);
+      Shader shader(session.rt, session.cache);
+      ShadeOptions so;
+      so.specialized = !a->generic;
+      EnvReportOptions ro;
+      if (a->tol > 0) ro.tol = a->tol;
+      ro.max_spp = int(a->max_spp);
+      const GBuffer g = read_gbuffer(one[0].inputs, scene.channels);
+      fmt::print("{}", write_env_report(a->env_report, shader, scene, g, so, ro, a->json));
+      return;
+    }
+    if (a->output.empty()) throw std::invalid_argument("--output (-o) is required: an output folder, pattern or file");
     std::vector<Frame> frames = expand_frames(a->inputs, a->output);
     if (!a->shard.empty()) frames = shard(frames, a->shard);
     Session session(global.device);
@@ -75,6 +99,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     // Command-line flags win over the scene file's output options.
     o.shade.aovs = a->aov || scene.output.aov;
     o.shade.specialized = !a->generic;
+    o.shade.env.method = a->env_method == "prefiltered" ? EnvMethod::Prefiltered : EnvMethod::Reference;
     o.shade.env.spp = int(a->spp), o.shade.env.tol = a->tol, o.shade.env.max_spp = int(a->max_spp);
     o.exr = {!(a->as_float || scene.output.as_float), compression};
     o.force = a->force;
@@ -100,11 +125,17 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
                       {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
         if (f.environment.present) {
           const EnvironmentReport& e = f.environment;
-          fs.back()["environment"] = {{"method", "reference"}, {"seconds", e.seconds},
-                                      {"relative_error", {{"median", e.error_median}, {"p90", e.error_p90}, {"max", e.error_max}}},
-                                      {"passes_per_pixel", {{"mean", e.passes_mean}, {"max", e.passes_max}}},
-                                      {"samples_per_pass", 3}, {"unconverged_pixels", e.unconverged},
-                                      {"texels_repaired", {{"nonfinite", e.texels_nonfinite}, {"negative", e.texels_negative}}}};
+          if (e.method == EnvMethod::Prefiltered)
+            fs.back()["environment"] = {{"method", "prefiltered"}, {"seconds", e.seconds},
+                                        {"precompute_seconds", e.precompute_seconds}, {"precomputed_from_cache", e.from_cache},
+                                        {"relative_error", nullptr},
+                                        {"texels_repaired", {{"nonfinite", e.texels_nonfinite}, {"negative", e.texels_negative}}}};
+          else
+            fs.back()["environment"] = {{"method", "reference"}, {"seconds", e.seconds},
+                                        {"relative_error", {{"median", e.error_median}, {"p90", e.error_p90}, {"max", e.error_max}}},
+                                        {"passes_per_pixel", {{"mean", e.passes_mean}, {"max", e.passes_max}}},
+                                        {"samples_per_pass", 3}, {"unconverged_pixels", e.unconverged},
+                                        {"texels_repaired", {{"nonfinite", e.texels_nonfinite}, {"negative", e.texels_negative}}}};
         }
       }
       fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},

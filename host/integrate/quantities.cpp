@@ -141,14 +141,13 @@ double table_node(int i, int n, TableNodes t) {
 }
 
 AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_alpha, const Effort& effort,
-                         TableNodes nodes) {
+                         TableNodes nodes, bool with_averages) {
   AlbedoTable t;
   t.n_mu = n_mu, t.n_alpha = n_alpha, t.nodes = nodes;
   ToleranceHint hint;
   for (int j = 0; j < n_alpha; ++j) {
-    Material m = base;
     const double r = table_node(j, n_alpha, nodes);
-    m.alpha_x = m.alpha_y = r * r;
+    const Material m = at_width(base, r * r);
     for (int i = 0; i < n_mu; ++i) {
       Point p;
       p.mu = table_node(i, n_mu, nodes);
@@ -158,6 +157,7 @@ AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_a
       t.seconds += p.tolerance ? p.tolerance->seconds : p.e.seconds;
       t.cells.push_back(p);
     }
+    if (!with_averages) continue;
     Point avg = average_albedo(in, m, effort);
     avg.roughness = r, avg.alpha = r * r;
     t.seconds += avg.tolerance ? avg.tolerance->seconds : avg.e.seconds;

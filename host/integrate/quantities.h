@@ -63,7 +63,8 @@ struct AlbedoTable {
   std::vector<Point> averages;   // E_avg per roughness
   double seconds = 0;            // device time of everything run (to a tolerance: trials and checks too)
 };
+// with_averages: also E_avg per roughness (16 more integrals a row).
 AlbedoTable albedo_table(Integrator& in, const Material& m, int n_mu, int n_alpha, const Effort& effort,
-                         TableNodes nodes = TableNodes::Centers);
+                         TableNodes nodes = TableNodes::Centers, bool with_averages = true);
 
 }  // namespace facet

@@ -88,6 +88,14 @@ double blinn_phong_exponent(double alpha, const std::string& field) {
   return std::max(0.0, 2 / (alpha * alpha) - 2);
 }
 
+Material at_width(const Material& m, double alpha) {
+  Material r = m;
+  r.alpha_x = r.alpha_y = alpha;
+  const double w = std::max(alpha, double(FACET_EXPONENT_ALPHA_MIN));
+  r.exponent_x = r.exponent_y = std::max(0.0, 2 / (w * w) - 2);
+  return r;
+}
+
 std::string model_label(const Material& m) {
   std::string s = fmt::format("{}/{}/{}", ndf_name(m.ndf), masking_name(m.masking), fresnel_name(m.fresnel));
   if (m.diffuse != FACET_DIFFUSE_NONE) s += fmt::format("+{}", diffuse_name(m.diffuse));

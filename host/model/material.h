@@ -97,6 +97,11 @@ void validate(const Material& m);
 // throws ParameterError on field when e would leave limits::exponent.
 double blinn_phong_exponent(double alpha, const std::string& field);
 
+// m at the isotropic width α, as a roughness channel sets it (kernels/lobe.h,
+// facet_lobe_from_width): αx = αy = α, and for the exponent lobes (Blinn-Phong,
+// Ashikhmin-Shirley) e = 2/α² − 2 with α at least FACET_EXPONENT_ALPHA_MIN.
+Material at_width(const Material& m, double alpha);
+
 // "ggx/smith-correlated/schlick" (+ "+lambert").
 std::string model_label(const Material& m);
 

@@ -11,6 +11,7 @@
 #include "integrate/verdict.h"
 #include "io/atomic_file.h"
 #include "truth/integrate_ref.h"
+#include "report/html.h"
 #include "report/svg_plot.h"
 
 namespace facet {
@@ -26,12 +27,6 @@ std::vector<size_t> sample_counts(const Estimator& e) {
   else
     for (size_t s = 256; s <= (size_t(1) << 22); s *= 4) n.push_back(s);
   return n;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return o;
 }
 
 struct Section {
@@ -246,9 +241,7 @@ std::string write_integration_report(const std::string& dir, const Material& m, 
   nlohmann::json rep{{"model", model_label(base)}, {"error_vs_time", nlohmann::json::array()}, {"energy", en.json},
                      {"stiff", st.json}};
   std::string html =
-      "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>facet integration report</title><style>"
-      "body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse;margin:8px 0}"
-      "td,th{border:1px solid #ccc;padding:3px 6px;font-size:12px}</style></head><body>\n"
+      html_head("facet integration report") +
       "<h1>facet integration report</h1><p>Model: " + html_escape(model_label(base)) +
       ". Device times are kernel execution times. Error estimates: standard error (MC, RQMC over 16 "
       "digital shifts), |Q<sub>n</sub> − Q<sub>n/2</sub>| (quadrature).</p>\n<h2>Error against run time</h2>\n";

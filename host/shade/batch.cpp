@@ -219,7 +219,10 @@ struct Written {
 EnvironmentReport summarize_environment(const ShadeResult& r) {
   EnvironmentReport e;
   e.present = true;
+  e.method = r.env_method;
   e.seconds = r.env_seconds;
+  e.precompute_seconds = r.env_precompute_seconds, e.from_cache = r.env_from_cache;
+  if (r.env_error.empty()) return e;  // prefiltered: no error estimate of its own
   e.unconverged = r.env_unconverged, e.texels_nonfinite = r.env_nonfinite, e.texels_negative = r.env_negative;
   std::vector<float> err;
   double passes = 0;
@@ -302,8 +305,10 @@ std::string output_key(const Frame& f, const Scene& scene, const BatchOptions& o
                               scene.source_hash, o.shade.aovs, o.shade.specialized, o.exr.half, o.exr.compression);
   for (const auto& [role, names] : scene.channels.names) s += fmt::format("|role {}:{}", int(role), fmt::join(names, ","));
   if (scene.has_environment)
-    s += fmt::format("|environment {}|spp {} {} tol {:.17g} cap {}", environment_key(scene.environment), o.shade.env.spp,
-                     o.shade.env.randomizations, o.shade.env.tol, o.shade.env.max_spp);
+    s += o.shade.env.method == EnvMethod::Prefiltered
+             ? fmt::format("|environment {}|prefiltered", environment_key(scene.environment))
+             : fmt::format("|environment {}|spp {} {} tol {:.17g} cap {}", environment_key(scene.environment),
+                           o.shade.env.spp, o.shade.env.randomizations, o.shade.env.tol, o.shade.env.max_spp);
   for (const auto& in : f.inputs) {
     std::error_code ec;
     const auto size = fs::file_size(in, ec);

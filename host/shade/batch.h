@@ -54,7 +54,12 @@ struct BatchOptions {
 // percentile, max), passes per pixel, pixels left above --tol at the cap, repaired texels.
 struct EnvironmentReport {
   bool present = false;
+  EnvMethod method = EnvMethod::Reference;
+  // Reference: the per-pixel relative error estimates over the lit pixels, and the passes.
+  // Prefiltered: the precomputation's device time in this frame, and whether it came from disk.
   double seconds = 0, error_median = 0, error_p90 = 0, error_max = 0, passes_mean = 0;
+  double precompute_seconds = 0;
+  bool from_cache = false;
   size_t passes_max = 0, unconverged = 0, texels_nonfinite = 0, texels_negative = 0;
 };
 

@@ -82,4 +82,11 @@ std::string demo_scene_json() {
   return j.dump(2) + "\n";
 }
 
+std::string demo_env_scene_json(const std::string& map) {
+  nlohmann::json j = nlohmann::json::parse(demo_scene_json());
+  j.erase("lights");
+  j["environment"] = {{"map", map}, {"intensity", 1.0}, {"rotation_deg", 0.0}};
+  return j.dump(2) + "\n";
+}
+
 }  // namespace facet

@@ -18,4 +18,7 @@ DemoGBuffer make_demo_gbuffer(int width, int height);
 // The scene file (JSON text) that goes with it.
 std::string demo_scene_json();
 
+// The same materials lit by an environment map alone (no lights): `map` as the scene names it.
+std::string demo_env_scene_json(const std::string& map);
+
 }  // namespace facet

@@ -19,6 +19,24 @@ constexpr float kY[3] = {FACET_LUMA_R, FACET_LUMA_G, FACET_LUMA_B};
 
 }  // namespace
 
+int set_pixel_args(cl::Kernel& k, const EnvPixels& px, const cl::Buffer& index, size_t count, bool indexed) {
+  int a = 0;
+  k.setArg(a++, *px.planes);
+  k.setArg(a++, *px.plane_at);
+  k.setArg(a++, cl_int(px.channels));
+  k.setArg(a++, *px.materials);
+  k.setArg(a++, *px.models);
+  k.setArg(a++, cl_int(px.n_materials));
+  for (double c : px.camera) k.setArg(a++, float(c));
+  k.setArg(a++, cl_uint(px.n));
+  k.setArg(a++, index);
+  k.setArg(a++, cl_uint(count));
+  k.setArg(a++, cl_int(indexed));
+  return a;
+}
+
+const char* env_method_name(EnvMethod m) { return m == EnvMethod::Prefiltered ? "prefiltered" : "reference"; }
+
 const EnvironmentMap& EnvironmentEstimator::map(const EnvironmentSpec& spec) {
   if (environment_key(spec) == key_) return map_;
   map_ = load_environment(spec);
@@ -73,7 +91,7 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
     se = k > 1 ? std::sqrt(std::max(0.0, double(h_m2[i])) / (k * (k - 1))) : 0;
   };
   for (int rep = 0;; ++rep) {
-    const cl_uint seed = cl_uint(0x9e3779b9u * cl_uint(rep + 1)) ^ 0x85ebca6bu;
+    const cl_uint seed = cl_uint(0x9e3779b9u * cl_uint(rep + 1)) ^ 0x85ebca6bu ^ cl_uint(o.seed * 0x632be5abu);
     for (size_t k = 0; k < launches.size(); ++k) {
       if (active[k].empty()) continue;
       const cl::Buffer index = upload(rt_, active[k].data(), active[k].size() * sizeof(uint32_t));
@@ -84,18 +102,7 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
         for (const bool tail : {false, true}) {
           if (tail ? bulk == count : bulk == 0) continue;
           cl::Kernel kr(prog, tail ? "facet_env_sample_tail" : "facet_env_sample");
-          int a = 0;  // FACET_ENV_ARGS of kernels/shade_env.cl, in order
-          kr.setArg(a++, *px.planes);
-          kr.setArg(a++, *px.plane_at);
-          kr.setArg(a++, cl_int(px.channels));
-          kr.setArg(a++, *px.materials);
-          kr.setArg(a++, *px.models);
-          kr.setArg(a++, cl_int(px.n_materials));
-          for (double c : px.camera) kr.setArg(a++, float(c));
-          kr.setArg(a++, cl_uint(n));
-          kr.setArg(a++, index);
-          kr.setArg(a++, cl_uint(count));
-          kr.setArg(a++, cl_int(1));
+          int a = set_pixel_args(kr, px, index, count, true);  // then the rest of FACET_ENV_ARGS
           kr.setArg(a++, rgb_);
           kr.setArg(a++, p_);
           kr.setArg(a++, q_);

@@ -13,11 +13,16 @@
 
 namespace facet {
 
+enum class EnvMethod { Reference, Prefiltered };
+const char* env_method_name(EnvMethod m);  // "reference", "prefiltered"
+
 struct EnvironmentOptions {
+  EnvMethod method = EnvMethod::Reference;
   int spp = 64;            // passes per pixel (each a point of each of the 3 strategies), in randomizations
   int randomizations = 4;  // independent scrambles (>= 2: the error estimate is their spread)
   double tol = 0;          // > 0: add randomizations until error <= tol · value, per pixel
   int max_spp = 4096;      // the cap with tol
+  unsigned seed = 0;       // another seed gives independent randomizations (--env-report's ground truth)
 };
 
 // What the estimator needs of the pixels, already on the device (Shader::run).
@@ -31,6 +36,10 @@ struct EnvPixels {
   size_t n = 0;
 };
 
+// Sets the pixel arguments that kernels/shade_env.cl and shade_prefiltered.cl begin with (planes
+// to `indexed`, in order: FACET_ENV_ARGS, FACET_PF_ARGS) on k; returns the next argument's index.
+int set_pixel_args(cl::Kernel& k, const EnvPixels& px, const cl::Buffer& index, size_t count, bool indexed);
+
 // One program and the pixels it shades (empty index: all of them), as Shader's launches.
 struct EnvLaunch {
   ProgramKey key;  // shade_env.cl, specialized as the shade.cl launch it mirrors
@@ -39,10 +48,16 @@ struct EnvLaunch {
 
 struct EnvResult {
   std::vector<float> spec, broad;  // 3 planes each (R, G, B) of n pixels
-  std::vector<float> error;        // per pixel: the estimate's relative error (std. error / value)
-  std::vector<uint32_t> passes;    // per pixel
-  double seconds = 0;              // device time
+  // Reference: per pixel, the estimate's relative error (std. error / value) and the passes.
+  // Prefiltered: empty (it has no error estimate of its own: --env-report measures it).
+  std::vector<float> error;
+  std::vector<uint32_t> passes;
+  double seconds = 0;              // device time of the shading
   size_t unconverged = 0;          // pixels that reached the cap above tol
+  // Prefiltered: the device time of the precomputation this frame needed (0 when it was already
+  // on the device), and whether it was read from the disk cache.
+  double precompute_seconds = 0;
+  bool from_cache = false;
 };
 
 class EnvironmentEstimator {

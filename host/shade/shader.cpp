@@ -212,13 +212,14 @@ std::vector<Launch> plan_launches(const Scene& scene, const GBuffer& g, const Sh
 
 namespace {
 
-// Adds the environment's light (the reference estimator) to the lit pixels of r, and its AOVs.
-void add_environment(EnvironmentEstimator& env, const Scene& scene, const std::vector<Launch>& launches,
-                     const EnvPixels& px, const ShadeOptions& o, ShadeResult& r) {
+// Adds the environment's light (by o.env.method) to the lit pixels of r, and its AOVs.
+void add_environment(EnvironmentEstimator& env, PrefilteredEstimator& prefiltered, const Scene& scene,
+                     const std::vector<Launch>& launches, const EnvPixels& px, const ShadeOptions& o, ShadeResult& r) {
+  const bool pf = o.env.method == EnvMethod::Prefiltered;
   std::vector<EnvLaunch> env_launches;
   for (const Launch& l : launches) {
     EnvLaunch e{l.key, l.index};
-    e.key.source = "shade_env.cl";
+    e.key.source = pf ? "shade_prefiltered.cl" : "shade_env.cl";
     // The light count and types do not concern it: one program per model and channel set.
     e.key.defines.erase(std::remove_if(e.key.defines.begin(), e.key.defines.end(),
                                        [](const auto& d) { return d.first.rfind("FACET_LIGHT_", 0) == 0; }),
@@ -227,8 +228,9 @@ void add_environment(EnvironmentEstimator& env, const Scene& scene, const std::v
   }
   std::vector<uint8_t> lit(px.n);
   for (size_t i = 0; i < px.n; ++i) lit[i] = r.status[i] == FACET_STATUS_OK;
-  const EnvResult e = env.run(scene.environment, px, env_launches, lit, o.env);
   const EnvironmentMap& map = env.map(scene.environment);
+  const EnvResult e = pf ? prefiltered.run(map, scene.materials, px, env_launches, lit)
+                         : env.run(scene.environment, px, env_launches, lit, o.env);
   const size_t n = px.n;
   for (int c = 0; c < 3; ++c)
     for (size_t i = 0; i < n; ++i) {
@@ -239,7 +241,10 @@ void add_environment(EnvironmentEstimator& env, const Scene& scene, const std::v
       }
     }
   r.has_environment = true;
+  r.env_method = o.env.method;
   r.env_seconds = e.seconds;
+  r.env_precompute_seconds = e.precompute_seconds;
+  r.env_from_cache = e.from_cache;
   r.seconds += e.seconds;
   r.env_error = e.error;
   r.env_passes = e.passes;
@@ -341,7 +346,7 @@ ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, 
   }
   r.bad_normals = r.counts[FACET_STATUS_BAD_NORMAL];
   r.bad_values = r.counts[FACET_STATUS_BAD_VALUE];
-  if (scene.has_environment) add_environment(env_, scene, launches, {&planes, &plane_at, &mbuf, &mod, channel_bits(g, nullptr),
+  if (scene.has_environment) add_environment(env_, prefiltered_, scene, launches, {&planes, &plane_at, &mbuf, &mod, channel_bits(g, nullptr),
                                                                 int(models.size() / FACET_MODEL_FIELD_COUNT), scene.camera, n},
                                              o, r);
   return r;

@@ -8,6 +8,7 @@
 
 #include "cl/program_cache.h"
 #include "shade/env_estimator.h"
+#include "shade/env_prefiltered.h"
 #include "shade/gbuffer.h"
 #include "shade/scene.h"
 
@@ -34,11 +35,14 @@ struct ShadeResult {
   size_t bad_values = 0;    // counts[FACET_STATUS_BAD_VALUE]
   double seconds = 0;       // device time (lights and environment)
   std::string variant;      // what the kernel was specialized to
-  // The environment (scene.has_environment): its share of the device time, per pixel the relative
-  // error estimate and the passes taken, the pixels left above --tol at the cap, and the map's
-  // texels repaired to 0.
+  // The environment (scene.has_environment): the estimator, its share of the device time, per
+  // pixel the relative error estimate and the passes taken (reference only), the pixels left above
+  // --tol at the cap, and the map's texels repaired to 0; prefiltered: the precomputation's device
+  // time this frame and whether it came from the disk cache.
   bool has_environment = false;
-  double env_seconds = 0;
+  EnvMethod env_method = EnvMethod::Reference;
+  double env_seconds = 0, env_precompute_seconds = 0;
+  bool env_from_cache = false;
   std::vector<float> env_error;
   std::vector<uint32_t> env_passes;
   size_t env_unconverged = 0, env_nonfinite = 0, env_negative = 0;
@@ -61,7 +65,7 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
 
 class Shader {
  public:
-  Shader(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache), env_(rt, cache) {}
+  Shader(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache), env_(rt, cache), prefiltered_(rt, cache) {}
   ShadeResult shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o = {});
   // The same, freeing each input plane once it is on the device (all but the material ids), so
   // that a batch holds a frame's planes once at its peak, not twice.
@@ -72,6 +76,7 @@ class Shader {
   Runtime& rt_;
   ProgramCache& cache_;
   EnvironmentEstimator env_;
+  PrefilteredEstimator prefiltered_;
 };
 
 }  // namespace facet

@@ -181,6 +181,17 @@ enum facet_status { FACET_STATUS_LIST(FACET_ENUM_STATUS_) FACET_STATUS_COUNT };
 #define FACET_ENUM_AOV_(e, s) FACET_AOV_##e,
 enum facet_aov { FACET_AOV_LIST(FACET_ENUM_AOV_) FACET_AOV_COUNT };
 
+/* The prefiltered environment estimator (kernels/shade_prefiltered.cl, host/shade/prefilter.h):
+ * FACET_PF_LEVELS roughness levels r_k = k/(FACET_PF_LEVELS − 1) (α = r², level 0 the map), and per
+ * material FACET_PF_TABLE_COUNT directional-albedo tables of FACET_PF_TABLE_SIZE² nodes over
+ * (μ, r), at i/(N − 1) (μ from 1e-4), r (row) major: X(ENUM_SUFFIX, what F the lobe has). E1 and
+ * E0 are Schlick's scale and bias (F0 = 1 and F0 = 0), OWN_R..B the material's own Fresnel. */
+#define FACET_PF_LEVELS 16
+#define FACET_PF_TABLE_SIZE 32
+#define FACET_PF_TABLE_LIST(X) X(E1, "F = 1") X(E0, "F = (1 - v.h)^5") X(OWN_R, "own F, R") X(OWN_G, "own F, G") X(OWN_B, "own F, B")
+#define FACET_ENUM_PF_TABLE_(e, s) FACET_PF_TABLE_##e,
+enum facet_pf_table { FACET_PF_TABLE_LIST(FACET_ENUM_PF_TABLE_) FACET_PF_TABLE_COUNT };
+
 /* The terms facet_eval_terms writes, in plane order (kernels/eval.cl): X(ENUM_SUFFIX, "report name"). */
 #define FACET_TERM_LIST(X)                                                                      \
   X(D, "D") X(G1V, "G1(wo)") X(G1L, "G1(wi)") X(G, "G")                                         \
