@@ -2,6 +2,7 @@
 // map against the double reference (every Fresnel split), its levels against a double quadrature
 // of their definition, the irradiance of a linear map against its closed form, the disk cache, and
 // Cycles' env_spheres render.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "integrate/gauss_legendre.h"
+#include "io/exr_image.h"
 #include "shade/prefilter.h"
 #include "support/cli_run.h"
 #include "support/device.h"
@@ -255,6 +257,31 @@ TEST(EnvReport, ErrorAgainstTimeForBothEstimators) {
   for (size_t at = 0; (at = page.find("data:image/png;base64,", at)) != std::string::npos; ++at) ++images;
   EXPECT_EQ(images, 2u);
   EXPECT_NE(page.find("<svg"), std::string::npos);
+}
+
+// facet demo --env: the sky, its scene and the env-lit image and preview, every sphere pixel lit.
+TEST(Demo, EnvVariantWritesTheSkyAndTheLitImage) {
+  const CacheDir cache("demo");
+  const fs::path d = fresh_dir("prefiltered", "demo");
+  const CliRun r = facet("demo --env --size 96x54 -o " + d.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"demo_sky.exr", "demo_env_scene.json", "demo_env_shaded.exr", "demo_env_shaded.png"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const Image sky = read_exr(d / "demo_sky.exr");
+  EXPECT_EQ(sky.width, 2 * sky.height);
+  const Image lit = read_exr(d / "demo_env_shaded.exr");
+  const Image g = read_exr(d / "demo_gbuffer.exr");
+  size_t shaded = 0, dark = 0;
+  const size_t nc = lit.channels.size(), gc = g.channels.size();
+  const size_t mat = size_t(std::find(g.channels.begin(), g.channels.end(), "material.X") - g.channels.begin());
+  ASSERT_LT(mat, gc);
+  for (size_t i = 0; i < size_t(lit.width) * lit.height; ++i) {
+    if (g.pixels[i * gc + mat] < 0.5f) continue;
+    ++shaded;
+    dark += !(lit.pixels[i * nc] + lit.pixels[i * nc + 1] + lit.pixels[i * nc + 2] > 0);
+  }
+  EXPECT_GT(shaded, 1000u);
+  EXPECT_EQ(dark, 0u) << "pixels of a material left black under the sky";
 }
 
 }  // namespace

@@ -86,6 +86,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       EnvReportOptions ro;
       if (a->tol > 0) ro.tol = a->tol;
       ro.max_spp = int(a->max_spp);
+      so.env.progress = !a->json && isatty(STDERR_FILENO);
       const GBuffer g = read_gbuffer(one[0].inputs, scene.channels);
       fmt::print("{}", write_env_report(a->env_report, shader, scene, g, so, ro, a->json));
       return;
@@ -107,6 +108,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     if (!a->max_memory.empty()) o.max_memory = parse_memory_size(a->max_memory, "--max-memory");
     o.jobs = int(a->jobs);
     o.progress = !a->json && isatty(STDERR_FILENO);
+    o.shade.env.progress = o.progress;
     std::string variant;
     shade_program_key(scene, o.shade, &variant);
     if (global.verbose && !a->json) fmt::print("kernel   {}\ndevice   {}\nframes   {}\n", variant, session.rt.info.name, frames.size());

@@ -1,7 +1,9 @@
 #include "shade/env_estimator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <fmt/format.h>
 
@@ -90,6 +92,20 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
     const double k = h_reps[i];
     se = k > 1 ? std::sqrt(std::max(0.0, double(h_m2[i])) / (k * (k - 1))) : 0;
   };
+  const auto start = std::chrono::steady_clock::now();
+  // On a terminal: randomizations done, passes a pixel, and the time left (with --tol, the pixels
+  // still above it, whose count sets how long a randomization takes).
+  auto progress = [&](int done, size_t left) {
+    if (!o.progress) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string tail = o.tol > 0 ? fmt::format("{} pixels above --tol", left)
+                                       : fmt::format("ETA {:.0f} s", t / done * (reps_min - done));
+    std::fprintf(stderr, "\r\033[Kenvironment: %d randomization(s), %d passes a pixel, %.1f s, %s", done, done * per, t,
+                 tail.c_str());
+    std::fflush(stderr);
+  };
+  size_t left_now = 0;
+  for (const auto& list : active) left_now += list.size();
   for (int rep = 0;; ++rep) {
     const cl_uint seed = cl_uint(0x9e3779b9u * cl_uint(rep + 1)) ^ 0x85ebca6bu ^ cl_uint(o.seed * 0x632be5abu);
     for (size_t k = 0; k < launches.size(); ++k) {
@@ -135,6 +151,7 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
                                      cl::NDRange(local), nullptr, &events.back());
       rt_.queue.finish();  // `index` is released at the end of this scope
     }
+    progress(rep + 1, left_now);
     if (rep + 1 < reps_min) continue;
     if (o.tol <= 0) break;
     read_state();
@@ -150,11 +167,13 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
       left += next.size();
       if (more_allowed) list.swap(next);
     }
+    left_now = left;
     if (left == 0 || !more_allowed) {
       r.unconverged = left;
       break;
     }
   }
+  if (o.progress) std::fprintf(stderr, "\r\033[K"), std::fflush(stderr);
   read_state();
   for (size_t i = 0; i < n; ++i) {
     for (int c = 0; c < 3; ++c) r.spec[c * n + i] = h_mean[c * n + i], r.broad[c * n + i] = h_mean[(3 + c) * n + i];

@@ -23,6 +23,7 @@ struct EnvironmentOptions {
   double tol = 0;          // > 0: add randomizations until error <= tol · value, per pixel
   int max_spp = 4096;      // the cap with tol
   unsigned seed = 0;       // another seed gives independent randomizations (--env-report's ground truth)
+  bool progress = false;   // a progress line on stderr (a terminal)
 };
 
 // What the estimator needs of the pixels, already on the device (Shader::run).

@@ -160,10 +160,10 @@ LevelImage Prefilter::build(const EnvironmentMap& env, int ndf, bool cosine) {
     const size_t n = size_t(w) * h;
     const size_t local = 64, stride = (n + local - 1) / local * local;  // acc's plane length
     const cl_uint samples = cosine ? 1024 : cl_uint(prefilter_samples(n));
-    // Slices: samples a launch (a power of two, as samples), about 2^20 work-items each, so that
-    // the small levels are not a thousand launches.
+    // Slices: samples a launch (a power of two, as samples), about 2^18 work-items each (the
+    // host sums them), so that the small levels are not a thousand launches.
     cl_uint slices = 1;
-    while (slices < samples && 2 * slices * stride <= (size_t(1) << 20)) slices *= 2;
+    while (slices < samples && 2 * slices * stride <= (size_t(1) << 18)) slices *= 2;
     bufs[k] = cl::Buffer(rt_.context, CL_MEM_READ_WRITE, size_t(slices) * 4 * stride * sizeof(float));
     rt_.queue.enqueueFillBuffer(bufs[k], 0.0f, 0, size_t(slices) * 4 * stride * sizeof(float));
     const double r = double(k) / (FACET_PF_LEVELS - 1);
