@@ -85,6 +85,16 @@ FACET_FN real facet_ms_E(__constant const real* p, real mu) {
   return p[FACET_P_MS_TABLE + i] * (R(1.0) - t) + p[FACET_P_MS_TABLE + i + 1] * t;
 }
 
+/* The same lookup written unalike: the two of f_ms (for μo and μi) were a pair that PoCL's SLP pass
+ * packed, and the extractelement kept the work-item loop scalar (docs/pocl.md). Equal to
+ * facet_ms_E up to the rounding of its last fma. */
+FACET_FN real facet_ms_E_unpaired(__constant const real* p, real mu) {
+  const real x = mul_unpaired(sqrt(fmin(fmax_bits(mu, R(0.0)), R(1.0))), (real)(FACET_MS_TABLE_SIZE - 1));
+  const int i = clamp((int)x, 0, FACET_MS_TABLE_SIZE - 2);
+  const real a = p[FACET_P_MS_TABLE + i];
+  return fma(x - (real)i, p[FACET_P_MS_TABLE + i + 1] - a, a);
+}
+
 /* The broad lobes: Lambert ρd/π, and Kulla & Conty 2017's multiple-scattering lobe
  *   f_ms = F_ms (1 − E(μo))(1 − E(μi)) / (π (1 − E_avg)),
  * which makes the albedo of the F = 1 BRDF exactly 1 (slides "Revisiting Physically Based
@@ -94,9 +104,11 @@ FACET_FN rgb facet_broad(facet_material m, real nl, real nv) {
   rgb f = rgb_splat(R(0.0));
   if (m.diffuse == FACET_DIFFUSE_LAMBERT) f = rgb_scale(facet_kd(m), FACET_INV_PI);
   if (m.compensate) {
-    const real ms = (R(1.0) - facet_ms_E(p, nl)) * (R(1.0) - facet_ms_E(p, nv)) * FACET_INV_PI /
+    const real ms = (R(1.0) - facet_ms_E(p, nl)) * (R(1.0) - facet_ms_E_unpaired(p, nv)) * FACET_INV_PI /
                     fmax(R(1.0) - p[FACET_P_MS_EAVG], R(1e-6));
-    f = rgb_add(f, rgb_make(p[FACET_P_MS_F_R] * ms, p[FACET_P_MS_F_G] * ms, p[FACET_P_MS_F_B] * ms));
+    /* Three unalike forms of f + F_ms ms: alike, the green and blue ones were a pair that PoCL's SLP
+     * pass packed (with their adjacent loads), and the extractelement kept the loop scalar. */
+    f = rgb_make(fma(p[FACET_P_MS_F_R], ms, f.r), f.g + p[FACET_P_MS_F_G] * ms, f.b - (-p[FACET_P_MS_F_B]) * ms);
   }
   return f;
 }

@@ -55,7 +55,10 @@ FACET_INLINE void shade_pixel(uint gid, FACET_SHADE_ARGS) {
      * far away. */
     const real q = point ? far_scale(lw) : R(1.0);
     const v3 lq = v3_scale(lw, q);
-    const real d2 = fmax(v3_dot(lq, lq), (real)FACET_TINY);
+    /* Made to depend on the view (s.v.z · 0 is +0, and NaN only for a rejected pixel, which fmax
+     * turns to FACET_TINY): independent, the light's normalization and the view's were a pair that
+     * PoCL's SLP pass packed in the Kulla-Conty programs (docs/pocl.md). */
+    const real d2 = fmax(fma(s.v.z, R(0.0), v3_dot(lq, lq)), (real)FACET_TINY);
     const v3 l = to_local(v3_scale(lq, rsqrt(d2)), s.T, s.B, s.N);
     const facet_terms t = facet_brdf(s.mat, l, s.v);
     const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? (point ? q / d2 : R(1.0)) * l.z : R(0.0);

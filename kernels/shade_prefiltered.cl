@@ -4,7 +4,8 @@
  * L_α the environment prefiltered with the lobe at width α (kernels/prefilter.cl: levels at
  * roughness r_k = k/(K − 1), α = r², level 0 the map itself) read in the direction r, and E_spec
  * the lobe's directional albedo from facet's E(μ, α) tables (host/shade/prefilter.h); the broad
- * part as the Lambert albedo times the cosine-convolved map E(n)/π. Both are exact for a constant
+ * part as the Lambert albedo (and Kulla-Conty's, where the material has it) times the
+ * cosine-convolved map E(n)/π. Both are exact for a constant
  * environment (the white furnace). For the albedo, Schlick's F splits into a scale and a bias,
  *   E = F0 (E₁ − E₀) + E₀,
  * E₁ the albedo with F = 1 and E₀ with F = (1 − v·h)⁵ (F0 = 0); a dielectric or conductor reads its
@@ -82,7 +83,11 @@ FACET_INLINE void pf_pixel(uint gid, FACET_PF_ARGS) {
   real un, vn, cln;
   env_uv(ie, s.N, &un, &vn, &cln);
   const rgb li = env_bilinear(ie, un, vn);
-  const rgb kd = facet_kd(m);
+  rgb kd = facet_kd(m);
+  if (m.compensate) { /* Kulla-Conty's lobe: ∫ f_ms cos dω = F_ms (1 − E(μo)), times E(n)/π */
+    const real ms = R(1.0) - facet_ms_E(m.p, mu);
+    kd = rgb_make(fma(m.p[FACET_P_MS_F_R], ms, kd.r), fma(m.p[FACET_P_MS_F_G], ms, kd.g), fma(m.p[FACET_P_MS_F_B], ms, kd.b));
+  }
   /* Selects, not a product with 0: a rejected pixel's view may be NaN (surface.h). */
   const int ok = lit & (s.v.z > (real)FACET_COS_MIN);
   const rgb sp = rgb_make(E.r * m.tint.r * ((R(1.0) - fk) * la.r + fk * lb.r), E.g * m.tint.g * ((R(1.0) - fk) * la.g + fk * lb.g),

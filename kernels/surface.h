@@ -102,7 +102,15 @@ FACET_INLINE facet_material pixel_material(facet_pixel px, int mid, int lit, __c
 #else
   const int ndf = model[FACET_MODEL_NDF], masking = model[FACET_MODEL_MASKING], fresnel = model[FACET_MODEL_FRESNEL];
 #endif
-  facet_material m = facet_material_make(ndf, masking, fresnel, FACET_DIFFUSE_LAMBERT, 0, materials + mid * FACET_P_COUNT);
+  __constant const real* p = materials + mid * FACET_P_COUNT;
+  /* Kulla-Conty's lobe (brdf.h, facet_broad) where a material has it: read only in programs for
+   * scenes that use it (FACET_SHADE_COMPENSATE), so that the others keep no branch for it. */
+#ifdef FACET_SHADE_COMPENSATE
+  const int compensate = p[FACET_P_COMPENSATE] != R(0.0);
+#else
+  const int compensate = 0;
+#endif
+  facet_material m = facet_material_make(ndf, masking, fresnel, FACET_DIFFUSE_LAMBERT, compensate, p);
   m.own_kd = model[FACET_MODEL_DIFFUSE] != FACET_DIFFUSE_LAMBERT; /* then kd = 0 */
   const int anisotropic = HAS(ANISOTROPY) & !FACET_NDF_IS_ISOTROPIC(ndf);
   if (HAS(ROUGHNESS) | anisotropic) {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "integrate/compensation.h"
 #include "integrate/gauss_legendre.h"
 #include "io/exr_image.h"
 #include "shade/prefilter.h"
@@ -75,6 +76,62 @@ TEST(Prefiltered, WhiteFurnaceGivesTheDirectionalAlbedo) {
       }
     }
     std::printf("%s: worst relative error %.2e (n·v > 0.3), %.2e (grazing)\n", material.c_str(), worst, worst_grazing);
+  }
+}
+
+// Kulla-Conty with both estimators: under a white map a compensated lobe with F = 1 reflects all
+// of the light (E + (1 − E) = 1), and a compensated conductor gives the double reference's
+// directional albedo of the compensated BRDF (its own table filled in the same way).
+TEST(Prefiltered, KullaContyUnderAWhiteMapWithBothEstimators) {
+  const CacheDir cache("kulla-conty");
+  const fs::path d = fresh_dir("prefiltered", "kc-map");
+  const auto white = write_map(d / "white.exr", 64, [](double, double) { return std::array<double, 3>{1, 1, 1}; });
+  Shader shader(runtime(), programs());
+  const int n = 24;
+  const GBuffer g = facing_row(n);
+  for (const std::string material :
+       {R"({"ndf": "ggx", "masking": "smith-correlated", "fresnel": "none", "alpha": 0.7, "compensate": true})",
+        R"({"ndf": "ggx", "masking": "smith-correlated", "fresnel": "conductor", "alpha": 0.4, "compensate": true})"}) {
+    const Scene scene = furnace_scene(white, material);
+    Material m = scene.materials.at(1);
+    Integrator in(runtime(), programs());
+    add_compensation(m, in);
+    for (const EnvMethod method : {EnvMethod::Reference, EnvMethod::Prefiltered}) {
+      ShadeOptions o;
+      o.env.method = method;
+      o.env.spp = 1024;
+      const ShadeResult r = shader.shade(scene, g, o);
+      double worst = 0;
+      for (int i = 0; i < n; ++i) {
+        const auto v = facing_row_view(i, n);
+        for (int c = 0; c < 3; ++c) {
+          const double want = ref::integrate_albedo(m, {v[0], v[1], v[2]}, c).value;
+          const double got = r.rgba[size_t(c) * n + i], rel = std::abs(got - want) / want;
+          worst = std::max(worst, rel);
+          EXPECT_LT(rel, 5e-3) << material << " " << env_method_name(method) << " pixel " << i << " channel " << c
+                               << ": " << got << " vs " << want;
+          if (m.fresnel == FACET_FRESNEL_NONE) EXPECT_NEAR(want, 1.0, 2e-3) << "the compensated albedo is not 1";
+        }
+      }
+      std::printf("%s, %s: worst relative error %.2e\n", material.c_str(), env_method_name(method), worst);
+    }
+  }
+}
+
+// A compensated material beside a roughness channel is refused, naming the material and channel.
+TEST(Prefiltered, KullaContyWithARoughnessChannelIsRefused) {
+  const fs::path d = fresh_dir("prefiltered", "kc-refused");
+  const auto white = write_map(d / "white.exr", 16, [](double, double) { return std::array<double, 3>{1, 1, 1}; });
+  GBuffer g = facing_row(4);
+  g.planes[Role::Roughness] = {std::vector<float>(4, 0.5f)};
+  const Scene scene = furnace_scene(white, R"({"ndf": "ggx", "compensate": true})");
+  Shader shader(runtime(), programs());
+  try {
+    shader.shade(scene, g);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("materials.1.compensate"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("roughness channel"), std::string::npos) << e.what();
   }
 }
 

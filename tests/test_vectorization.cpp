@@ -377,6 +377,42 @@ void check_prefiltered(int part) {
   fs::remove_all(dir);
   guard.expect_clean();
 }
+// Kulla-Conty in shading (FACET_SHADE_COMPENSATE): the lights' kernel and the reference
+// environment estimator, for a one-model compensated scene of every NDF (even and odd parts).
+void check_compensated(int part) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Shader shader(runtime(), programs());
+  const GBuffer g = small_gbuffer();
+  const fs::path map = fs::temp_directory_path() / fmt::format("facet-vec-kc-{}-{}.exr", ::getpid(), part);
+  Image img;
+  img.width = 16, img.height = 8, img.channels = {"R", "G", "B"};
+  for (int k = 0; k < 16 * 8 * 3; ++k) img.pixels.push_back(float(1 + k % 7));
+  write_exr(map, img, {false, "zip"});
+  ShadeOptions o;
+  o.env.spp = 2;
+  for (int n = part; n < FACET_NDF_COUNT; n += 2) {
+    std::string m = material_json(n);
+    m.insert(m.size() - 1, R"(, "compensate": true)");
+    const Scene s = parse_scene(fmt::format(R"({{"camera": {{"position": [0.3, -2, 3]}}, "environment": {{"map": "{}"}},
+        "lights": [{{"type": "directional", "direction": [0.3, 0.2, 1], "irradiance": [2, 1.5, 1]}}],
+        "materials": {{"1": {}, "2": {}}}}})",
+                                            map.string(), m, m),
+                                "vectorization-kc.json");
+    // The shading kernels; the compensation table's own (integrate.cl, and eval.cl's generic
+    // program for F_avg) are the integrate and eval guards' concern.
+    auto built = probe.run([&] { shader.shade(s, g, o); });
+    for (auto it = built.begin(); it != built.end();)
+      it = it->first.rfind("facet_shade", 0) == 0 || it->first.rfind("facet_env", 0) == 0 ? std::next(it) : built.erase(it);
+    guard.record(fmt::format("shade kulla-conty {}", ndf_name(facet_ndf(n))), built);
+  }
+  fs::remove(map);
+  guard.expect_clean();
+}
+TEST(Vectorization, CompensatedShadeKernelsA) { check_compensated(0); }
+TEST(Vectorization, CompensatedShadeKernelsB) { check_compensated(1); }
+
 TEST(Vectorization, PrefilteredEnvironmentKernelsA) { check_prefiltered(0); }
 TEST(Vectorization, PrefilteredEnvironmentKernelsB) { check_prefiltered(1); }
 

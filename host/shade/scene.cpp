@@ -83,7 +83,7 @@ struct Ctx {
 Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (!j.is_object()) c.fail(path, "expected an object");
   c.only(j, path, {"ndf", "masking", "fresnel", "alpha", "roughness", "alpha_y", "exponent", "nu", "nv", "f0", "ior",
-                   "eta", "k", "diffuse"});
+                   "eta", "k", "diffuse", "compensate"});
   Material m;
   auto wrap = [&](const std::string& field, auto fn) {
     try {
@@ -126,6 +126,10 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (j.contains("eta")) m.eta = c.triple(j["eta"], path + ".eta", true);
   if (j.contains("k")) m.k = c.triple(j["k"], path + ".k", true);
   if (j.contains("diffuse")) m.diffuse = FACET_DIFFUSE_LAMBERT, m.diffuse_albedo = c.triple(j["diffuse"], path + ".diffuse", true);
+  if (j.contains("compensate")) {
+    if (!j["compensate"].is_boolean()) c.fail(path + ".compensate", "expected true or false");
+    m.compensate = j["compensate"].get<bool>();
+  }
   wrap("masking", [&] { validate(m); });
   return m;
 }

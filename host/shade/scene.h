@@ -18,7 +18,9 @@
 // shade/environment.h), its path relative to the scene file; intensity scales it (Cycles'
 // strength), rotation_deg turns it about +Z. With an environment, lights may be left out.
 // Material fields: ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior,
-// eta, k, diffuse (adds Lambert); channels override them per pixel (roughness: α = r²). Their ranges
+// eta, k, diffuse (adds Lambert), compensate (true: Kulla-Conty's multiple-scattering lobe, from
+// facet's own table at the material's width and Fresnel; so not with a roughness, anisotropy or
+// metallic channel); channels override them per pixel (roughness: α = r²). Their ranges
 // are limits:: of model/material.h; a Blinn-Phong material given alpha or roughness and no exponent
 // gets e = 2/α² − 2, as on the command line. Unknown fields are errors everywhere.
 #include <array>

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "integrate/compensation.h"
+
 #include "model/resolved.h"
 
 namespace facet {
@@ -66,6 +68,10 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
     for (const auto& grp : model_groups(s))
       models += fmt::format("{}{} (ids {})", models.empty() ? "" : "; ", grp.label, fmt::join(grp.ids, ", "));
     what = fmt::format("one launch per model: {}", models);
+  }
+  if (std::any_of(s.materials.begin(), s.materials.end(), [](const auto& e) { return e.second.compensate; })) {
+    key.defines.push_back({"FACET_SHADE_COMPENSATE", "1"});
+    what += "; Kulla-Conty";
   }
   int types = 0;
   for (const auto& l : s.lights) types |= 1 << l.type;
@@ -258,9 +264,34 @@ ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptio
 
 ShadeResult Shader::shade(const Scene& scene, GBuffer&& g, const ShadeOptions& o) { return run(scene, g, &g, o); }
 
-ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, const ShadeOptions& o) {
+Scene Shader::with_compensation(const Scene& scene, const GBuffer& g) {
+  Scene out = scene;
+  for (auto& [id, m] : out.materials) {
+    if (!m.compensate) continue;
+    for (const Role r : {Role::Roughness, Role::Anisotropy, Role::Metallic})
+      if (g.has(r))
+        throw std::runtime_error(fmt::format(
+            "materials.{}.compensate: Kulla-Conty's table is the material's own width and Fresnel, and the G-buffer "
+            "has a {} channel that changes them per pixel; leave out compensate or that channel",
+            id, std::find_if(roles().begin(), roles().end(), [&](const RoleInfo& ri) { return ri.role == r; })->name));
+    std::string key = model_label(m) + ":";
+    for (float p : resolve(m).params) key += fmt::format("{:a},", p);
+    auto it = compensated_.find(key);
+    if (it == compensated_.end()) {
+      Integrator in(rt_, cache_);
+      Material c = m;
+      add_compensation(c, in);
+      it = compensated_.emplace(key, c).first;
+    }
+    m = it->second;
+  }
+  return out;
+}
+
+ShadeResult Shader::run(const Scene& scene_in, const GBuffer& g, GBuffer* release, const ShadeOptions& o) {
   if (g.has(Role::Metallic) && !g.has(Role::BaseColor))
     throw std::runtime_error("the G-buffer has a metallic channel but no base color");
+  const Scene scene = with_compensation(scene_in, g);
   ShadeResult r;
   r.width = g.width, r.height = g.height;
   const size_t n = g.pixels();

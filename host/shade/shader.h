@@ -73,6 +73,11 @@ class Shader {
 
  private:
   ShadeResult run(const Scene& scene, const GBuffer& g, GBuffer* release, const ShadeOptions& o);
+  // The scene with Kulla-Conty's table filled in for the materials that ask for it (computed once
+  // per material, kept); an error naming the material when a channel would change its width or
+  // Fresnel per pixel.
+  Scene with_compensation(const Scene& scene, const GBuffer& g);
+  std::map<std::string, Material> compensated_;
   Runtime& rt_;
   ProgramCache& cache_;
   EnvironmentEstimator env_;
