@@ -320,6 +320,14 @@ TEST(Vectorization, ShadeKernels) {
   guard.expect_clean();
 }
 
+// A w × w/2 map of texels 1 to 7, for the environment kernels' probes.
+void write_probe_map(const fs::path& path, int w) {
+  Image img;
+  img.width = w, img.height = w / 2, img.channels = {"R", "G", "B"};
+  for (int k = 0; k < w * (w / 2) * 3; ++k) img.pixels.push_back(float(1 + k % 7));
+  write_exr(path, img, {false, "zip"});
+}
+
 // The environment's reference estimator (kernels/shade_env.cl) for a one-model scene of every
 // NDF: its sample and fold kernels, bulk and tail.
 TEST(Vectorization, EnvironmentShadeKernels) {
@@ -329,10 +337,7 @@ TEST(Vectorization, EnvironmentShadeKernels) {
   Shader shader(runtime(), programs());
   const GBuffer g = small_gbuffer();
   const fs::path map = fs::temp_directory_path() / ("facet-vec-env-" + std::to_string(::getpid()) + ".exr");
-  Image img;
-  img.width = 16, img.height = 8, img.channels = {"R", "G", "B"};
-  for (int k = 0; k < 16 * 8 * 3; ++k) img.pixels.push_back(float(1 + k % 7));
-  write_exr(map, img, {false, "zip"});
+  write_probe_map(map, 16);
   ShadeOptions o;
   o.env.spp = 2;
   for (int n = 0; n < FACET_NDF_COUNT; ++n) {
@@ -360,10 +365,7 @@ void check_prefiltered(int part) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("facet-vec-pf-{}-{}", ::getpid(), part);
   fs::create_directories(dir);
   setenv("FACET_CACHE_DIR", (dir / "cache").c_str(), 1);
-  Image img;
-  img.width = 64, img.height = 32, img.channels = {"R", "G", "B"};
-  for (int k = 0; k < 64 * 32 * 3; ++k) img.pixels.push_back(float(1 + k % 7));
-  write_exr(dir / "map.exr", img, {false, "zip"});
+  write_probe_map(dir / "map.exr", 64);
   ShadeOptions o;
   o.env.method = EnvMethod::Prefiltered;
   for (int n = part; n < FACET_NDF_COUNT; n += 2) {
@@ -377,6 +379,7 @@ void check_prefiltered(int part) {
   fs::remove_all(dir);
   guard.expect_clean();
 }
+
 // Kulla-Conty in shading (FACET_SHADE_COMPENSATE): the lights' kernel and the reference
 // environment estimator, for a one-model compensated scene of every NDF (even and odd parts).
 void check_compensated(int part) {
@@ -386,10 +389,7 @@ void check_compensated(int part) {
   Shader shader(runtime(), programs());
   const GBuffer g = small_gbuffer();
   const fs::path map = fs::temp_directory_path() / fmt::format("facet-vec-kc-{}-{}.exr", ::getpid(), part);
-  Image img;
-  img.width = 16, img.height = 8, img.channels = {"R", "G", "B"};
-  for (int k = 0; k < 16 * 8 * 3; ++k) img.pixels.push_back(float(1 + k % 7));
-  write_exr(map, img, {false, "zip"});
+  write_probe_map(map, 16);
   ShadeOptions o;
   o.env.spp = 2;
   for (int n = part; n < FACET_NDF_COUNT; n += 2) {
