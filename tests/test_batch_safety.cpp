@@ -182,6 +182,12 @@ std::string slurp(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+int outputs_in(const fs::path& d, int frames) {
+  int n = 0;
+  for (int f = 1; f <= frames; ++f) n += fs::exists(d / frame_name("o", f));
+  return n;
+}
+
 // 20 frames; a signal at a random moment; then the resume. Every output present is whole, and
 // the resume shades exactly the frames without one.
 void kill_and_resume(int sig, const std::string& name) {
@@ -202,14 +208,24 @@ void kill_and_resume(int sig, const std::string& name) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(d / "full.log");
   for (int f = 1; f <= frames; ++f) fs::remove(d / frame_name("o", f));
 
+  // The signal follows the k-th finished output by a random part of one frame's time, so it
+  // lands inside the batch however fast this machine runs it (a random moment of a timed first
+  // batch can come after a faster second one has ended).
   std::random_device rd;
   const unsigned seed = rd();
   std::mt19937 rng(seed);
-  const double at = std::uniform_real_distribution<double>(0.15, 0.85)(rng) * full;
-  SCOPED_TRACE("signal " + std::to_string(sig) + " after " + std::to_string(at) + " s of a " + std::to_string(full) +
-               " s batch (seed " + std::to_string(seed) + ")");
+  const int k = std::uniform_int_distribution<int>(0, frames * 3 / 5)(rng);
+  const double after = std::uniform_real_distribution<double>(0.0, 1.0)(rng) * full / frames;
+  SCOPED_TRACE("signal " + std::to_string(sig) + " " + std::to_string(after) + " s after output " +
+               std::to_string(k) + " of a " + std::to_string(full) + " s batch (seed " + std::to_string(seed) + ")");
   pid = spawn_facet(args, d / "killed.log");
-  std::this_thread::sleep_for(std::chrono::duration<double>(at));
+  bool ended = false;
+  while (!ended && outputs_in(d, frames) < k) {
+    ended = waitpid(pid, &status, WNOHANG) == pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_FALSE(ended) << "the batch ended before its " << k << "-th output was seen";
+  std::this_thread::sleep_for(std::chrono::duration<double>(after));
   kill(pid, sig);
   waitpid(pid, &status, 0);
   const std::string log = slurp(d / "killed.log");
