@@ -5,6 +5,7 @@
 #ifndef FACET_ENVIRONMENT_H
 #define FACET_ENVIRONMENT_H
 #include "math/callfree.h"
+#include "math/divide.h"
 #include "real.h"
 #include "sampling/sequences.h"
 
@@ -59,8 +60,11 @@ FACET_FN rgb env_texel(facet_env e, int i, int j) {
 FACET_INLINE rgb env_bilinear(facet_env e, real u, real v) {
   const real x = u * (real)e.w - R(0.5), y = (R(1.0) - v) * (real)e.h - R(0.5);
   const real x0 = floor(x), y0 = floor(y), fx = x - x0, fy = y - y0;
-  int i0 = (int)x0 % e.w;
-  i0 = i0 < 0 ? i0 + e.w : i0;
+  /* u's period by a float wrap, not `(int)x0 % e.w`: a vector % by a non-constant is one scalar
+   * divide a lane (math/divide.h). (u − ⌊u⌋) w − ½ is in [−½, w − ½], so x0 is in [−1, w − 1];
+   * the clamp keeps a non-finite u's texel in bounds. */
+  const int i = (int)floor((u - floor(u)) * (real)e.w - R(0.5));
+  const int i0 = clamp(i < 0 ? e.w - 1 : i, 0, e.w - 1);
   const int i1 = i0 + 1 == e.w ? 0 : i0 + 1;
   const int j0 = clamp((int)y0, 0, e.h - 1), j1 = clamp((int)y0 + 1, 0, e.h - 1);
   const rgb a = env_texel(e, i0, j0), b = env_texel(e, i1, j0), c = env_texel(e, i0, j1), f = env_texel(e, i1, j1);
@@ -105,7 +109,7 @@ FACET_INLINE v3 env_sample(facet_env e, uint u1, real u2, real u3, real* pdf) {
   const int keep = frac < q;
   const uint t = keep ? k : e.alias[k];
   const real s1 = keep ? frac / fmax(q, (real)FACET_REAL_MIN) : (frac - q) / fmax(R(1.0) - q, (real)FACET_REAL_MIN);
-  const int j = (int)(t / (uint)e.w), i = (int)(t - (uint)j * (uint)e.w);
+  const int j = (int)udiv_small(t, (uint)e.w), i = (int)(t - (uint)j * (uint)e.w);
   const real u = ((real)i + fmin(s1, R(0.99999994))) / (real)e.w, v = R(1.0) - ((real)j + u2) / (real)e.h;
   const real lat = (v - R(0.5)) * FACET_PI;
   real sl, clat, sphi, cphi;

@@ -4,6 +4,7 @@
  * specialized as in eval.cl (specialize.h); quantity, points and sampler likewise when
  * FACET_QUANTITY, FACET_POINTS, FACET_SAMPLER are defined. */
 #include "brdf.h"
+#include "math/divide.h"
 #include "sampling/hemisphere.h"
 #include "sampling/sequences.h"
 #include "sampling/slope.h"
@@ -91,7 +92,7 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
                               __global const real* qnodes, uint qn, uint seed, uint count, uint stride,
                               __local real* scratch, __global real* partials) {
   const uint i = get_global_id(0);
-  const uint segment = i / stride, idx = i - segment * stride;
+  const uint segment = udiv_small(i, stride), idx = i - segment * stride;
   seed += segment * 0x9e3779b9u;
   const v3 o = v3_make(ox, oy, oz);
   /* Locals, so that a specialized build compares constants without clang's warnings. */
@@ -101,7 +102,7 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
 
   real u1, u2, w = R(1.0);
   if (points_id == FACET_POINTS_GAUSS_LEGENDRE) {
-    const uint a = min(idx / qn, qn - 1), b = idx % qn;
+    const uint a0 = udiv_small(idx, qn), a = min(a0, qn - 1), b = idx - a0 * qn;
     u1 = qnodes[a];
     u2 = qnodes[b];
     w = qnodes[qn + a] * qnodes[qn + b];

@@ -32,10 +32,10 @@ __kernel void facet_prefilter_sample(__global const float* mips, __global const 
 #endif
   /* Work-item g · stride + i takes sample first + g of texel i; those past the last texel (the
    * slices are whole work-groups) redo it into the padding of acc's planes: no branch. */
-  const uint gid = get_global_id(0), g = gid / stride, i = gid - g * stride;
+  const uint gid = get_global_id(0), g = udiv_small(gid, stride), i = gid - g * stride;
   const uint texel = min(i, (uint)(w * h) - 1u), sample = first + g;
   acc += (size_t)g * 4u * stride;
-  const int y = (int)(texel / (uint)w), x = (int)(texel - (uint)y * (uint)w);
+  const int y = (int)udiv_small(texel, (uint)w), x = (int)(texel - (uint)y * (uint)w);
   const v3 n = env_direction(((real)x + R(0.5)) / (real)w, R(1.0) - ((real)y + R(0.5)) / (real)h);
   v3 t, b;
   basis(n, &t, &b);

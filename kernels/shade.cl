@@ -17,24 +17,24 @@
 #define FACET_LIGHT_TYPES_USED 3
 #endif
 
-FACET_FN void aov_put(__global float* aov, uint n, uint i, int plane, real v, int lit) {
+FACET_FN void aov_put(__global float* aov, uint n, size_t i, int plane, real v, int lit) {
   aov[plane * n + i] = lit ? (float)v : 0.0f;
 }
 
 #define FACET_SHADE_ARGS                                                                             \
   __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,     \
       __constant int *models, int n_materials, __constant real *lights, int n_lights, real cx, real cy, \
-      real cz, uint n, __global const uint *index, uint count, int indexed, __global float *out,        \
-      __global uchar *status, int aov_planes, __global float *aov
-#define FACET_SHADE_PASS                                                                                 \
+      real cz, uint n, __global const uint *index, uint count, int indexed, __global float *restrict out,  \
+      __global uchar *restrict status, int aov_planes, __global float *restrict aov
+#define FACET_SHADE_PASS(indexed)                                                                    \
   planes, plane_at, channels, materials, models, n_materials, lights, n_lights, cx, cy, cz, n, index, count, \
       indexed, out, status, aov_planes, aov
 
 /* Work-item gid shades pixel gid, or with `indexed` pixel index[gid] (the host's one launch per
  * model of a scene that mixes models). out: 4 planes (R, G, B, A); status: one per pixel; aov
  * (when aov_planes > 0): FACET_AOV_LIST. */
-FACET_INLINE void shade_pixel(uint gid, FACET_SHADE_ARGS) {
-  const uint i = indexed ? index[gid] : gid;
+FACET_INLINE void shade_pixel(size_t gid, FACET_SHADE_ARGS) {
+  const size_t i = indexed ? (size_t)index[gid] : gid;
   const facet_pixel px = {planes, plane_at, n, i, channels};
   const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
   const int lit = s.status == FACET_STATUS_OK;
@@ -90,11 +90,16 @@ FACET_INLINE void shade_pixel(uint gid, FACET_SHADE_ARGS) {
   }
 }
 
-/* The bulk kernel has no bounds test (the host launches it over the whole work-groups in count),
- * the _tail kernel takes the rest: a test would make PoCL gather every scene parameter on every
- * iteration (kernels/eval.cl says why). */
-__kernel void facet_shade(FACET_SHADE_ARGS) { shade_pixel(get_global_id(0), FACET_SHADE_PASS); }
+/* The bulk kernels have no bounds test (the host launches them over the whole work-groups in
+ * count), the _tail kernel takes the rest: a test would make PoCL gather every scene parameter on
+ * every iteration (kernels/eval.cl says why). facet_shade reads pixel gid, and so its planes and
+ * outputs by vector loads and stores; facet_shade_indexed reads pixel index[gid], by gathers and
+ * scatters (1.3x slower on the prefiltered kernel when one kernel did both). The outputs are
+ * restrict so that plane_at[] is known not to change across work-items: its reads leave the loop,
+ * and a plane's address is then consecutive in gid; without it PoCL gathered every plane. */
+__kernel void facet_shade(FACET_SHADE_ARGS) { shade_pixel(get_global_id(0), FACET_SHADE_PASS(0)); }
+__kernel void facet_shade_indexed(FACET_SHADE_ARGS) { shade_pixel(get_global_id(0), FACET_SHADE_PASS(1)); }
 __kernel void facet_shade_tail(FACET_SHADE_ARGS) {
-  const uint gid = get_global_id(0);
-  if (gid < count) shade_pixel(gid, FACET_SHADE_PASS);
+  const size_t gid = get_global_id(0);
+  if (gid < count) shade_pixel(gid, FACET_SHADE_PASS(indexed));
 }

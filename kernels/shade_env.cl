@@ -1,6 +1,6 @@
 /* Environment lighting of G-buffer pixels, the reference estimator: L = ∫ f(l, v) L_env(l) (n·l) dω
  * by randomized quasi-Monte Carlo with multiple importance sampling. Each pass (three launches of
- * facet_env_sample) adds one point of each of three strategies to every pixel: the specular lobe's sampler (GGX's
+ * facet_env_sample_indexed) adds one point of each of three strategies to every pixel: the specular lobe's sampler (GGX's
  * visible normals, the NDF sampler of the others), cosine-weighted (the broad lobes), and the
  * environment's texels (environment.h), combined by the power heuristic. Points are the 2D Sobol sequence, Owen-scrambled per pixel, randomization and
  * strategy (a digital shift left the alias table's texel choice the same for all of a pixel's points
@@ -18,8 +18,8 @@
       __constant int *models, int n_materials, real cx, real cy, real cz, uint n, __global const uint *index, \
       uint count, int indexed, __global const float *env_rgb, __global const float *env_p,                 \
       __global const float *env_q, __global const uint *env_alias, int env_w, int env_h, real env_cr,      \
-      real env_sr, uint seed, uint sample, uint strategy, __global float *acc
-#define FACET_ENV_PASS                                                                                    \
+      real env_sr, uint seed, uint sample, uint strategy, __global float *restrict acc
+#define FACET_ENV_PASS(indexed) \
   planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed, env_rgb, \
       env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr, seed, sample, strategy, acc
 
@@ -47,15 +47,15 @@ FACET_FN real cosine_pdf(v3 l) { return fmax(l.z, R(0.0)) * R(0.3183098861837906
  * power heuristic's weight p_own² / (p_spec² + p_cos² + p_env²) (Veach 1997, eq. 9.15), added to
  * the pixel's specular and broad sums. (The three strategies in one work-item were three alike
  * BRDF evaluations, which PoCL's SLP pass paired instead of vectorizing the loop.) */
-FACET_INLINE void env_pass(uint gid, FACET_ENV_ARGS) {
-  const uint i = indexed ? index[gid] : gid;
+FACET_INLINE void env_pass(size_t gid, FACET_ENV_ARGS) {
+  const size_t i = indexed ? (size_t)index[gid] : gid;
   const facet_pixel px = {planes, plane_at, n, i, channels};
   const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
   const facet_env e = {env_rgb, env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr};
   const int ndf = s.mat.ndf; /* FACET_NDF in a specialized build (brdf.h) */
   const facet_lobe a = s.mat.lobe;
   const int lit = s.status == FACET_STATUS_OK;
-  const uint h = pcg_hash(i ^ pcg_hash(seed)), k = 2u * strategy + 1u;
+  const uint h = pcg_hash((uint)i ^ pcg_hash(seed)), k = 2u * strategy + 1u;
   const uint b0 = owen_scramble(reverse_bits(sample), pcg_hash(h + k));
   const real u1 = unit_from_bits(b0), u2 = unit_from_bits(owen_scramble(sobol_dim1(sample), pcg_hash(h + k + 1u)));
   v3 l, lw;
@@ -87,11 +87,12 @@ FACET_INLINE void env_pass(uint gid, FACET_ENV_ARGS) {
   acc[5 * n + i] += (float)(t.broad.b * L.b * w);
 }
 
-/* Bulk and tail kernels, as in shade.cl. */
-__kernel void facet_env_sample(FACET_ENV_ARGS) { env_pass(get_global_id(0), FACET_ENV_PASS); }
+/* Bulk and tail kernels, as in shade.cl; by index only: a pass samples the pixels still above
+ * their tolerance, at first the lit ones. */
+__kernel void facet_env_sample_indexed(FACET_ENV_ARGS) { env_pass(get_global_id(0), FACET_ENV_PASS(1)); }
 __kernel void facet_env_sample_tail(FACET_ENV_ARGS) {
-  const uint gid = get_global_id(0);
-  if (gid < count) env_pass(gid, FACET_ENV_PASS);
+  const size_t gid = get_global_id(0);
+  if (gid < count) env_pass(gid, FACET_ENV_PASS(indexed));
 }
 
 /* Ends randomization number reps[i] + 1 of `samples` passes: acc/samples (6 planes: specular RGB,

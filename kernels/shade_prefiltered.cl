@@ -20,8 +20,8 @@
       __constant int *models, int n_materials, real cx, real cy, real cz, uint n, __global const uint *index,    \
       uint count, int indexed, __global const float *levels, __global const int *level_off,                   \
       __global const int *level_w, __global const float *irr, int irr_w, real env_cr, real env_sr, \
-      __global const int *mat_set, __global const float *tables, __global float *out
-#define FACET_PF_PASS                                                                                     \
+      __global const int *mat_set, __global const float *tables, __global float *restrict out
+#define FACET_PF_PASS(indexed) \
   planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed, levels, \
       level_off, level_w, irr, irr_w, env_cr, env_sr, mat_set, tables, out
 
@@ -35,8 +35,8 @@ FACET_INLINE real table_at(__global const float* tab, int t, real x, real y) {
   return (R(1.0) - fy) * ((R(1.0) - fx) * p[0] + fx * p[1]) + fy * ((R(1.0) - fx) * p[tn] + fx * p[tn + 1]);
 }
 
-FACET_INLINE void pf_pixel(uint gid, FACET_PF_ARGS) {
-  const uint i = indexed ? index[gid] : gid;
+FACET_INLINE void pf_pixel(size_t gid, FACET_PF_ARGS) {
+  const size_t i = indexed ? (size_t)index[gid] : gid;
   const facet_pixel px = {planes, plane_at, n, i, channels};
   const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
   const int lit = s.status == FACET_STATUS_OK;
@@ -100,9 +100,10 @@ FACET_INLINE void pf_pixel(uint gid, FACET_PF_ARGS) {
   out[5 * n + i] = ok ? (float)(kd.b * li.b) : 0.0f;
 }
 
-/* Bulk and tail kernels, as in shade.cl. */
-__kernel void facet_env_prefiltered(FACET_PF_ARGS) { pf_pixel(get_global_id(0), FACET_PF_PASS); }
+/* Bulk (contiguous and indexed) and tail kernels, as in shade.cl. */
+__kernel void facet_env_prefiltered(FACET_PF_ARGS) { pf_pixel(get_global_id(0), FACET_PF_PASS(0)); }
+__kernel void facet_env_prefiltered_indexed(FACET_PF_ARGS) { pf_pixel(get_global_id(0), FACET_PF_PASS(1)); }
 __kernel void facet_env_prefiltered_tail(FACET_PF_ARGS) {
-  const uint gid = get_global_id(0);
-  if (gid < count) pf_pixel(gid, FACET_PF_PASS);
+  const size_t gid = get_global_id(0);
+  if (gid < count) pf_pixel(gid, FACET_PF_PASS(indexed));
 }

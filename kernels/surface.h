@@ -54,7 +54,9 @@ FACET_FN int rgb_ok(float r, float g, float b) { return r >= 0.0f && g >= 0.0f &
 typedef struct {
   __global const float* planes;
   __constant const int* plane_at;
-  uint n, i;
+  uint n;
+  size_t i; /* not uint: get_global_id's size_t kept whole is what PoCL's vectorizer sees as
+             * consecutive, and loads as a vector; a uint's wrap-around made every read a gather */
   int channels; /* the roles present (generic build) */
 } facet_pixel;
 #define AT(role, c) px.planes[(size_t)px.plane_at[FACET_PLANE(FACET_ROLE_##role, c)] * px.n + px.i]
@@ -116,7 +118,8 @@ FACET_INLINE facet_material pixel_material(facet_pixel px, int mid, int lit, __c
   if (HAS(ROUGHNESS) | anisotropic) {
     /* Roughness: α = r² (Blender, Filament, glTF). Anisotropy a in [−1, 1]: αt = α(1 + a),
      * αb = α(1 − a) (Kulla & Conty 2017). The model derives everything else from the widths. */
-    const real r = HAS(ROUGHNESS) & lit ? (real)AT(ROUGHNESS, 0) : R(0.0);
+    const real r_px = HAS(ROUGHNESS) ? (real)AT(ROUGHNESS, 0) : R(0.0); /* read unconditionally, as above */
+    const real r = lit ? r_px : R(0.0);
     real ax = HAS(ROUGHNESS) ? r * r : m.lobe.ax, ay = HAS(ROUGHNESS) ? r * r : m.lobe.ay;
     if (anisotropic) {
       const real an = clamp((real)AT(ANISOTROPY, 0), R(-1.0), R(1.0)), a0 = sqrt(ax * ay);
@@ -162,12 +165,15 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
   /* x·0 is NaN exactly when x is not finite: one compare, not three (an SLP pair, docs/pocl.md). */
   const real zero_unless_bad = fma(px_, R(0.0), fma(py_, R(0.0), pz_ * R(0.0)));
   const int position_ok = zero_unless_bad == R(0.0);
-  s.status = id == 0                 ? FACET_STATUS_BACKGROUND
-             : !known                ? FACET_STATUS_UNKNOWN_MATERIAL
-             : !normal_ok            ? FACET_STATUS_BAD_NORMAL
-             : !position_ok          ? FACET_STATUS_BAD_POSITION
-             : !pixel_values_ok(px) ? FACET_STATUS_BAD_VALUE
-                                     : FACET_STATUS_OK;
+  /* Read before the choice, not in it: a read in one arm of ?: is conditional, and PoCL gathers a
+   * conditional read of a plane where it loads an unconditional one as a vector. */
+  const int values_ok = pixel_values_ok(px);
+  s.status = id == 0        ? FACET_STATUS_BACKGROUND
+             : !known       ? FACET_STATUS_UNKNOWN_MATERIAL
+             : !normal_ok   ? FACET_STATUS_BAD_NORMAL
+             : !position_ok ? FACET_STATUS_BAD_POSITION
+             : !values_ok   ? FACET_STATUS_BAD_VALUE
+                            : FACET_STATUS_OK;
   const int lit = s.status == FACET_STATUS_OK;
   const real inv_n = pixel_frame(px, lit ? nlen2 : R(1.0), &s);
   s.P = v3_make(px_, py_, pz_); /* a rejected lane's NaN never reaches the output (shade.cl selects) */

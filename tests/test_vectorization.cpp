@@ -57,16 +57,20 @@ struct Outcome {
 
 // What keeps a work-item loop scalar, read from its IR: calls that stayed calls (PoCL's loop
 // vectorizer: "call instruction cannot be vectorized") and 2-wide vectors that the SLP pass built
-// before the loop existed ("instruction return type cannot be vectorized"). Vectorized: 8-wide
-// float (or 4-wide double) arithmetic and neither of those.
+// before the loop existed ("instruction return type cannot be vectorized"), and vector integer
+// divisions by a non-constant, which the backend splits into one scalar divide a lane.
+// Vectorized: 8-wide float (or 4-wide double) arithmetic and none of those.
 Outcome read_ir(const fs::path& bc) {
   const std::string cmd = "llvm-dis-15 '" + bc.string() + "' -o - 2>/dev/null";
   FILE* f = popen(cmd.c_str(), "r");
   Outcome o;
   if (!f) return {false, "llvm-dis-15 failed"};
   std::set<std::string> calls;
-  bool wide = false, narrow = false, branch_table = false;
+  bool wide = false, narrow = false, branch_table = false, divide = false;
   static const std::regex call(R"(call [^@]*@([A-Za-z_][A-Za-z_0-9.]*)\()");
+  // A vector integer / or % by a non-constant: x86 has no such instruction, so each lane becomes
+  // a scalar divide (kernels/math/divide.h). A constant divisor is a literal vector.
+  static const std::regex vector_divide(R"(= [su](div|rem) <\d+ x i\d+> [^,]+, %)");
   std::array<char, 4096> line;
   while (fgets(line.data(), line.size(), f)) {
     const std::string l = line.data();
@@ -75,6 +79,7 @@ Outcome read_ir(const fs::path& bc) {
     if (l.rfind("define", 0) == 0 || l.rfind("declare", 0) == 0 || l.rfind("@", 0) == 0) continue;  // not code
     if (l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) narrow = true;
     if (l.find(" switch ") != std::string::npos) branch_table = true;  // "loop contains a switch statement"
+    if (std::regex_search(l, vector_divide)) divide = true;
     std::smatch m;
     if (std::regex_search(l, m, call)) {
       const std::string name = m[1].str();
@@ -87,7 +92,8 @@ Outcome read_ir(const fs::path& bc) {
   for (const auto& c : calls) o.reasons += (o.reasons.empty() ? "" : ", ") + ("call " + c);
   if (narrow) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "2-wide vectors (SLP)";
   if (branch_table) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "switch (not if-converted)";
-  o.vectorized = wide && calls.empty() && !narrow && !branch_table;
+  if (divide) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "vector integer division (a scalar divide a lane)";
+  o.vectorized = wide && calls.empty() && !narrow && !branch_table && !divide;
   if (!wide && o.reasons.empty()) o.reasons = "no wide arithmetic";
   return o;
 }

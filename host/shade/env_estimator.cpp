@@ -117,7 +117,8 @@ EnvResult EnvironmentEstimator::run(const EnvironmentSpec& spec, const EnvPixels
         for (cl_uint strategy = 0; strategy < 3; ++strategy)  // kernels/shade_env.cl: one launch each
         for (const bool tail : {false, true}) {
           if (tail ? bulk == count : bulk == 0) continue;
-          cl::Kernel kr(prog, tail ? "facet_env_sample_tail" : "facet_env_sample");
+          cl::Kernel kr(prog, tail ? "facet_env_sample_tail" : "facet_env_sample_indexed");
+          // Always by index: the pixels still sampled (kernels/shade_env.cl).
           int a = set_pixel_args(kr, px, index, count, true);  // then the rest of FACET_ENV_ARGS
           kr.setArg(a++, rgb_);
           kr.setArg(a++, p_);

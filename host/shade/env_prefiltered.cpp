@@ -98,7 +98,7 @@ EnvResult PrefilteredEstimator::run(const EnvironmentMap& env, const std::map<in
     const cl::Program& prog = cache_.get(l.key);
     for (const bool tail : {false, true}) {
       if (tail ? bulk == count : bulk == 0) continue;
-      cl::Kernel kr(prog, tail ? "facet_env_prefiltered_tail" : "facet_env_prefiltered");
+      cl::Kernel kr(prog, tail ? "facet_env_prefiltered_tail" : indexed ? "facet_env_prefiltered_indexed" : "facet_env_prefiltered");
       int a = set_pixel_args(kr, px, indices.back(), count, indexed);  // then the rest of FACET_PF_ARGS
       kr.setArg(a++, levels_buf_);
       kr.setArg(a++, level_off_);

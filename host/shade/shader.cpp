@@ -77,10 +77,12 @@ ProgramKey shade_program_key(const Scene& s, const ShadeOptions& o, std::string*
   for (const auto& l : s.lights) types |= 1 << l.type;
   key.defines.push_back({"FACET_LIGHT_COUNT", std::to_string(s.lights.size())});
   key.defines.push_back({"FACET_LIGHT_TYPES", std::to_string(types)});
-  what += fmt::format("; {} light(s), {}", s.lights.size(),
-                      types == 1 << FACET_LIGHT_DIRECTIONAL ? "directional"
-                      : types == 1 << FACET_LIGHT_POINT     ? "point"
-                                                            : "directional and point");
+  what += s.lights.empty() ? std::string("; no lights")
+                           : fmt::format("; {} light(s), {}", s.lights.size(),
+                                         types == 1 << FACET_LIGHT_DIRECTIONAL ? "directional"
+                                         : types == 1 << FACET_LIGHT_POINT     ? "point"
+                                                                               : "directional and point");
+  if (s.has_environment) what += "; environment";
   if (g) {
     std::string chans;
     key.defines.push_back({"FACET_CHANNELS", std::to_string(channel_bits(*g, &chans))});
@@ -334,7 +336,7 @@ ShadeResult Shader::run(const Scene& scene_in, const GBuffer& g, GBuffer* releas
     const size_t local = 128, bulk = count / local * local;
     for (const bool tail : {false, true}) {
       if (tail ? bulk == count : bulk == 0) continue;
-      cl::Kernel k(cache_.get(l.key), tail ? "facet_shade_tail" : "facet_shade");
+      cl::Kernel k(cache_.get(l.key), tail ? "facet_shade_tail" : indexed ? "facet_shade_indexed" : "facet_shade");
       // The arguments of kernels/shade.cl's FACET_SHADE_ARGS, in order.
       int a = 0;
       k.setArg(a++, planes);
