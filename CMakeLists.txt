@@ -10,6 +10,8 @@ endif()
 
 option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FACET_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FACET_BUILD_CLI "Build the command-line program build/facet" ON)
+option(FACET_BUILD_PYTHON "Build the Python extension facet._facet (pybind11)" OFF)
 
 find_package(OpenCL REQUIRED)
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4, which only exists with
@@ -26,7 +28,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
-set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl shade.cl shade_env.cl shade_prefiltered.cl prefilter.cl)
+set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl sample.cl shade.cl shade_env.cl shade_prefiltered.cl prefilter.cl)
 add_executable(facet_embed host/cl/embed_tool.cpp)
 set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
@@ -47,6 +49,7 @@ add_library(facet_core STATIC
   host/truth/reference.cpp
   host/truth/sensitivity.cpp
   host/eval/evaluator.cpp
+  host/eval/draw.cpp
   host/eval/slice.cpp
   host/integrate/gauss_legendre.cpp
   host/integrate/integrator.cpp
@@ -88,8 +91,12 @@ target_link_libraries(facet_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm::glm 
   nlohmann_json::nlohmann_json Boost::headers ${MPFR_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(facet_core PUBLIC FACET_VERSION="${PROJECT_VERSION}")
 target_compile_options(facet_core PRIVATE -Wall -Wextra)
+if(FACET_BUILD_PYTHON)
+  set_target_properties(facet_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into _facet.so
+endif()
 
 # --- CLI: build/facet ------------------------------------------------------------------------------
+if(FACET_BUILD_CLI)
 add_executable(facet
   host/cli/main.cpp
   host/cli/options.cpp
@@ -102,6 +109,7 @@ add_executable(facet
   host/cli/cmd_check.cpp)
 target_link_libraries(facet PRIVATE facet_core CLI11::CLI11)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 if(FACET_BUILD_TESTS)
   enable_testing()
@@ -109,4 +117,7 @@ if(FACET_BUILD_TESTS)
 endif()
 if(FACET_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FACET_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -5,9 +5,8 @@
  * FACET_QUANTITY, FACET_POINTS, FACET_SAMPLER are defined. */
 #include "brdf.h"
 #include "math/divide.h"
-#include "sampling/hemisphere.h"
+#include "sampling/draw.h"
 #include "sampling/sequences.h"
-#include "sampling/slope.h"
 #include "specialize.h"
 
 #ifdef FACET_QUANTITY
@@ -28,41 +27,6 @@ FACET_FN facet_lobe integrate_lobe(__constant const real* p) {
   a.ax = width_clamp(a.ax);
   a.ay = width_clamp(a.ay);
   return a;
-}
-
-/* A direction in the integration domain (m for NDF and FURNACE, l for ALBEDO) from the point
- * (u1, u2), and 1 / its density per solid angle in *inv_pdf (0 where it has none). */
-FACET_FN v3 draw(int sampler, int ndf, facet_lobe a, int quantity, real u1, real u2, v3 o, real* inv_pdf,
-                 v3* m_out) {
-  *m_out = v3_make(R(0.0), R(0.0), R(0.0)); /* set when the sampler draws m */
-  if ((sampler == FACET_SAMPLER_UNIFORM) | (sampler == FACET_SAMPLER_COSINE)) {
-    const int cosine = sampler == FACET_SAMPLER_COSINE;
-    const v3 d = cosine ? sample_cosine_hemisphere(u1, u2) : sample_uniform_hemisphere(u1, u2);
-    *inv_pdf = cosine ? (d.z > R(0.0) ? FACET_PI / d.z : R(0.0)) : R(2.0) * FACET_PI;
-    return d;
-  }
-  v3 m;
-  real jac;
-  if (sampler == FACET_SAMPLER_SLOPE) {
-    const int clip = quantity == FACET_QUANTITY_ALBEDO    ? SLOPE_CLIP_REFLECT
-                     : quantity == FACET_QUANTITY_FURNACE ? SLOPE_CLIP_FACING
-                                                          : SLOPE_CLIP_NONE;
-    m = slope_map(u1, u2, a.ax, a.ay, o, clip, &jac);
-  } else {
-    const int ndf_sampler = sampler == FACET_SAMPLER_NDF;
-    m = ndf_sampler ? facet_sample_ndf(ndf, a, u1, u2) : ggx_sample_visible(o, u1, u2, a.ax, a.ay);
-    const real pdf = ndf_sampler ? facet_pdf_ndf(ndf, a, m) : ggx_pdf_visible(o, m, a.ax, a.ay);
-    jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
-  }
-  if (quantity != FACET_QUANTITY_ALBEDO) {
-    *inv_pdf = jac;
-    return m;
-  }
-  /* l = reflect(o, m), dω_l = 4 |o·m| dω_m (Walter 2007, eq. 14) */
-  const real om = v3_dot(o, m);
-  *m_out = m;
-  *inv_pdf = om > R(0.0) ? jac * R(4.0) * om : R(0.0);
-  return v3_make(R(2.0) * om * m.x - o.x, R(2.0) * om * m.y - o.y, R(2.0) * om * m.z - o.z);
 }
 
 FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials) {

@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "eval/draw.h"
 #include "eval/evaluator.h"
 #include "integrate/integrator.h"
 #include "integrate/quantities.h"
@@ -275,6 +276,31 @@ std::vector<int> other_ndfs(int part) {
 TEST(Vectorization, IntegrateKernelsGgx) { check_integrate({}); }
 TEST(Vectorization, IntegrateKernelsAlbedoOfOtherNdfsA) { check_integrate(other_ndfs(0)); }
 TEST(Vectorization, IntegrateKernelsAlbedoOfOtherNdfsB) { check_integrate(other_ndfs(1)); }
+
+// The Python package's samplers (kernels/sample.cl): facet_draw and facet_pdf for every NDF with
+// each sampler that has a density (uniform, cosine, ndf, vndf).
+TEST(Vectorization, SampleKernelsEveryNdfAndSampler) {
+  if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
+  Probe probe;
+  Guard guard;
+  Drawer drawer(runtime(), programs());
+  const size_t n = 333;  // two work-groups and a tail
+  std::vector<float> ox(n, 0.5f), oy(n, 0.1f), oz(n, 0.86f), u1(n), u2(n);
+  for (size_t i = 0; i < n; ++i) u1[i] = float(i) / n, u2[i] = float((i * 37) % n) / n;
+  const float* o[3] = {ox.data(), oy.data(), oz.data()};
+  const float* l[3] = {oy.data(), ox.data(), oz.data()};
+  for (int k = 0; k < FACET_NDF_COUNT; ++k)
+    for (const char* s : {"uniform", "cosine", "ndf", "vndf"}) {
+      Material m;
+      m.ndf = facet_ndf(k), m.masking = FACET_NDF_IS_LOBE(k) ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED;
+      const facet_sampler sampler = parse_draw_sampler(s);
+      guard.record(fmt::format("sample {} {}", ndf_name(m.ndf), s), probe.run([&] {
+        drawer.draw(m, sampler, n, o, u1.data(), u2.data());
+        drawer.pdf(m, sampler, n, o, l);
+      }));
+    }
+  guard.expect_clean();
+}
 
 // A 64 × 2 G-buffer facing the camera: normals tilted by up to 0.9 rad, material ids 1 and 2
 // alternating (a one-material scene maps both to the same model).

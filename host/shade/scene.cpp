@@ -179,6 +179,10 @@ json parse_json_once(const std::string& raw, const std::string& name) {
   }
 }
 
+Material parse_material_json(const std::string& text, const std::string& name, const std::string& path) {
+  return parse_material(Ctx{name}, parse_json_once(text, name), path);
+}
+
 Scene parse_scene(const std::string& text, const std::string& name) {
   Ctx c{name};
   const json j = parse_json_once(text, name);

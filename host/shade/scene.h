@@ -68,5 +68,8 @@ struct Scene {
 // value and the range).
 Scene read_scene(const std::filesystem::path& path);
 Scene parse_scene(const std::string& text, const std::string& name);
+// One material as a scene file's "materials" entry spells it (the Python package's Material):
+// the same fields, defaults, ranges and messages, each field's path prefixed by `path`.
+Material parse_material_json(const std::string& text, const std::string& name, const std::string& path);
 
 }  // namespace facet

@@ -1,0 +1,197 @@
+"""facet: microfacet BRDFs on OpenCL devices, on NumPy arrays.
+
+    import numpy as np, facet
+    m = facet.Material(ndf="ggx", alpha=0.3, fresnel="conductor")
+    wi = np.array([[0.3, 0.0, 0.95]]); wo = np.array([[-0.2, 0.1, 0.97]])
+    f = facet.eval(m, wi, wo)                      # (1, 3): f_r, f_g, f_b (not times cos)
+    wi, pdf = facet.sample(m, wo, np.random.rand(1, 2), sampler="vndf")
+    facet.integrate(m, "albedo", theta=60)["value"]
+
+Directions are unit vectors in the local frame (z the normal), arrays of shape (..., 3); wi is
+the light direction l, wo the view v. The kernels and the C++ host are those of the facet CLI;
+a Context keeps the device and every program built, so a second call builds nothing.
+"""
+import json as _json
+import math as _math
+
+import numpy as _np
+
+from . import _facet
+
+__all__ = ["Context", "Material", "eval", "sample", "pdf", "integrate", "default_context", "version"]
+version = _facet.version
+
+SAMPLERS = ("uniform", "cosine", "ndf", "vndf")
+
+
+class Context:
+    """An OpenCL device with its built programs. device: as `facet --device` takes it ("" picks
+    the first CPU device, else the first device)."""
+
+    def __init__(self, device=""):
+        self._c = _facet.Context(device)
+
+    @property
+    def device(self):
+        return self._c.device
+
+
+_default = None
+
+
+def default_context():
+    """The Context the module-level functions use, opened at the first call."""
+    global _default
+    if _default is None:
+        _default = Context()
+    return _default
+
+
+class Material:
+    """A BRDF, with the fields, defaults, ranges and messages of a scene file's material:
+    ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior, eta, k,
+    diffuse (a Lambert base's albedo), compensate (Kulla-Conty). Colours take a number or
+    [r, g, b]. A bad value raises ValueError naming the field and its range."""
+
+    def __init__(self, ndf="ggx", **fields):
+        spec = {"ndf": ndf}
+        for key, value in fields.items():
+            if isinstance(value, _np.ndarray):
+                value = value.tolist()
+            elif isinstance(value, _np.generic):
+                value = value.item()
+            spec[key] = value
+        for key, value in spec.items():
+            if isinstance(value, float) and not _math.isfinite(value):
+                raise ValueError(f"facet.Material: material.{key}: {value} is not a finite number")
+        try:
+            text = _json.dumps(spec, allow_nan=False)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"facet.Material: {e}") from None
+        self._fields = spec
+        self._m = _facet.Material.from_json(text)
+
+    @classmethod
+    def from_scene(cls, path, id):
+        """Material `id` of a scene file, as `facet shade` reads it."""
+        self = cls.__new__(cls)
+        self._fields = None
+        self._m = _facet.Material.from_scene(str(path), int(id))
+        return self
+
+    @property
+    def label(self):
+        """"ndf/masking/fresnel" (+ "+lambert")."""
+        return self._m.label
+
+    def __repr__(self):
+        if self._fields is None:
+            return f"facet.Material({self.label})"
+        args = ", ".join(f"{k}={v!r}" for k, v in self._fields.items())
+        return f"facet.Material({args})"
+
+
+def _material(m):
+    if not isinstance(m, Material):
+        raise TypeError(f"material: expected a facet.Material, not {type(m).__name__}")
+    return m._m
+
+
+def _directions(name, a, dtype=None, width=3):
+    """a as a C-contiguous (n, width) array and its leading shape; ValueError naming `name`."""
+    arr = _np.asarray(a)
+    if arr.dtype not in (_np.float32, _np.float64):
+        if not _np.issubdtype(arr.dtype, _np.number):
+            raise ValueError(f"{name}: expected a float32 or float64 array, not {arr.dtype}")
+        arr = arr.astype(_np.float64)
+    if arr.ndim == 0 or arr.shape[-1] != width:
+        raise ValueError(f"{name}: expected an array of shape (..., {width}), not {arr.shape}")
+    if dtype is not None:
+        arr = arr.astype(dtype, copy=False)
+    if not _np.all(_np.isfinite(arr)):
+        bad = _np.argwhere(~_np.isfinite(arr))[0]
+        raise ValueError(f"{name}: expected finite values; {name}[{', '.join(map(str, bad))}] is {arr[tuple(bad)]}")
+    lead = arr.shape[:-1]
+    return _np.ascontiguousarray(arr.reshape(-1, width)), lead
+
+
+def _same_shape(names, leads):
+    if len(set(leads)) != 1:
+        shapes = ", ".join(f"{n} {s + (3,)}" for n, s in zip(names, leads))
+        raise ValueError(f"{' and '.join(names)}: expected the same shape, not {shapes}")
+
+
+def eval(material, wi, wo, terms=False, precision="float", context=None):
+    """f(wi, wo) per channel, shape (..., 3) (the BRDF, not times cos θ). With terms=True, a
+    dict of f, D, G1_wo, G1_wi, G (shape (...)) and F (..., 3). precision: "float" or "double"
+    (the kernels' precision; needs cl_khr_fp64). The result has the inputs' dtype (float64 when
+    they differ)."""
+    if precision not in ("float", "double"):
+        raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
+    li, lead_i = _directions("wi", wi)
+    vo, lead_o = _directions("wo", wo)
+    _same_shape(("wi", "wo"), (lead_i, lead_o))
+    if li.dtype != vo.dtype:
+        li, vo = li.astype(_np.float64), vo.astype(_np.float64)
+    ctx = (context or default_context())._c
+    run = ctx.eval_f32 if li.dtype == _np.float32 else ctx.eval_f64
+    out = run(_material(material), li, vo, bool(terms), precision == "double")
+    shape = lambda a: a.reshape(lead_i + a.shape[1:])
+    if not terms:
+        return shape(out["f"])
+    return {k: shape(out[k]) for k in ("f", "D", "G1_wo", "G1_wi", "G", "F")}
+
+
+def _sampler(sampler):
+    if sampler not in SAMPLERS:
+        raise ValueError(f"sampler: '{sampler}' is unknown; expected one of: {', '.join(SAMPLERS)}")
+    return sampler
+
+
+def sample(material, wo, u, sampler="vndf", context=None):
+    """Directions wi drawn at views wo from points u in [0, 1)², by one of the samplers of
+    `facet integrate` (uniform, cosine, ndf, vndf: GGX's visible normals), with their density
+    per solid angle: (wi (..., 3), pdf (...)), float32. A point that draws no direction above
+    the horizon gives wi = 0 and pdf = 0."""
+    _sampler(sampler)
+    vo, lead_o = _directions("wo", wo, _np.float32)
+    uu, lead_u = _directions("u", u, _np.float32, width=2)
+    if lead_o != lead_u:
+        raise ValueError(f"wo and u: expected the same leading shape, not wo {lead_o + (3,)}, u {lead_u + (2,)}")
+    if uu.size and (uu.min() < 0 or uu.max() > 1):
+        raise ValueError("u: expected values in [0, 1]")
+    wi, p = (context or default_context())._c.sample(_material(material), sampler, vo, uu)
+    return wi.reshape(lead_o + (3,)), p.reshape(lead_o)
+
+
+def pdf(material, wo, wi, sampler="vndf", context=None):
+    """The density per solid angle of directions wi at views wo under `sampler` (the density
+    `sample` returns for the directions it draws): shape (...), float32; 0 below either
+    horizon."""
+    _sampler(sampler)
+    vo, lead_o = _directions("wo", wo, _np.float32)
+    li, lead_i = _directions("wi", wi, _np.float32)
+    _same_shape(("wo", "wi"), (lead_o, lead_i))
+    return (context or default_context())._c.pdf(_material(material), sampler, vo, li).reshape(lead_o)
+
+
+def integrate(material, quantity="albedo", theta=0.0, method="quadrature", samples=65536, tol=0.0,
+              precision="float", context=None):
+    """A hemisphere integral as `facet integrate --json` reports it: quantity ndf (∫D cos dω),
+    furnace or albedo (at θo = theta degrees; a list gives one value each), avg-albedo (E_avg)
+    or table; method an estimator name (quadrature, rqmc-vndf, mc-ndf, ...); tol > 0: every
+    value to that error. Returns the dict of --json (value, error_estimate, samples, seconds,
+    estimator, ...)."""
+    thetas = [float(t) for t in _np.atleast_1d(theta)]
+    for t in thetas:
+        if not (0 <= t <= 90):
+            raise ValueError(f"theta: {t} is out of range: expected degrees in [0, 90]")
+    if not (tol >= 0 and _math.isfinite(tol)):
+        raise ValueError(f"tol: {tol} is invalid: expected a finite value >= 0")
+    if int(samples) < 4:
+        raise ValueError(f"samples: {samples} is out of range: expected at least 4")
+    if precision not in ("float", "double"):
+        raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
+    text = (context or default_context())._c.integrate(_material(material), quantity, thetas, method, int(samples),
+                                                       float(tol), precision == "double")
+    return _json.loads(text)
