@@ -33,20 +33,25 @@ def main():
     ap.add_argument("--cli", default=str(pathlib.Path(__file__).resolve().parents[1] / "build" / "facet"))
     a = ap.parse_args()
     ctx = facet.Context()
-    m = facet.Material(ndf="ggx", masking="smith-correlated", fresnel="conductor", alpha=0.3)
+    m = facet.Material(ndf="ggx", masking="smith", fresnel="conductor", alpha=0.3)
     wi, wo = pairs(a.pairs)
     print(f"device: {ctx.device}")
-    facet.eval(m, wi[:1000], wo[:1000], context=ctx)  # warm-up: the program build
-    best_wall, best_kernel = 1e30, 1e30
-    for _ in range(3):
+    facet.eval(m, wi[:1000], wo[:1000], context=ctx)  # warm-up: the program builds
+    ctx._c._planes_kernel_seconds(m._m, wi[:1000], wo[:1000])
+    wall, rows, planes = [], [], []
+    for _ in range(5):
         t = time.perf_counter()
-        out = ctx._c.eval_f32(m._m, wi, wo, False, False)
-        best_wall = min(best_wall, time.perf_counter() - t)
-        best_kernel = min(best_kernel, out["seconds"])
-    print(f"facet.eval, {a.pairs} pairs (ggx/smith-correlated/conductor, float32, best of 3):")
-    print(f"  wall {best_wall * 1e3:.1f} ms = {a.pairs / best_wall * 1e-6:.1f} Meval/s; "
-          f"kernel {best_kernel * 1e3:.1f} ms = {a.pairs / best_kernel * 1e-6:.1f} Meval/s; "
-          f"wall/kernel rate {best_kernel / best_wall:.2f}x")
+        facet.eval(m, wi, wo, context=ctx)
+        wall.append(time.perf_counter() - t)
+        rows.append(ctx._c.eval_f32(m._m, wi, wo, False)[1])
+        planes.append(ctx._c._planes_kernel_seconds(m._m, wi, wo))
+    best_wall, best_rows, best_planes = min(wall), min(rows), min(planes)
+    rate = lambda s: f"{a.pairs / s * 1e-6:.1f} Meval/s"
+    print(f"facet.eval, {a.pairs} pairs (ggx/smith/conductor, float32, best of 5):")
+    print(f"  wall {best_wall * 1e3:.1f} ms = {rate(best_wall)}; its kernel (rows, in place) "
+          f"{best_rows * 1e3:.1f} ms = {rate(best_rows)}")
+    print(f"  bench_eval's kernel-only rate (planes on the device) {best_planes * 1e3:.1f} ms = {rate(best_planes)}")
+    print(f"  facet.eval wall / kernel-only rate: {best_planes / best_wall:.2f}x")
     small_wi, small_wo = wi[:1000], wo[:1000]
     times = []
     for _ in range(200):

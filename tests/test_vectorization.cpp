@@ -5,7 +5,8 @@
 // listed variant that vectorizes is printed for removal). Not a timing test. FACET_VECTORIZATION_FULL=1 builds every NDF × masking × Fresnel × diffuse in both
 // precisions; the default set (CI) is every NDF × masking with Schlick, every Fresnel × diffuse
 // on GGX, integrate for every quantity × estimator on GGX and the albedo on every NDF, and shade
-// for a one-model scene of every NDF and a scene that mixes them. Only PoCL is checked.
+// for a one-model scene of every NDF and a scene that mixes them; eval's rows layout (the Python
+// package's) without terms (FACET_VECTORIZATION_FULL: with terms too). Only PoCL is checked.
 // FACET_VECTORIZATION_LIST=FILE appends the scalar variants to FILE in the list's format.
 #include <unistd.h>
 
@@ -203,6 +204,25 @@ class Guard {
   std::string scalar_, now_vectorized_, listed_;
 };
 
+// The rows layout (the Python package's, kernels/eval.cl): the pairs of d as (n, 3) rows in the
+// precision, read in place.
+void launch_rows(Evaluator& ev, const Material& m, const Directions& d, Precision p, bool terms) {
+  const size_t n = d.size();
+  std::vector<double> l, v;
+  for (size_t i = 0; i < n; ++i) {
+    l.insert(l.end(), {d.lx[i], d.ly[i], d.lz[i]});
+    v.insert(v.end(), {d.vx[i], d.vy[i], d.vz[i]});
+  }
+  const std::vector<float> lf(l.begin(), l.end()), vf(v.begin(), v.end());
+  const bool dbl = p == Precision::Double;
+  std::vector<unsigned char> nonfinite(n);
+  const DevicePairs pairs = DevicePairs::rows(runtime(), dbl ? static_cast<const void*>(l.data()) : lf.data(),
+                                              dbl ? static_cast<const void*>(v.data()) : vf.data(), n, p,
+                                              nonfinite.data());
+  cl::Buffer out(runtime().context, CL_MEM_WRITE_ONLY, (terms ? 10 : 3) * n * (dbl ? 8 : 4));
+  ev.launch(resolve(m), pairs, out, {p, true, false, terms}).wait();
+}
+
 void check_eval(EvalSet set, int part = 0) {
   if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
   if (eval_materials(set, part).empty()) GTEST_SKIP() << "FACET_VECTORIZATION_FULL checks every model in part 0";
@@ -216,6 +236,8 @@ void check_eval(EvalSet set, int part = 0) {
       const std::string variant = fmt::format("eval {} {}", model_label(m), precision_name(p));
       guard.record(variant, probe.run([&] {
         for (bool terms : {false, true}) ev.run(m, d, {p, true, false, terms});
+        launch_rows(ev, m, d, p, false);
+        if (full()) launch_rows(ev, m, d, p, true);
       }));
     }
   }

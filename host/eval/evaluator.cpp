@@ -28,6 +28,19 @@ DevicePairs::DevicePairs(Runtime& rt, const Directions& d, Precision p) : n(d.si
   v[0] = upload(rt, d.vx, p), v[1] = upload(rt, d.vy, p), v[2] = upload(rt, d.vz, p);
 }
 
+DevicePairs DevicePairs::rows(Runtime& rt, const void* l, const void* v, size_t n, Precision p,
+                              unsigned char* nonfinite) {
+  DevicePairs d(n, p);
+  d.rows_layout = true;
+  if (n == 0) return d;
+  const size_t bytes = 3 * n * real_size(p);
+  const cl_mem_flags flags = CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR;
+  d.l[0] = cl::Buffer(rt.context, flags, bytes, const_cast<void*>(l));
+  d.v[0] = cl::Buffer(rt.context, flags, bytes, const_cast<void*>(v));
+  d.nonfinite = cl::Buffer(rt.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, n, nonfinite);
+  return d;
+}
+
 std::string Evaluator::variant(const Material& m, const EvalOptions& o) {
   return fmt::format("eval.cl [{}] {}{}", o.specialized ? "specialized " + model_label(m) : "generic",
                      precision_name(o.precision), o.fast_math ? " fast-math" : "");
@@ -44,7 +57,7 @@ Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs,
   if (o.precision != pairs.precision) throw std::logic_error("Evaluator::launch: precision of the pairs differs");
   const Material& m = rm.material;
   const cl::Program& program = cache_.get(eval_program_key(m, o));
-  const std::string name = o.terms ? "facet_eval_terms" : "facet_eval";
+  const std::string name = std::string(pairs.rows_layout ? "facet_eval_rows" : "facet_eval") + (o.terms ? "_terms" : "");
   cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
   // 128 work-items along x: PoCL vectorizes across a work-group (docs/pocl.md). The bulk kernel
   // takes the whole work-groups, the _tail kernel the rest (kernels/eval.cl).
@@ -54,14 +67,22 @@ Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs,
   for (const bool tail : {false, true}) {
     if (tail ? bulk == pairs.n : bulk == 0) continue;
     cl::Kernel kernel(program, (tail ? name + "_tail" : name).c_str());
-    for (int i = 0; i < 3; ++i) kernel.setArg(i, pairs.l[i]), kernel.setArg(3 + i, pairs.v[i]);
-    kernel.setArg(6, out);
-    kernel.setArg(7, params);
-    kernel.setArg(8, int(m.ndf));
-    kernel.setArg(9, int(m.masking));
-    kernel.setArg(10, int(m.fresnel));
-    kernel.setArg(11, int(m.diffuse));
-    kernel.setArg(12, cl_uint(pairs.n));
+    cl_uint a = 0;
+    if (pairs.rows_layout) {  // l, v, the offsets of y and z in a row, the flags
+      kernel.setArg(a++, pairs.l[0]), kernel.setArg(a++, pairs.v[0]);
+      kernel.setArg(a++, cl_uint(1)), kernel.setArg(a++, cl_uint(2));
+      kernel.setArg(a++, pairs.nonfinite);
+    } else {
+      for (const auto& b : pairs.l) kernel.setArg(a++, b);
+      for (const auto& b : pairs.v) kernel.setArg(a++, b);
+    }
+    kernel.setArg(a++, out);
+    kernel.setArg(a++, params);
+    kernel.setArg(a++, int(m.ndf));
+    kernel.setArg(a++, int(m.masking));
+    kernel.setArg(a++, int(m.fresnel));
+    kernel.setArg(a++, int(m.diffuse));
+    kernel.setArg(a++, cl_uint(pairs.n));
     r.events.emplace_back();
     rt_.queue.enqueueNDRangeKernel(kernel, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
                                    cl::NDRange(local), nullptr, &r.events.back());

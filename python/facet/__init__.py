@@ -97,8 +97,14 @@ def _material(m):
     return m._m
 
 
-def _directions(name, a, dtype=None, width=3):
-    """a as a C-contiguous (n, width) array and its leading shape; ValueError naming `name`."""
+def _nonfinite(name, arr):
+    bad = _np.argwhere(~_np.isfinite(arr))[0]
+    return ValueError(f"{name}: expected finite values; {name}[{', '.join(map(str, bad))}] is {arr[tuple(bad)]}")
+
+
+def _directions(name, a, dtype=None, width=3, check_finite=True):
+    """a as a C-contiguous (n, width) array and its leading shape; ValueError naming `name`.
+    check_finite=False leaves the test of NaN and infinities to the caller (eval's kernel)."""
     arr = _np.asarray(a)
     if arr.dtype not in (_np.float32, _np.float64):
         if not _np.issubdtype(arr.dtype, _np.number):
@@ -108,9 +114,8 @@ def _directions(name, a, dtype=None, width=3):
         raise ValueError(f"{name}: expected an array of shape (..., {width}), not {arr.shape}")
     if dtype is not None:
         arr = arr.astype(dtype, copy=False)
-    if not _np.all(_np.isfinite(arr)):
-        bad = _np.argwhere(~_np.isfinite(arr))[0]
-        raise ValueError(f"{name}: expected finite values; {name}[{', '.join(map(str, bad))}] is {arr[tuple(bad)]}")
+    if check_finite and not _np.all(_np.isfinite(arr)):
+        raise _nonfinite(name, arr)
     lead = arr.shape[:-1]
     return _np.ascontiguousarray(arr.reshape(-1, width)), lead
 
@@ -125,21 +130,33 @@ def eval(material, wi, wo, terms=False, precision="float", context=None):
     """f(wi, wo) per channel, shape (..., 3) (the BRDF, not times cos θ). With terms=True, a
     dict of f, D, G1_wo, G1_wi, G (shape (...)) and F (..., 3). precision: "float" or "double"
     (the kernels' precision; needs cl_khr_fp64). The result has the inputs' dtype (float64 when
-    they differ)."""
+    they differ). C-contiguous inputs of the kernels' precision are read in place; the results
+    are views of channel-major storage (np.ascontiguousarray gives C order)."""
     if precision not in ("float", "double"):
         raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
-    li, lead_i = _directions("wi", wi)
-    vo, lead_o = _directions("wo", wo)
+    li, lead_i = _directions("wi", wi, check_finite=False)
+    vo, lead_o = _directions("wo", wo, check_finite=False)
     _same_shape(("wi", "wo"), (lead_i, lead_o))
-    if li.dtype != vo.dtype:
-        li, vo = li.astype(_np.float64), vo.astype(_np.float64)
+    dtype = _np.float64 if _np.float64 in (li.dtype, vo.dtype) else _np.float32
+    kernel = _np.float64 if precision == "double" else _np.float32
     ctx = (context or default_context())._c
-    run = ctx.eval_f32 if li.dtype == _np.float32 else ctx.eval_f64
-    out = run(_material(material), li, vo, bool(terms), precision == "double")
-    shape = lambda a: a.reshape(lead_i + a.shape[1:])
+    run = ctx.eval_f64 if kernel == _np.float64 else ctx.eval_f32
+    planes, _, bad = run(_material(material), _np.ascontiguousarray(li, kernel), _np.ascontiguousarray(vo, kernel),
+                         bool(terms))
+    if bad >= 0:  # the kernel flags rows with a NaN or an infinity
+        name, arr = ("wi", li) if not _np.all(_np.isfinite(li[bad])) else ("wo", vo)
+        raise _nonfinite(name, arr.reshape(lead_i + (3,)))
+    planes = planes.astype(dtype, copy=False)
+
+    def view(name):
+        first, count = _facet.Context.term_planes[name] if terms else (0, 3)
+        if count == 1:
+            return planes[first].reshape(lead_i)
+        return _np.moveaxis(planes[first:first + count].reshape((count,) + lead_i), 0, -1)
+
     if not terms:
-        return shape(out["f"])
-    return {k: shape(out[k]) for k in ("f", "D", "G1_wo", "G1_wi", "G", "F")}
+        return view("f")
+    return {k: view(k) for k in ("f", "D", "G1_wo", "G1_wi", "G", "F")}
 
 
 def _sampler(sampler):

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -69,72 +70,58 @@ struct Context {
     return r;
   }
 
-  // f (n, 3), and with terms D, G1(wo), G1(wi), G, F (n, 3): wi = l, wo = v.
+  // The eval kernels' output planes, (planes, n): f_r, f_g, f_b, or with terms the
+  // FACET_TERM_LIST planes (D, G1(wo), G1(wi), G, F_r, F_g, F_b, f_r, f_g, f_b), wi = l, wo = v,
+  // T the kernels' precision. The kernel reads the (n, 3) rows and writes the result where they
+  // lie (CL_MEM_USE_HOST_PTR): on a CPU device nothing is copied. Returns (planes, device
+  // seconds, the first row with a NaN or infinite component or -1).
   template <typename T>
-  py::dict eval(const Material& m_in, const Array<T>& wi, const Array<T>& wo, bool terms, bool dbl) {
+  py::tuple eval(const Material& m_in, const Array<T>& wi, const Array<T>& wo, bool terms) {
     const Material m = ready(m_in);
     validate(m);
     const size_t n = size_t(wi.shape(0));
-    const Precision p = dbl ? Precision::Double : Precision::Float;
+    const Precision p = std::is_same_v<T, double> ? Precision::Double : Precision::Float;
+    const int planes = terms ? EvalResult::TERM_PLANES + 3 : 3;
+    py::array_t<T> out(std::vector<py::ssize_t>{planes, py::ssize_t(n)});
+    if (n == 0) return py::make_tuple(out, 0.0, -1);
+    std::vector<unsigned char> nonfinite(n);
     EvalOptions o;
     o.precision = p;
     o.terms = terms;
-    DevicePairs pairs(session.rt, Directions{}, p);
-    pairs.n = n;
-    py::dict out;
-    if (n == 0) {
-      out["f"] = py::array_t<T>(std::vector<py::ssize_t>{0, 3});
-      return out;
-    }
-    auto upload_planes = [&](const Array<T>& a, cl::Buffer* dst) {
-      const auto pl = planes_of<T>(a, 3);
-      for (int c = 0; c < 3; ++c) {
-        if (dbl) {
-          std::vector<double> d(pl[size_t(c)].begin(), pl[size_t(c)].end());
-          dst[c] = cl::Buffer(session.rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(double), d.data());
-        } else {
-          std::vector<float> f(pl[size_t(c)].begin(), pl[size_t(c)].end());
-          dst[c] = cl::Buffer(session.rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float), f.data());
-        }
-      }
-    };
-    {
-      py::gil_scoped_release nogil;
-      upload_planes(wi, pairs.l);
-      upload_planes(wo, pairs.v);
-    }
-    const int planes = terms ? EvalResult::TERM_PLANES + 3 : 3;
-    const size_t bytes = size_t(planes) * n * (dbl ? sizeof(double) : sizeof(float));
-    cl::Buffer buf(session.rt.context, CL_MEM_WRITE_ONLY, bytes);
-    std::vector<T> host(size_t(planes) * n);
     double seconds = 0;
     {
       py::gil_scoped_release nogil;
+      const DevicePairs pairs = DevicePairs::rows(session.rt, wi.data(), wo.data(), n, p, nonfinite.data());
+      const size_t bytes = size_t(planes) * n * sizeof(T);
+      cl::Buffer buf(session.rt.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, bytes, out.mutable_data());
       const Launched ev = evaluator.launch(resolve(m), pairs, buf, o);
-      if (dbl == std::is_same_v<T, double>) {
-        session.rt.queue.enqueueReadBuffer(buf, CL_TRUE, 0, bytes, host.data());
-      } else if (dbl) {
-        std::vector<double> d(host.size());
-        session.rt.queue.enqueueReadBuffer(buf, CL_TRUE, 0, bytes, d.data());
-        std::copy(d.begin(), d.end(), host.begin());
-      } else {
-        std::vector<float> f(host.size());
-        session.rt.queue.enqueueReadBuffer(buf, CL_TRUE, 0, bytes, f.data());
-        std::copy(f.begin(), f.end(), host.begin());
+      // Mapping makes the device's writes visible in the host memory (a no-op on a CPU device).
+      for (const cl::Buffer* b : {static_cast<const cl::Buffer*>(&buf), &pairs.nonfinite}) {
+        void* mapped = session.rt.queue.enqueueMapBuffer(*b, CL_FALSE, CL_MAP_READ, 0, b == &buf ? bytes : n);
+        session.rt.queue.enqueueUnmapMemObject(*b, mapped);
       }
+      session.rt.queue.finish();
       seconds = ev.seconds();
     }
-    const T* base = host.data();
-    out["f"] = array_of<T>(base + (terms ? EvalResult::TERM_PLANES : 0) * n, n, 3);
-    if (terms) {
-      out["D"] = array_of<T>(base + EvalResult::D * n, n, 1);
-      out["G1_wo"] = array_of<T>(base + EvalResult::G1V * n, n, 1);
-      out["G1_wi"] = array_of<T>(base + EvalResult::G1L * n, n, 1);
-      out["G"] = array_of<T>(base + EvalResult::G * n, n, 1);
-      out["F"] = array_of<T>(base + EvalResult::FR * n, n, 3);
-    }
-    out["seconds"] = seconds;
-    return out;
+    const auto bad = std::find(nonfinite.begin(), nonfinite.end(), 1);
+    return py::make_tuple(out, seconds, bad == nonfinite.end() ? -1 : bad - nonfinite.begin());
+  }
+
+  // bench/bench_python.py's baseline: the device time of the planes kernel (bench_eval's
+  // kernel-only rate) on the same pairs, uploaded first.
+  double planes_kernel_seconds(const Material& m, const Array<float>& wi, const Array<float>& wo) {
+    Directions d;
+    const float* l = wi.data();
+    const float* v = wo.data();
+    for (size_t i = 0; i < size_t(wi.shape(0)); ++i)
+      d.push({l[3 * i], l[3 * i + 1], l[3 * i + 2]}, {v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+    py::gil_scoped_release nogil;
+    const DevicePairs pairs(session.rt, d, Precision::Float);
+    cl::Buffer buf(session.rt.context, CL_MEM_WRITE_ONLY, 3 * d.size() * sizeof(float));
+    evaluator.launch(resolve(ready(m)), pairs, buf, EvalOptions{}).wait();  // the output's first touch
+    const Launched ev = evaluator.launch(resolve(ready(m)), pairs, buf, EvalOptions{});
+    ev.wait();
+    return ev.seconds();
   }
 
   py::tuple sample(const Material& m, const std::string& sampler, const Array<float>& wo, const Array<float>& u) {
@@ -224,6 +211,17 @@ PYBIND11_MODULE(_facet, mod) {
       .def_property_readonly("device", [](const Context& c) { return c.session.rt.info.name; })
       .def("eval_f32", &Context::eval<float>)
       .def("eval_f64", &Context::eval<double>)
+      .def_property_readonly_static("term_planes", [](py::object) {
+        py::dict d;  // the planes of eval's result with terms: name -> (first plane, count)
+        d["D"] = py::make_tuple(int(EvalResult::D), 1);
+        d["G1_wo"] = py::make_tuple(int(EvalResult::G1V), 1);
+        d["G1_wi"] = py::make_tuple(int(EvalResult::G1L), 1);
+        d["G"] = py::make_tuple(int(EvalResult::G), 1);
+        d["F"] = py::make_tuple(int(EvalResult::FR), 3);
+        d["f"] = py::make_tuple(int(EvalResult::TERM_PLANES), 3);
+        return d;
+      })
+      .def("_planes_kernel_seconds", &Context::planes_kernel_seconds)
       .def("sample", &Context::sample)
       .def("pdf", &Context::pdf)
       .def("integrate", &Context::integrate);

@@ -115,6 +115,13 @@ def test_bad_input_names_the_argument():
     bad[2, 1] = np.nan
     with pytest.raises(ValueError, match=r"wo: expected finite values; wo\[2, 1\] is nan"):
         facet.eval(m, np.ones((4, 3)), bad)
+    # the kernel's own test of each pair (eval reads the rows in place): past a work-group,
+    # an infinity, in a batch shape, float32, in float and double kernels
+    many = np.tile(np.float32([0.3, 0.1, 0.9]), (2, 300, 1))
+    many[1, 250, 2] = -np.inf
+    for precision in ("float", "double"):
+        with pytest.raises(ValueError, match=r"wi: expected finite values; wi\[1, 250, 2\] is -inf"):
+            facet.eval(m, many, np.ones_like(many), precision=precision)
     with pytest.raises(ValueError, match=r"material\.alpha.*12.*expected a value in \[0, 10\]"):
         facet.Material(alpha=12)
     with pytest.raises(ValueError, match=r"material\.f0\[1\].*1\.5.*\[0, 1\]"):
