@@ -1,9 +1,11 @@
 #include "check/check_report.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/atomic_file.h"
 
@@ -13,7 +15,38 @@ namespace {
 const char* const kIntegralsRule =
     "binding (quadrature, adaptive quadrature): |error| <= 4 x error estimate + rounding floor "
     "(2e-6 float, 1e-9 double) + the truth's error, and estimate <= 1e-2; MC and RQMC reported";
+
+// "ggx/smith-correlated/{none,schlick}, ...": labels grouped by their ndf/masking part.
+std::string compact_labels(const std::vector<std::string>& labels) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  for (const auto& label : labels) {
+    const auto slash = label.rfind('/');
+    const std::string head = label.substr(0, slash);
+    if (groups.empty() || groups.back().first != head) groups.push_back({head, {}});
+    groups.back().second.push_back(label.substr(slash + 1));
+  }
+  std::vector<std::string> parts;
+  for (const auto& [head, fresnels] : groups)
+    parts.push_back(fresnels.size() == 1 ? head + "/" + fresnels[0]
+                                         : fmt::format("{}/{{{}}}", head, fmt::join(fresnels, ",")));
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+bool any_contains(const std::vector<std::string>& labels, const std::string& part) {
+  return std::any_of(labels.begin(), labels.end(), [&](const auto& l) { return l.find(part) != std::string::npos; });
+}
+
 }  // namespace
+
+void check_model_filter(const std::string& filter, bool full, const std::string& what, const std::string& full_option) {
+  const auto labels = sweep_model_labels(full);
+  if (any_contains(labels, filter)) return;
+  const bool in_full = !full && any_contains(sweep_model_labels(true), filter);
+  throw std::invalid_argument(fmt::format("{} '{}' matches no model{}; the {} sweep has {}", what, filter,
+                                          in_full ? fmt::format(" of the reduced sweep ({} has it)", full_option) : "",
+                                          full ? "full" : "reduced", compact_labels(labels)));
+}
+
 
 bool CheckOutcome::integrals_pass() const {
   for (const auto& row : integrals)

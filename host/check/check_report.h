@@ -23,6 +23,11 @@ struct CheckOutcome {
   bool pass() const { return terms.pass() && integrals_pass() && (!tolerance || tolerance->wrong() == 0); }
 };
 
+// Before any kernel runs: a model filter that matches no model of the sweep throws
+// std::invalid_argument naming `what` (the flag or argument) and listing the sweep's models.
+void check_model_filter(const std::string& filter, bool full, const std::string& what = "--model",
+                        const std::string& full_option = "--full");
+
 // The sweep, then (when integrals) the stiff integrals with the same model filter and precisions,
 // and the --tol sweep (float; 200 cases, 2000 with full).
 CheckOutcome run_full_check(Session& s, const CheckOptions& o, bool integrals);

@@ -1,48 +1,12 @@
 // facet check: the adversarial stability sweep against the MPFR oracle, with bounds.
-#include <algorithm>
 #include <memory>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "check/check_report.h"
 #include "cli/commands.h"
 
 namespace facet::cli {
-
-namespace {
-
-// "ggx/smith-correlated/{none,schlick}, ...": labels grouped by their ndf/masking part.
-std::string compact_labels(const std::vector<std::string>& labels) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
-  for (const auto& label : labels) {
-    const auto slash = label.rfind('/');
-    const std::string head = label.substr(0, slash);
-    if (groups.empty() || groups.back().first != head) groups.push_back({head, {}});
-    groups.back().second.push_back(label.substr(slash + 1));
-  }
-  std::vector<std::string> parts;
-  for (const auto& [head, fresnels] : groups)
-    parts.push_back(fresnels.size() == 1 ? head + "/" + fresnels[0]
-                                         : fmt::format("{}/{{{}}}", head, fmt::join(fresnels, ",")));
-  return fmt::format("{}", fmt::join(parts, ", "));
-}
-
-bool any_contains(const std::vector<std::string>& labels, const std::string& part) {
-  return std::any_of(labels.begin(), labels.end(), [&](const auto& l) { return l.find(part) != std::string::npos; });
-}
-
-// Before any kernel runs: a --model that matches nothing lists what would.
-void check_model_filter(const std::string& filter, bool full) {
-  const auto labels = sweep_model_labels(full);
-  if (any_contains(labels, filter)) return;
-  const bool in_full = !full && any_contains(sweep_model_labels(true), filter);
-  throw std::invalid_argument(fmt::format("--model '{}' matches no model{}; the {} sweep has {}", filter,
-                                          in_full ? " of the reduced sweep (--full has it)" : "",
-                                          full ? "full" : "reduced", compact_labels(labels)));
-}
-
-}  // namespace
 
 void register_check(CLI::App& app, GlobalOptions& global) {
   struct Args {

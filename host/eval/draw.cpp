@@ -4,18 +4,29 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cl/buffers.h"
 #include "model/resolved.h"
 
 namespace facet {
 
+std::vector<std::string> draw_sampler_names() {
+  std::vector<std::string> names;
+  // Not slope: the quadrature's change of variables depends on the quantity and has no density.
+#define FACET_DRAW_SAMPLER_NAME_(e, s) \
+  if (FACET_SAMPLER_##e != FACET_SAMPLER_SLOPE) names.push_back(s);
+  FACET_SAMPLER_LIST(FACET_DRAW_SAMPLER_NAME_)
+#undef FACET_DRAW_SAMPLER_NAME_
+  return names;
+}
+
 facet_sampler parse_draw_sampler(const std::string& name) {
-  if (name == "uniform") return FACET_SAMPLER_UNIFORM;
-  if (name == "cosine") return FACET_SAMPLER_COSINE;
-  if (name == "ndf") return FACET_SAMPLER_NDF;
-  if (name == "vndf") return FACET_SAMPLER_VNDF;
-  throw std::invalid_argument(fmt::format("'{}' is unknown; expected one of: uniform, cosine, ndf, vndf", name));
+#define FACET_DRAW_SAMPLER_(e, s) \
+  if (FACET_SAMPLER_##e != FACET_SAMPLER_SLOPE && name == s) return FACET_SAMPLER_##e;
+  FACET_SAMPLER_LIST(FACET_DRAW_SAMPLER_)
+#undef FACET_DRAW_SAMPLER_
+  throw std::invalid_argument(fmt::format("'{}' is unknown; expected one of: {}", name, fmt::join(draw_sampler_names(), ", ")));
 }
 
 DrawResult Drawer::draw(const Material& m, facet_sampler s, size_t n, const float* const o[3], const float* u1,

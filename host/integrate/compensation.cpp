@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "eval/evaluator.h"
 #include "integrate/gauss_legendre.h"
 
@@ -73,6 +75,19 @@ double add_compensation(Material& m, Integrator& in, const IntegrateOptions& o) 
   const std::array<double, 3> favg = fresnel_average(m, in, o);
   for (int c = 0; c < 3; ++c) m.ms_f[c] = favg[c] * favg[c] * eavg / (1 - favg[c] * (1 - eavg));
   return seconds;
+}
+
+Material CompensationCache::with_table(const Material& m, Integrator& in) {
+  if (!m.compensate || m.ms_eavg != 0) return m;
+  std::string key = model_label(m) + ":";
+  for (float p : resolve(m).params) key += fmt::format("{:a},", p);
+  auto it = done_.find(key);
+  if (it == done_.end()) {
+    Material c = m;
+    add_compensation(c, in);
+    it = done_.emplace(key, c).first;
+  }
+  return it->second;
 }
 
 }  // namespace facet

@@ -276,16 +276,8 @@ Scene Shader::with_compensation(const Scene& scene, const GBuffer& g) {
             "materials.{}.compensate: Kulla-Conty's table is the material's own width and Fresnel, and the G-buffer "
             "has a {} channel that changes them per pixel; leave out compensate or that channel",
             id, std::find_if(roles().begin(), roles().end(), [&](const RoleInfo& ri) { return ri.role == r; })->name));
-    std::string key = model_label(m) + ":";
-    for (float p : resolve(m).params) key += fmt::format("{:a},", p);
-    auto it = compensated_.find(key);
-    if (it == compensated_.end()) {
-      Integrator in(rt_, cache_);
-      Material c = m;
-      add_compensation(c, in);
-      it = compensated_.emplace(key, c).first;
-    }
-    m = it->second;
+    Integrator in(rt_, cache_);
+    m = compensated_.with_table(m, in);
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cl/program_cache.h"
+#include "integrate/compensation.h"
 #include "shade/env_estimator.h"
 #include "shade/env_prefiltered.h"
 #include "shade/gbuffer.h"
@@ -77,7 +78,7 @@ class Shader {
   // per material, kept); an error naming the material when a channel would change its width or
   // Fresnel per pixel.
   Scene with_compensation(const Scene& scene, const GBuffer& g);
-  std::map<std::string, Material> compensated_;
+  CompensationCache compensated_;
   Runtime& rt_;
   ProgramCache& cache_;
   EnvironmentEstimator env_;

@@ -13,15 +13,17 @@ a Context keeps the device and every program built, so a second call builds noth
 """
 import json as _json
 import math as _math
+import os as _os
 
 import numpy as _np
 
 from . import _facet
 
-__all__ = ["Context", "Material", "eval", "sample", "pdf", "integrate", "default_context", "version"]
+__all__ = ["Context", "Material", "eval", "sample", "pdf", "integrate", "shade", "check", "read_exr", "default_context",
+           "version"]
 version = _facet.version
 
-SAMPLERS = ("uniform", "cosine", "ndf", "vndf")
+SAMPLERS = _facet.samplers  # uniform, cosine, ndf, vndf: the integrators' samplers
 
 
 class Context:
@@ -211,4 +213,114 @@ def integrate(material, quantity="albedo", theta=0.0, method="quadrature", sampl
         raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
     text = (context or default_context())._c.integrate(_material(material), quantity, thetas, method, int(samples),
                                                        float(tol), precision == "double")
+    return _json.loads(text)
+
+
+def read_exr(path):
+    """Every channel of an EXR (every subimage) as {name: (height, width) float32}, row 0 at the
+    top: to build a G-buffer dict for shade, or to compare with a renderer's passes."""
+    return _facet.read_exr(_os.fspath(path))
+
+
+def _gbuffer_arrays(gbuffer):
+    """role name -> C-contiguous float32 (h, w, components) arrays; ValueError naming the role."""
+    roles = _facet.roles
+    out, size = {}, None
+    for name, a in gbuffer.items():
+        if name not in roles:
+            raise ValueError(f"gbuffer: unknown role '{name}'; expected one of: {', '.join(roles)}")
+        k = roles[name]
+        arr = _np.asarray(a)
+        if not _np.issubdtype(arr.dtype, _np.number):
+            raise ValueError(f"gbuffer['{name}']: expected a numeric array, not {arr.dtype}")
+        if k == 1 and arr.ndim == 2:
+            arr = arr[..., None]
+        want = "(height, width)" + ("" if k == 1 else f" + ({k},)")
+        if arr.ndim != 3 or arr.shape[2] != k or 0 in arr.shape:
+            raise ValueError(f"gbuffer['{name}']: expected shape {want}, not {_np.shape(a)}")
+        if size is not None and arr.shape[:2] != size:
+            raise ValueError(f"gbuffer['{name}']: {arr.shape[:2]} differs from the other roles' {size}")
+        size = arr.shape[:2]
+        out[name] = _np.ascontiguousarray(arr, _np.float32)
+    if "normal" not in out:
+        raise ValueError("gbuffer: the role 'normal' is required")
+    if not {"position", "depth", "view"} & out.keys():
+        raise ValueError("gbuffer: expected 'position', or 'depth' (with the scene's camera matrix) or 'view'")
+    return out
+
+
+def shade(gbuffer, scene, aov=False, env_method="reference", spp=64, tol=0.0, max_spp=4096, channels=None,
+          generic=False, context=None):
+    """One frame shaded as `facet shade` shades it, returned as arrays (the CLI writes EXR batches).
+
+    gbuffer: an EXR path, a list of per-pass EXR paths, or a dict of role -> array of shape
+    (height, width[, components]), row 0 at the top: normal (3), position (3) or depth (1, with
+    the scene's camera matrix) or view (3), and optional material (ids), roughness, diffuse,
+    specular, base, metallic, anisotropy, tangent (facet._facet.roles). scene: a scene file's path
+    or its JSON as a dict. channels (files only): {role: "A.X,A.Y,A.Z"} overrides of the scene's
+    channel map. env_method, spp, tol, max_spp: the environment's estimator (as --env-method,
+    --spp, --tol, --max-spp).
+
+    Returns a dict: rgba (h, w, 4) float32, status (h, w) (FACET_STATUS per pixel), pixels
+    (count per status), unknown_material_ids, seconds (device), kernel (the variant built), with
+    aov=True aov {diffuse, specular (h, w, 3), D, G, F (h, w)}, and for a scene with an
+    environment, environment {method, seconds, relative_error (h, w) per pixel for the reference
+    estimator, passes, ...}."""
+    if env_method not in ("reference", "prefiltered"):
+        raise ValueError(f"env_method: '{env_method}' is unknown; expected reference or prefiltered")
+    if not (2 <= int(spp) <= 1 << 20):
+        raise ValueError(f"spp: {spp} is out of range: expected 2 to {1 << 20}")
+    if not (2 <= int(max_spp) <= 1 << 24):
+        raise ValueError(f"max_spp: {max_spp} is out of range: expected 2 to {1 << 24}")
+    if not (0 <= tol < 1):
+        raise ValueError(f"tol: {tol} is out of range: expected a relative error in [0, 1) (0: off)")
+    a = _facet.ShadeArgs()
+    if isinstance(scene, dict):
+        a.scene, a.scene_is_path = _json.dumps(scene), False
+    elif isinstance(scene, (str, _os.PathLike)):
+        a.scene = _os.fspath(scene)
+    else:
+        raise TypeError(f"scene: expected a scene file's path or a dict, not {type(scene).__name__}")
+    arrays = {}
+    if isinstance(gbuffer, dict):
+        if channels:
+            raise ValueError("channels: overrides name channels of EXR files; a dict of arrays names roles")
+        arrays = _gbuffer_arrays(gbuffer)
+    elif isinstance(gbuffer, (str, _os.PathLike)):
+        a.paths = [_os.fspath(gbuffer)]
+    elif isinstance(gbuffer, (list, tuple)) and gbuffer and all(isinstance(p, (str, _os.PathLike)) for p in gbuffer):
+        a.paths = [_os.fspath(p) for p in gbuffer]
+    else:
+        raise TypeError("gbuffer: expected an EXR path, a list of EXR paths or a dict of role -> array")
+    a.channels = [f"{role}={names}" for role, names in (channels or {}).items()]
+    a.aov, a.generic = bool(aov), bool(generic)
+    a.env_method, a.spp, a.max_spp, a.tol = env_method, int(spp), int(max_spp), float(tol)
+    r = (context or default_context())._c.shade(a, arrays)
+    r["rgba"] = _np.moveaxis(r["rgba"], 0, -1)
+    r["status"] = r["status"][0]
+    if r["aov"] is not None:
+        planes, names = r["aov"], _facet.aov_channels
+        groups = {}
+        for i, name in enumerate(names):
+            groups.setdefault(name.split(".")[0], []).append(i)
+        r["aov"] = {g: (planes[i[0]] if len(i) == 1 else _np.moveaxis(planes[i[0]:i[-1] + 1], 0, -1))
+                    for g, i in groups.items()}
+    env = r.get("environment")
+    if env is not None:
+        for key in ("relative_error", "passes"):
+            if env[key] is not None:
+                env[key] = env[key][0]
+    return r
+
+
+def check(model="", precision="both", full=False, integrals=True, report=None, context=None):
+    """`facet check`: the float and double kernels against the 106-bit MPFR truth over extreme
+    inputs, and the stiff-lobe integrals, as the dict of `facet check --json` ("pass", per model,
+    term and precision the errors, NaN/Inf counts and the worst inputs). model: only labels
+    containing it ("ggx/smith-correlated"); precision: float, double or both; full: the whole
+    sweep (minutes) instead of the reduced one; report: a folder for check.json and check.md."""
+    if precision not in ("float", "double", "both"):
+        raise ValueError(f"precision: '{precision}' is unknown; expected float, double or both")
+    text = (context or default_context())._c.check(str(model), precision, bool(full), bool(integrals),
+                                                   _os.fspath(report) if report is not None else "")
     return _json.loads(text)

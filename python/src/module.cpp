@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "check/check_report.h"
 #include "cl/buffers.h"
 #include "cl/session.h"
 #include "eval/draw.h"
@@ -19,7 +20,9 @@
 #include "integrate/integrator.h"
 #include "integrate/request.h"
 #include "report/integrate_output.h"
+#include "io/exr_image.h"
 #include "shade/scene.h"
+#include "shade/shader.h"
 
 namespace py = pybind11;
 using namespace facet;
@@ -56,19 +59,19 @@ py::array_t<T> array_of(const S* planes, size_t n, int k) {
 struct Context {
   explicit Context(const std::string& device) : session(device), evaluator(session.rt, session.cache),
                                                  drawer(session.rt, session.cache),
-                                                 integrator(session.rt, session.cache) {}
+                                                 integrator(session.rt, session.cache),
+                                                 shader(session.rt, session.cache) {}
   Session session;
   Evaluator evaluator;
   Drawer drawer;
   Integrator integrator;
+  Shader shader;
 
-  // A compensated material gets its Kulla-Conty table from facet's own integrals (once per
-  // material object: the caller keeps the result).
-  Material ready(const Material& m) {
-    Material r = m;
-    if (r.compensate && r.ms_eavg == 0) add_compensation(r, integrator);
-    return r;
-  }
+  CompensationCache compensated;
+
+  // A compensated material gets its Kulla-Conty table from facet's own integrals, once per
+  // material for the context's life.
+  Material ready(const Material& m) { return compensated.with_table(m, integrator); }
 
   // The eval kernels' output planes, (planes, n): f_r, f_g, f_b, or with terms the
   // FACET_TERM_LIST planes (D, G1(wo), G1(wi), G, F_r, F_g, F_b, f_r, f_g, f_b), wi = l, wo = v,
@@ -168,6 +171,131 @@ struct Context {
   }
 };
 
+// `count` planes of h × w floats as a (count, h, w) array.
+template <typename T>
+py::array_t<T> planes_array(const std::vector<T>& planes, size_t count, int h, int w) {
+  py::array_t<T> a(std::vector<py::ssize_t>{py::ssize_t(count), h, w});
+  std::copy(planes.begin(), planes.begin() + std::ptrdiff_t(count * size_t(h) * size_t(w)), a.mutable_data());
+  return a;
+}
+
+// A G-buffer from role name -> C-contiguous float32 (h, w, components) arrays (facet.shade checks
+// the names, shapes and the roles a frame needs).
+GBuffer gbuffer_of(const py::dict& arrays) {
+  GBuffer g;
+  for (const auto& [key, value] : arrays) {
+    const std::string name = key.cast<std::string>();
+    const auto role = std::find_if(roles().begin(), roles().end(), [&](const RoleInfo& r) { return name == r.name; });
+    if (role == roles().end()) throw std::invalid_argument(fmt::format("gbuffer: unknown role '{}'", name));
+    const auto a = value.cast<Array<float>>();
+    const int h = int(a.shape(0)), w = int(a.shape(1)), k = role->components;
+    if (a.ndim() != 3 || a.shape(2) != k || (g.width && (w != g.width || h != g.height)))
+      throw std::invalid_argument(fmt::format("gbuffer['{}']: expected shape ({}, {}, {})", name, g.height, g.width, k));
+    g.width = w, g.height = h;
+    auto& planes = g.planes[role->role];
+    planes.assign(size_t(k), std::vector<float>(g.pixels()));
+    const float* src = a.data();
+    for (size_t i = 0; i < g.pixels(); ++i)
+      for (int c = 0; c < k; ++c) planes[size_t(c)][i] = src[i * size_t(k) + size_t(c)];
+  }
+  return g;
+}
+
+// Every channel of an EXR: name -> (h, w) float32, row 0 at the top.
+py::dict read_exr_channels(const std::string& path) {
+  Image img;
+  {
+    py::gil_scoped_release nogil;
+    img = read_exr(path);
+  }
+  const size_t n = size_t(img.width) * size_t(img.height), nc = img.channels.size();
+  py::dict d;
+  for (size_t c = 0; c < nc; ++c) {
+    py::array_t<float> a(std::vector<py::ssize_t>{img.height, img.width});
+    float* dst = a.mutable_data();
+    for (size_t i = 0; i < n; ++i) dst[i] = img.pixels[i * nc + c];
+    d[py::str(img.channels[c])] = a;
+  }
+  return d;
+}
+
+struct ShadeArgs {
+  std::string scene;  // a path, or a scene file's text
+  bool scene_is_path = true;
+  std::vector<std::string> paths;  // G-buffer EXRs (pass files), or empty: arrays
+  std::vector<std::string> channels;  // ROLE=CHANNEL[,CHANNEL...] overrides for the files
+  bool aov = false, generic = false;
+  std::string env_method = "reference";
+  int spp = 64, max_spp = 4096;
+  double tol = 0;
+};
+
+// One frame shaded as `facet shade` shades it; the planes as (count, h, w) arrays.
+py::dict shade_frame(Shader& shader, const ShadeArgs& a, const py::dict& arrays) {
+  Scene scene;
+  try {  // the parser's errors name the field: bad arguments here
+    scene = a.scene_is_path ? read_scene(a.scene) : parse_scene(a.scene, "scene");
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  for (const auto& c : a.channels) apply_channel_override(scene.channels, c);
+  ShadeOptions o;
+  o.aovs = a.aov;
+  o.specialized = !a.generic;
+  o.env.method = a.env_method == "prefiltered" ? EnvMethod::Prefiltered : EnvMethod::Reference;
+  o.env.spp = a.spp, o.env.max_spp = a.max_spp, o.env.tol = a.tol;
+  GBuffer g;
+  if (a.paths.empty()) g = gbuffer_of(arrays);
+  ShadeResult r;
+  {
+    py::gil_scoped_release nogil;
+    if (!a.paths.empty()) g = read_gbuffer(std::vector<std::filesystem::path>(a.paths.begin(), a.paths.end()), scene.channels);
+    r = shader.shade(scene, std::move(g), o);
+  }
+  const int h = r.height, w = r.width;
+  py::dict d;
+  d["rgba"] = planes_array(r.rgba, 4, h, w);
+  d["aov"] = r.aov.empty() ? py::object(py::none()) : py::object(planes_array(r.aov, FACET_AOV_COUNT, h, w));
+  d["status"] = planes_array(r.status, 1, h, w);
+  py::dict pixels;
+#define FACET_STATUS_DICT_(e, name) pixels[name] = r.counts[FACET_STATUS_##e];
+  FACET_STATUS_LIST(FACET_STATUS_DICT_)
+#undef FACET_STATUS_DICT_
+  d["pixels"] = pixels;
+  d["unknown_material_ids"] = r.unknown_ids;
+  d["seconds"] = r.seconds;
+  d["kernel"] = r.variant;
+  if (r.has_environment) {
+    py::dict e;
+    e["method"] = env_method_name(r.env_method);
+    e["seconds"] = r.env_seconds;
+    e["precompute_seconds"] = r.env_precompute_seconds;
+    e["precomputed_from_cache"] = r.env_from_cache;
+    const bool reference = r.env_method == EnvMethod::Reference;
+    e["relative_error"] = reference ? py::object(planes_array(r.env_error, 1, h, w)) : py::object(py::none());
+    e["passes"] = reference ? py::object(planes_array(r.env_passes, 1, h, w)) : py::object(py::none());
+    e["unconverged_pixels"] = r.env_unconverged;
+    e["texels_repaired"] = py::dict(py::arg("nonfinite") = r.env_nonfinite, py::arg("negative") = r.env_negative);
+    d["environment"] = e;
+  }
+  return d;
+}
+
+// `facet check --json`'s report, as JSON text; written to report_dir too unless it is empty.
+std::string check(Session& session, const std::string& model, const std::string& precision, bool full,
+                  bool integrals, const std::string& report_dir) {
+  check_model_filter(model, full, "model", "full=True");
+  CheckOptions o;
+  o.full = full;
+  o.model_filter = model;
+  o.float_kernel = precision != "double";
+  o.double_kernel = precision != "float";
+  py::gil_scoped_release nogil;
+  const CheckOutcome c = run_full_check(session, o, integrals);
+  if (!report_dir.empty()) write_check_report(report_dir, c);
+  return check_outcome_json(c).dump();
+}
+
 // The scene parser's errors (std::runtime_error, naming the field) are bad arguments here.
 Material material_from_json(const std::string& text) {
   try {
@@ -224,5 +352,30 @@ PYBIND11_MODULE(_facet, mod) {
       .def("_planes_kernel_seconds", &Context::planes_kernel_seconds)
       .def("sample", &Context::sample)
       .def("pdf", &Context::pdf)
-      .def("integrate", &Context::integrate);
+      .def("integrate", &Context::integrate)
+      .def("shade", [](Context& c, const ShadeArgs& a, const py::dict& arrays) { return shade_frame(c.shader, a, arrays); })
+      .def("check", [](Context& c, const std::string& model, const std::string& precision, bool full, bool integrals,
+                       const std::string& report_dir) { return check(c.session, model, precision, full, integrals, report_dir); });
+  py::class_<ShadeArgs>(mod, "ShadeArgs")
+      .def(py::init<>())
+      .def_readwrite("scene", &ShadeArgs::scene)
+      .def_readwrite("scene_is_path", &ShadeArgs::scene_is_path)
+      .def_readwrite("paths", &ShadeArgs::paths)
+      .def_readwrite("channels", &ShadeArgs::channels)
+      .def_readwrite("aov", &ShadeArgs::aov)
+      .def_readwrite("generic", &ShadeArgs::generic)
+      .def_readwrite("env_method", &ShadeArgs::env_method)
+      .def_readwrite("spp", &ShadeArgs::spp)
+      .def_readwrite("max_spp", &ShadeArgs::max_spp)
+      .def_readwrite("tol", &ShadeArgs::tol);
+  mod.def("read_exr", &read_exr_channels);
+  mod.attr("samplers") = py::tuple(py::cast(draw_sampler_names()));
+  py::dict role_components;  // the G-buffer roles facet.shade takes, and their component counts
+  for (const auto& r : roles()) role_components[r.name] = r.components;
+  mod.attr("roles") = role_components;
+  py::list aov_channels;
+#define FACET_AOV_NAME_(e, s) aov_channels.append(s);
+  FACET_AOV_LIST(FACET_AOV_NAME_)
+#undef FACET_AOV_NAME_
+  mod.attr("aov_channels") = aov_channels;
 }

@@ -226,3 +226,140 @@ def test_a_context_keeps_its_programs():
     first = facet.eval(m, wi, wo, context=ctx)
     np.testing.assert_array_equal(facet.eval(m, wi, wo, context=ctx), first)
     assert ctx.device
+
+
+BLENDER = ROOT / "tests" / "data" / "blender"
+
+
+def test_shade_a_file_matches_cycles():
+    """facet.shade on the Cycles G-buffer against Cycles' own direct-light passes (median relative
+    error on lit pixels away from silhouettes), as the C++ test of the CLI's shader does."""
+    r = facet.shade(BLENDER / "material_row.exr", BLENDER / "material_row.scene.json", aov=True)
+    ref = facet.read_exr(BLENDER / "material_row.exr")
+    mat = ref["ViewLayer.IndexMA.X"]
+    h, w = mat.shape
+    assert r["rgba"].shape == (h, w, 4) and r["status"].shape == (h, w)
+    interior = np.ones_like(mat, dtype=bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            interior &= np.roll(mat, (dy, dx), axis=(0, 1)) == mat
+    interior[[0, -1], :] = interior[:, [0, -1]] = False
+    interior &= mat > 0.5
+    errors = {"combined": [], "glossy": [], "diffuse": []}
+    for c, ch in enumerate("RGB"):
+        combined = ref[f"ViewLayer.Combined.{ch}"]
+        gloss = ref[f"ViewLayer.GlossDir.{ch}"] * ref[f"ViewLayer.GlossCol.{ch}"]
+        diffuse = ref[f"ViewLayer.DiffDir.{ch}"] * ref[f"ViewLayer.DiffCol.{ch}"]
+        for name, mine, theirs in (("combined", r["rgba"][..., c], combined),
+                                   ("glossy", r["aov"]["specular"][..., c], gloss),
+                                   ("diffuse", r["aov"]["diffuse"][..., c], diffuse)):
+            lit = interior & (theirs > 1e-6)  # shadows from other objects are in Cycles' passes only
+            errors[name].append(np.abs(mine[lit] - theirs[lit]) / theirs[lit])
+    for name, e in errors.items():
+        e = np.concatenate(e)
+        assert e.size > 3000 and np.median(e) < 1e-3, (name, e.size, np.median(e))
+    assert r["rgba"][0, 0, 3] == 0 and r["status"][0, 0] == 1  # background: transparent
+    assert sum(r["pixels"].values()) == h * w and r["seconds"] > 0 and "ggx/smith/none" in r["kernel"]
+
+
+def test_shade_arrays_give_the_file_image():
+    """The same frame as role arrays (read with facet.read_exr) and as a scene dict."""
+    ch = facet.read_exr(BLENDER / "material_row.exr")
+    stack = lambda prefix, comps: np.stack([ch[f"ViewLayer.{prefix}.{c}"] for c in comps], axis=-1)
+    gbuffer = {"normal": stack("Normal", "XYZ"), "position": stack("Position", "XYZ"),
+               "material": ch["ViewLayer.IndexMA.X"], "roughness": ch["ViewLayer.roughness.X"],
+               "diffuse": stack("DiffCol", "RGB"), "specular": stack("GlossCol", "RGB"),
+               "depth": ch["ViewLayer.Depth.Z"]}
+    scene = json.loads((BLENDER / "material_row.scene.json").read_text())
+    from_file = facet.shade(BLENDER / "material_row.exr", BLENDER / "material_row.scene.json")
+    from_arrays = facet.shade(gbuffer, scene)
+    np.testing.assert_array_equal(from_arrays["rgba"], from_file["rgba"])
+    assert from_arrays["pixels"] == from_file["pixels"]
+
+
+def ggx_world(alpha, f0, l, v, n):
+    """ggx_reference with the normal n in place of z."""
+    h = unit(l + v)
+    a2 = alpha * alpha
+    dot = lambda a, b: np.sum(a * b, axis=-1)
+    D = a2 / (np.pi * (dot(n, h) ** 2 * (a2 - 1) + 1) ** 2)
+    lam = lambda c: (-1 + np.sqrt(1 + a2 * (1 - c * c) / (c * c))) / 2
+    G = 1 / (1 + lam(dot(n, l)) + lam(dot(n, v)))
+    F = f0 + (1 - f0) * (1 - dot(v, h)) ** 5
+    return D * G * F / (4 * dot(n, l) * dot(n, v))
+
+
+def test_shade_arrays_against_a_double_reference():
+    """A synthetic frame (random normals and positions) lit by one directional light: each
+    pixel's radiance E f (n.l) against the GGX formulas in double, the view from the camera."""
+    rng = np.random.default_rng(7)
+    h, w = 24, 32
+    normal = unit(rng.normal(size=(h, w, 3)) + [0, 0, 1.5])
+    position = rng.uniform(-1, 1, size=(h, w, 3))
+    material = np.ones((h, w))
+    material[0, 0] = 0
+    camera, light, E = np.array([0.3, -0.5, 6.0]), unit([0.4, 0.2, 0.9]), 2.5
+    scene = {"camera": {"position": camera.tolist()},
+             "lights": [{"type": "directional", "direction": light.tolist(), "irradiance": E}],
+             "materials": {"1": {"ndf": "ggx", "masking": "smith-correlated", "fresnel": "schlick",
+                                 "alpha": 0.35, "f0": 0.04}}}
+    r = facet.shade({"normal": normal, "position": position, "material": material}, scene)
+    v = unit(camera - position)
+    nl, nv = np.sum(normal * light, axis=-1), np.sum(normal * v, axis=-1)
+    ref = E * ggx_world(0.35, 0.04, np.broadcast_to(light, v.shape), v, normal) * nl
+    lit = (nl > 0.05) & (nv > 0.05) & (material > 0)
+    assert lit.sum() > h * w / 2
+    rel = np.abs(r["rgba"][..., 0][lit] - ref[lit]) / ref[lit]
+    assert np.max(rel) < 1e-5, np.max(rel)  # float kernels: 9e-7 here
+    assert r["rgba"][0, 0, 3] == 0 and r["pixels"]["background"] == 1
+
+
+def test_shade_an_environment_with_its_error_estimate():
+    """The Cycles spheres lit by an HDR map (reference estimator): the per-pixel error estimate
+    facet returns covers its error against Cycles' image (which has ~2e-3 noise of its own)."""
+    data = ROOT / "tests" / "data" / "blender_env"
+    r = facet.shade(data / "env_spheres.exr", data / "env_spheres.scene.json", spp=64)
+    env = r["environment"]
+    assert env["method"] == "reference" and env["seconds"] > 0
+    assert env["relative_error"].shape == r["status"].shape == env["passes"].shape
+    ref = facet.read_exr(data / "env_spheres.exr")
+    lit = (ref["ViewLayer.IndexMA.X"] > 0.5) & (ref["ViewLayer.Combined.G"] > 1e-6)
+    err = np.abs(r["rgba"][..., 1][lit] - ref["ViewLayer.Combined.G"][lit]) / ref["ViewLayer.Combined.G"][lit]
+    estimate = env["relative_error"][lit]
+    assert lit.sum() > 10000 and np.median(err) < 0.05, np.median(err)
+    assert np.median(err) < 1.5 * np.median(estimate) + 5e-3, (np.median(err), np.median(estimate))
+
+
+def test_shade_bad_input_names_the_argument():
+    g = {"normal": np.ones((4, 4, 3)), "position": np.zeros((4, 4, 3)), "material": np.ones((4, 4))}
+    scene = {"camera": {"position": [0, 0, 5]}, "lights": [{"type": "directional", "direction": [0, 0, 1], "irradiance": 1}],
+             "materials": {"1": {"ndf": "ggx"}}}
+    with pytest.raises(ValueError, match=r"gbuffer: unknown role 'normals'; expected one of: normal, position"):
+        facet.shade({"normals": g["normal"]}, scene)
+    with pytest.raises(ValueError, match=r"gbuffer\['normal'\]: expected shape \(height, width\) \+ \(3,\), not \(4, 4, 2\)"):
+        facet.shade({**g, "normal": np.ones((4, 4, 2))}, scene)
+    with pytest.raises(ValueError, match=r"gbuffer\['material'\]: \(4, 5\) differs"):
+        facet.shade({**g, "material": np.ones((4, 5))}, scene)
+    with pytest.raises(ValueError, match=r"gbuffer: the role 'normal' is required"):
+        facet.shade({"position": g["position"]}, scene)
+    with pytest.raises(ValueError, match=r"spp: 1 is out of range"):
+        facet.shade(g, scene, spp=1)
+    with pytest.raises(ValueError, match=r"env_method: 'exact' is unknown"):
+        facet.shade(g, scene, env_method="exact")
+    with pytest.raises(ValueError, match=r"alpha.*12.*expected a value in \[0, 10\]"):
+        facet.shade(g, {**scene, "materials": {"1": {"ndf": "ggx", "alpha": 12}}})
+    with pytest.raises(TypeError, match=r"gbuffer: expected an EXR path"):
+        facet.shade(42, scene)
+    with pytest.raises(Exception, match=r"nosuch\.exr"):
+        facet.shade("nosuch.exr", scene)
+
+
+def test_check_returns_the_report(tmp_path):
+    r = facet.check(model="ggx/smith-correlated", precision="float", integrals=False, report=tmp_path)
+    assert r["pass"] is True
+    assert (tmp_path / "check.json").exists() and (tmp_path / "check.md").exists()
+    assert json.loads((tmp_path / "check.json").read_text())["pass"] is True
+    with pytest.raises(ValueError, match=r"model 'nosuchmodel' matches no model; the reduced sweep has"):
+        facet.check(model="nosuchmodel")
+    with pytest.raises(ValueError, match=r"precision: 'half' is unknown"):
+        facet.check(precision="half")
