@@ -1,7 +1,8 @@
 """The Python package's cost, ratios in one process (this machine is shared and noisy):
     build/venv/bin/python bench/bench_python.py [--pairs 4194304] [--cli build/facet]
-- facet.eval on N pairs from NumPy (float32): wall time, against the kernel's own device time
-  in the same call (what bench_eval's kernel-only rate measures);
+- facet.eval on N pairs from NumPy (float32): wall time, into a new array and with out= (an
+  earlier result), against bench_eval's kernel-only rate measured here (the planes kernel on
+  resident buffers, its second launch) and the rows kernel's own device time;
 - the same pairs through `facet eval --csv` (process start, program build, CSV both ways);
 - a repeated call on 1,000 pairs with a warm Context: median wall time.
 """
@@ -38,20 +39,24 @@ def main():
     print(f"device: {ctx.device}")
     facet.eval(m, wi[:1000], wo[:1000], context=ctx)  # warm-up: the program builds
     ctx._c._planes_kernel_seconds(m._m, wi[:1000], wo[:1000])
-    wall, rows, planes = [], [], []
+    wall, wall_out, rows, planes = [], [], [], []
     for _ in range(5):
         t = time.perf_counter()
-        facet.eval(m, wi, wo, context=ctx)
+        f = facet.eval(m, wi, wo, context=ctx)
         wall.append(time.perf_counter() - t)
-        rows.append(ctx._c.eval_f32(m._m, wi, wo, False)[1])
+        t = time.perf_counter()
+        facet.eval(m, wi, wo, out=f, context=ctx)
+        wall_out.append(time.perf_counter() - t)
+        rows.append(ctx._c.eval_f32(m._m, wi, wo, False, None)[1])
         planes.append(ctx._c._planes_kernel_seconds(m._m, wi, wo))
-    best_wall, best_rows, best_planes = min(wall), min(rows), min(planes)
+    best_wall, best_out, best_rows, best_planes = min(wall), min(wall_out), min(rows), min(planes)
     rate = lambda s: f"{a.pairs / s * 1e-6:.1f} Meval/s"
     print(f"facet.eval, {a.pairs} pairs (ggx/smith/conductor, float32, best of 5):")
     print(f"  wall {best_wall * 1e3:.1f} ms = {rate(best_wall)}; its kernel (rows, in place) "
           f"{best_rows * 1e3:.1f} ms = {rate(best_rows)}")
     print(f"  bench_eval's kernel-only rate (planes on the device) {best_planes * 1e3:.1f} ms = {rate(best_planes)}")
-    print(f"  facet.eval wall / kernel-only rate: {best_planes / best_wall:.2f}x")
+    print(f"  facet.eval wall / kernel-only rate: {best_planes / best_wall:.2f}x (a new result array); "
+          f"{best_planes / best_out:.2f}x with out= an earlier result ({best_out * 1e3:.1f} ms)")
     small_wi, small_wo = wi[:1000], wo[:1000]
     times = []
     for _ in range(200):

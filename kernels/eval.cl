@@ -58,13 +58,10 @@ __kernel void facet_eval_terms_tail(FACET_EVAL_ARGS) {
   if (i < n) FACET_EVAL_PLANES(i, 1);
 }
 
-/* The offsets of y and z within a row (1 and 2) arrive as arguments. Written as constants,
- * clang's SLP pass fuses a row's adjacent loads into <2 x float> vector code before PoCL builds
- * the work-item loop, and the loop vectorizer then leaves the whole kernel scalar. nonfinite[i]
- * says whether pair i has a NaN or infinite component (the caller's input check, made here
- * where the pairs are read anyway). */
+/* nonfinite[i] says whether pair i has a NaN or infinite component (the caller's input check,
+ * made here where the pairs are read anyway). */
 #define FACET_EVAL_ROWS_ARGS \
-  __global const real *l, __global const real *v, uint y, uint z, __global uchar *nonfinite, FACET_EVAL_MODEL_ARGS
+  __global const real *l, __global const real *v, __global uchar *nonfinite, FACET_EVAL_MODEL_ARGS
 
 /* 1 when a component of a or b is NaN or infinite: x * 0 is NaN exactly then. One dependent
  * chain, not six tests: clang's SLP pass packs independent tests into a short vector, and the
@@ -80,12 +77,19 @@ FACET_INLINE int nonfinite_pair(v3 a, v3 b) {
 }
 
 FACET_INLINE void eval_rows(size_t i, int terms, FACET_EVAL_ROWS_ARGS) {
-  const v3 a = v3_make(l[3 * i], l[3 * i + y], l[3 * i + z]);
-  const v3 b = v3_make(v[3 * i], v[3 * i + y], v[3 * i + z]);
+  /* The offsets of y and z in a row, 1 and 2, written so that clang cannot see them: as literal
+   * constants, its SLP pass packs a row's adjacent loads into <2 x float> code before PoCL
+   * builds the work-item loop, and the loop vectorizer then leaves the whole kernel scalar.
+   * PoCL compiles the work-group function for a fixed local size, where they fold back to
+   * constants and the loop vectorizer reads the rows by wide loads and shuffles (as run-time
+   * arguments they became gathers, which took 1.7x the planes kernel's time). */
+  const uint one = get_local_size(0) != 0, two = one + one;
+  const v3 a = v3_make(l[3 * i], l[3 * i + one], l[3 * i + two]);
+  const v3 b = v3_make(v[3 * i], v[3 * i + one], v[3 * i + two]);
   nonfinite[i] = nonfinite_pair(a, b);
   eval_store(i, a, b, terms, FACET_EVAL_MODEL_PASS);
 }
-#define FACET_EVAL_ROWS_PASS l, v, y, z, nonfinite, FACET_EVAL_MODEL_PASS
+#define FACET_EVAL_ROWS_PASS l, v, nonfinite, FACET_EVAL_MODEL_PASS
 
 __kernel void facet_eval_rows(FACET_EVAL_ROWS_ARGS) { eval_rows(get_global_id(0), 0, FACET_EVAL_ROWS_PASS); }
 __kernel void facet_eval_rows_tail(FACET_EVAL_ROWS_ARGS) {

@@ -55,6 +55,7 @@ const std::set<std::string> kKnownScalar = {
 struct Outcome {
   bool vectorized = false;
   std::string reasons;
+  int gathers = 0;  // llvm.masked.gather calls
 };
 
 // What keeps a work-item loop scalar, read from its IR: calls that stayed calls (PoCL's loop
@@ -82,6 +83,7 @@ Outcome read_ir(const fs::path& bc) {
     if (l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) narrow = true;
     if (l.find(" switch ") != std::string::npos) branch_table = true;  // "loop contains a switch statement"
     if (std::regex_search(l, vector_divide)) divide = true;
+    if (l.find("@llvm.masked.gather") != std::string::npos) ++o.gathers;
     std::smatch m;
     if (std::regex_search(l, m, call)) {
       const std::string name = m[1].str();
@@ -234,11 +236,21 @@ void check_eval(EvalSet set, int part = 0) {
                             : std::vector<Precision>{Precision::Float}) {
     for (const Material& m : eval_materials(set, part)) {
       const std::string variant = fmt::format("eval {} {}", model_label(m), precision_name(p));
-      guard.record(variant, probe.run([&] {
+      auto kernels = probe.run([&] {
         for (bool terms : {false, true}) ev.run(m, d, {p, true, false, terms});
         launch_rows(ev, m, d, p, false);
         if (full()) launch_rows(ev, m, d, p, true);
-      }));
+      });
+      // A bulk eval kernel reads its pairs contiguously (planes, or rows by wide loads and
+      // shuffles) and its parameters once: a gather means a layout's reads were not recognized
+      // (kernels/eval.cl). The _tail kernels' bounds test makes every load a masked gather.
+      const auto tail = [](const std::string& k) { return k.size() > 5 && k.compare(k.size() - 5, 5, "_tail") == 0; };
+      for (auto& [kernel, o] : kernels)
+        if (o.gathers > 0 && !tail(kernel)) {
+          o.vectorized = false;
+          o.reasons += fmt::format("{}{} gathers", o.reasons.empty() ? "" : ", ", o.gathers);
+        }
+      guard.record(variant, kernels);
     }
   }
   guard.expect_clean();

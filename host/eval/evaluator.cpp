@@ -68,9 +68,8 @@ Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs,
     if (tail ? bulk == pairs.n : bulk == 0) continue;
     cl::Kernel kernel(program, (tail ? name + "_tail" : name).c_str());
     cl_uint a = 0;
-    if (pairs.rows_layout) {  // l, v, the offsets of y and z in a row, the flags
+    if (pairs.rows_layout) {
       kernel.setArg(a++, pairs.l[0]), kernel.setArg(a++, pairs.v[0]);
-      kernel.setArg(a++, cl_uint(1)), kernel.setArg(a++, cl_uint(2));
       kernel.setArg(a++, pairs.nonfinite);
     } else {
       for (const auto& b : pairs.l) kernel.setArg(a++, b);

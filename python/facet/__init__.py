@@ -128,12 +128,14 @@ def _same_shape(names, leads):
         raise ValueError(f"{' and '.join(names)}: expected the same shape, not {shapes}")
 
 
-def eval(material, wi, wo, terms=False, precision="float", context=None):
+def eval(material, wi, wo, terms=False, precision="float", out=None, context=None):
     """f(wi, wo) per channel, shape (..., 3) (the BRDF, not times cos θ). With terms=True, a
     dict of f, D, G1_wo, G1_wi, G (shape (...)) and F (..., 3). precision: "float" or "double"
     (the kernels' precision; needs cl_khr_fp64). The result has the inputs' dtype (float64 when
     they differ). C-contiguous inputs of the kernels' precision are read in place; the results
-    are views of channel-major storage (np.ascontiguousarray gives C order)."""
+    are views of channel-major storage (np.ascontiguousarray gives C order). out: an earlier
+    result of the same shape and dtype (without terms) to write into, which saves allocating
+    and first touching new memory on repeated calls."""
     if precision not in ("float", "double"):
         raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
     li, lead_i = _directions("wi", wi, check_finite=False)
@@ -141,13 +143,25 @@ def eval(material, wi, wo, terms=False, precision="float", context=None):
     _same_shape(("wi", "wo"), (lead_i, lead_o))
     dtype = _np.float64 if _np.float64 in (li.dtype, vo.dtype) else _np.float32
     kernel = _np.float64 if precision == "double" else _np.float32
+    into = None
+    if out is not None:
+        if terms:
+            raise ValueError("out: only without terms")
+        if not isinstance(out, _np.ndarray) or out.shape != lead_i + (3,) or out.dtype != kernel:
+            got = f"{out.shape} {out.dtype}" if isinstance(out, _np.ndarray) else type(out).__name__
+            raise ValueError(f"out: expected a {_np.dtype(kernel).name} array of shape {lead_i + (3,)}, not {got}")
+        into = _np.moveaxis(out, -1, 0).reshape(3, -1)  # a view when out is channel-major
+        if not _np.shares_memory(into, out) or not into.flags.c_contiguous:
+            raise ValueError("out: expected channel-major storage, as eval returns it (an earlier result)")
     ctx = (context or default_context())._c
     run = ctx.eval_f64 if kernel == _np.float64 else ctx.eval_f32
     planes, _, bad = run(_material(material), _np.ascontiguousarray(li, kernel), _np.ascontiguousarray(vo, kernel),
-                         bool(terms))
+                         bool(terms), into)
     if bad >= 0:  # the kernel flags rows with a NaN or an infinity
         name, arr = ("wi", li) if not _np.all(_np.isfinite(li[bad])) else ("wo", vo)
         raise _nonfinite(name, arr.reshape(lead_i + (3,)))
+    if out is not None:
+        return out
     planes = planes.astype(dtype, copy=False)
 
     def view(name):

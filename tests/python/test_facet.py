@@ -105,6 +105,25 @@ def test_shapes_and_dtypes():
     assert facet.eval(m, np.zeros((0, 3)), np.zeros((0, 3))).shape == (0, 3)
 
 
+def test_eval_into_an_earlier_result():
+    wi, wo = some_pairs(1000, seed=3)
+    m = facet.Material(ndf="beckmann", masking="smith-walter", fresnel="conductor", alpha=0.2)
+    wi32, wo32 = wi.astype(np.float32).reshape(10, 100, 3), wo.astype(np.float32).reshape(10, 100, 3)
+    f = facet.eval(m, wi32, wo32)
+    expected = f.copy()
+    g = facet.eval(m, wo32, wi32)  # reciprocity: the same values, written into f's memory
+    f[...] = -1
+    assert facet.eval(m, wo32, wi32, out=f) is f
+    np.testing.assert_array_equal(f, g)
+    np.testing.assert_allclose(f, expected, rtol=1e-5)
+    with pytest.raises(ValueError, match=r"out: expected a float32 array of shape \(10, 100, 3\)"):
+        facet.eval(m, wi32, wo32, out=np.zeros((10, 100, 3)))
+    with pytest.raises(ValueError, match=r"out: expected channel-major storage"):
+        facet.eval(m, wi32, wo32, out=np.zeros((10, 100, 3), np.float32))
+    with pytest.raises(ValueError, match=r"out: only without terms"):
+        facet.eval(m, wi32, wo32, terms=True, out=f)
+
+
 def test_bad_input_names_the_argument():
     m = facet.Material()
     with pytest.raises(ValueError, match=r"wi: expected an array of shape \(\.\.\., 3\)"):
