@@ -76,9 +76,9 @@ struct Context {
   // The eval kernels' output planes, (planes, n): f_r, f_g, f_b, or with terms the
   // FACET_TERM_LIST planes (D, G1(wo), G1(wi), G, F_r, F_g, F_b, f_r, f_g, f_b), wi = l, wo = v,
   // T the kernels' precision. The kernel reads the (n, 3) rows and writes the result where they
-  // lie (CL_MEM_USE_HOST_PTR), or into the caller's array: on a CPU device nothing is copied, and
-  // with `into` no new memory is touched either. Returns (planes, device
-  // seconds, the first row with a NaN or infinite component or -1).
+  // lie (CL_MEM_USE_HOST_PTR), or into the caller's array: on a CPU device nothing is copied,
+  // and with `into` no new memory is touched either. Returns (planes, device seconds, the first
+  // row with a NaN or infinite component or -1).
   template <typename T>
   py::tuple eval(const Material& m_in, const Array<T>& wi, const Array<T>& wo, bool terms, py::object into) {
     const Material m = ready(m_in);
@@ -89,8 +89,10 @@ struct Context {
     // into: the caller's (planes, n) C-contiguous array of T (facet.eval's out=), or None.
     py::array_t<T> out = into.is_none() ? py::array_t<T>(std::vector<py::ssize_t>{planes, py::ssize_t(n)})
                                         : into.cast<py::array_t<T>>();
-    if (out.ndim() != 2 || out.shape(0) != planes || size_t(out.shape(1)) != n || !(out.flags() & py::array::c_style))
-      throw std::invalid_argument("out: expected channel-major storage of the result's shape");
+    // The cast makes a copy for another dtype or layout, and the result would then be lost.
+    if ((!into.is_none() && out.ptr() != into.ptr()) || out.ndim() != 2 || out.shape(0) != planes ||
+        size_t(out.shape(1)) != n || !(out.flags() & py::array::c_style))
+      throw std::invalid_argument("out: expected channel-major storage of the result's shape and the kernels' dtype");
     if (n == 0) return py::make_tuple(out, 0.0, -1);
     std::vector<unsigned char> nonfinite(n);
     EvalOptions o;
