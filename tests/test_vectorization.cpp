@@ -206,6 +206,18 @@ class Guard {
   std::string scalar_, now_vectorized_, listed_;
 };
 
+// For kernels that read only contiguous data (eval's: planes, or rows by wide loads and
+// shuffles) and their parameters once: a gather in a bulk kernel means those reads were not
+// recognized (kernels/eval.cl). The _tail kernels' bounds test makes every load a masked gather.
+void fail_gathers(std::map<std::string, Outcome>& kernels) {
+  for (auto& [kernel, o] : kernels) {
+    const bool tail = kernel.size() > 5 && kernel.compare(kernel.size() - 5, 5, "_tail") == 0;
+    if (o.gathers == 0 || tail) continue;
+    o.vectorized = false;
+    o.reasons += fmt::format("{}{} gathers", o.reasons.empty() ? "" : ", ", o.gathers);
+  }
+}
+
 // The rows layout (the Python package's, kernels/eval.cl): the pairs of d as (n, 3) rows in the
 // precision, read in place.
 void launch_rows(Evaluator& ev, const Material& m, const Directions& d, Precision p, bool terms) {
@@ -241,15 +253,7 @@ void check_eval(EvalSet set, int part = 0) {
         launch_rows(ev, m, d, p, false);
         if (full()) launch_rows(ev, m, d, p, true);
       });
-      // A bulk eval kernel reads its pairs contiguously (planes, or rows by wide loads and
-      // shuffles) and its parameters once: a gather means a layout's reads were not recognized
-      // (kernels/eval.cl). The _tail kernels' bounds test makes every load a masked gather.
-      const auto tail = [](const std::string& k) { return k.size() > 5 && k.compare(k.size() - 5, 5, "_tail") == 0; };
-      for (auto& [kernel, o] : kernels)
-        if (o.gathers > 0 && !tail(kernel)) {
-          o.vectorized = false;
-          o.reasons += fmt::format("{}{} gathers", o.reasons.empty() ? "" : ", ", o.gathers);
-        }
+      fail_gathers(kernels);
       guard.record(variant, kernels);
     }
   }
@@ -319,18 +323,22 @@ TEST(Vectorization, SampleKernelsEveryNdfAndSampler) {
   Guard guard;
   Drawer drawer(runtime(), programs());
   const size_t n = 333;  // two work-groups and a tail
-  std::vector<float> ox(n, 0.5f), oy(n, 0.1f), oz(n, 0.86f), u1(n), u2(n);
-  for (size_t i = 0; i < n; ++i) u1[i] = float(i) / n, u2[i] = float((i * 37) % n) / n;
-  const float* o[3] = {ox.data(), oy.data(), oz.data()};
-  const float* l[3] = {oy.data(), ox.data(), oz.data()};
+  std::vector<float> o, l, u, out(4 * n);
+  for (size_t i = 0; i < n; ++i) {
+    o.insert(o.end(), {0.5f, 0.1f, 0.86f});
+    l.insert(l.end(), {0.1f, 0.5f, 0.86f});
+    u.insert(u.end(), {float(i) / n, float((i * 37) % n) / n});
+  }
   for (int k = 0; k < FACET_NDF_COUNT; ++k)
-    for (const char* s : {"uniform", "cosine", "ndf", "vndf"}) {
+    for (const std::string& s : draw_sampler_names()) {
       Material m;
       m.ndf = facet_ndf(k), m.masking = FACET_NDF_IS_LOBE(k) ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED;
       const facet_sampler sampler = parse_draw_sampler(s);
+      // Not fail_gathers: the uniform and cosine samplers read only z of a row, a strided
+      // gather of one float a row.
       guard.record(fmt::format("sample {} {}", ndf_name(m.ndf), s), probe.run([&] {
-        drawer.draw(m, sampler, n, o, u1.data(), u2.data());
-        drawer.pdf(m, sampler, n, o, l);
+        drawer.draw(m, sampler, n, o.data(), u.data(), out.data());
+        drawer.pdf(m, sampler, n, o.data(), l.data(), out.data());
       }));
     }
   guard.expect_clean();

@@ -29,35 +29,32 @@ facet_sampler parse_draw_sampler(const std::string& name) {
   throw std::invalid_argument(fmt::format("'{}' is unknown; expected one of: {}", name, fmt::join(draw_sampler_names(), ", ")));
 }
 
-DrawResult Drawer::draw(const Material& m, facet_sampler s, size_t n, const float* const o[3], const float* u1,
-                        const float* u2) {
-  const float* const a[3] = {u1, u2, u1};
-  return launch("facet_draw", 4, m, s, n, o, a);
+double Drawer::draw(const Material& m, facet_sampler s, size_t n, const float* o, const float* u, float* out) {
+  return launch("facet_draw", 4, m, s, n, o, u, 2, out);
 }
 
-DrawResult Drawer::pdf(const Material& m, facet_sampler s, size_t n, const float* const o[3], const float* const l[3]) {
-  return launch("facet_pdf", 1, m, s, n, o, l);
+double Drawer::pdf(const Material& m, facet_sampler s, size_t n, const float* o, const float* l, float* out) {
+  return launch("facet_pdf", 1, m, s, n, o, l, 3, out);
 }
 
-DrawResult Drawer::launch(const char* name, int planes, const Material& m, facet_sampler s, size_t n,
-                          const float* const o[3], const float* const a[3]) {
+double Drawer::launch(const char* name, int planes, const Material& m, facet_sampler s, size_t n, const float* o,
+                      const float* in, int in_width, float* out) {
   validate(m);
+  if (n == 0) return 0;
   const ResolvedMaterial rm = resolve(m);
-  DrawResult r;
-  r.n = n;
-  r.planes.assign(size_t(planes) * n, 0.0f);
-  if (n == 0) return r;
   ProgramKey key;
   key.source = "sample.cl";
   key.defines = model_defines(m);
   key.defines.push_back({"FACET_SAMPLER", std::to_string(int(s))});
   const cl::Program& program = cache_.get(key);
-  auto input = [&](const float* p) {
-    return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, n * sizeof(float), const_cast<float*>(p));
+  auto rows = [&](const float* p, int width) {
+    return cl::Buffer(rt_.context, CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, n * size_t(width) * sizeof(float),
+                      const_cast<float*>(p));
   };
-  const cl::Buffer ob[3] = {input(o[0]), input(o[1]), input(o[2])}, ab[3] = {input(a[0]), input(a[1]), input(a[2])};
+  const cl::Buffer ob = rows(o, 3), ib = rows(in, in_width);
   const cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), Precision::Float);
-  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, r.planes.size() * sizeof(float));
+  const size_t bytes = size_t(planes) * n * sizeof(float);
+  cl::Buffer result(rt_.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, bytes, out);
   // Whole work-groups to the bulk kernel, the rest to the _tail kernel (kernels/eval.cl says why).
   const size_t local = std::min<size_t>(128, rt_.info.max_work_group), bulk = n / local * local;
   std::vector<cl::Event> events;
@@ -68,17 +65,21 @@ DrawResult Drawer::launch(const char* name, int planes, const Material& m, facet
     k.setArg(i++, params);
     k.setArg(i++, int(m.ndf));
     k.setArg(i++, int(s));
-    for (const auto& b : ob) k.setArg(i++, b);
-    for (const auto& b : ab) k.setArg(i++, b);
+    k.setArg(i++, ob);
+    k.setArg(i++, ib);
     k.setArg(i++, cl_uint(n));
-    k.setArg(i++, out);
+    k.setArg(i++, result);
     events.emplace_back();
     rt_.queue.enqueueNDRangeKernel(k, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
                                    cl::NDRange(local), nullptr, &events.back());
   }
-  rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, r.planes.size() * sizeof(float), r.planes.data());
-  for (const auto& e : events) r.seconds += event_seconds(e);
-  return r;
+  // Mapping makes the device's writes visible in the host memory (a no-op on a CPU device).
+  void* mapped = rt_.queue.enqueueMapBuffer(result, CL_TRUE, CL_MAP_READ, 0, bytes);
+  rt_.queue.enqueueUnmapMemObject(result, mapped);
+  rt_.queue.finish();
+  double seconds = 0;
+  for (const auto& e : events) seconds += event_seconds(e);
+  return seconds;
 }
 
 }  // namespace facet

@@ -15,25 +15,20 @@ namespace facet {
 facet_sampler parse_draw_sampler(const std::string& name);
 std::vector<std::string> draw_sampler_names();  // those it takes, in FACET_SAMPLER_LIST order
 
-// Structure of arrays, n values each.
-struct DrawResult {
-  size_t n = 0;
-  std::vector<float> planes;  // draw: l.x, l.y, l.z, density; pdf: density
-  double seconds = 0;         // device time
-};
-
+// Rows in, planes out, all used in place (CL_MEM_USE_HOST_PTR: the caller keeps them alive until
+// the call returns): views o and directions l are n rows x y z, points u n rows u1 u2.
 class Drawer {
  public:
   Drawer(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
-  // Validates the material (std::invalid_argument), then draws l at each view o from (u1, u2).
-  DrawResult draw(const Material& m, facet_sampler s, size_t n, const float* const o[3], const float* u1,
-                  const float* u2);
-  // The density per solid angle of each l at its view o (0 below either horizon).
-  DrawResult pdf(const Material& m, facet_sampler s, size_t n, const float* const o[3], const float* const l[3]);
+  // Validates the material (std::invalid_argument), then draws l at each view o from u: out holds
+  // 4 planes of n, l.x, l.y, l.z and the density. Returns the device seconds.
+  double draw(const Material& m, facet_sampler s, size_t n, const float* o, const float* u, float* out);
+  // The density per solid angle of each l at its view o (0 below either horizon): out holds n.
+  double pdf(const Material& m, facet_sampler s, size_t n, const float* o, const float* l, float* out);
 
  private:
-  DrawResult launch(const char* kernel, int planes, const Material& m, facet_sampler s, size_t n,
-                    const float* const o[3], const float* const a[3]);
+  double launch(const char* kernel, int planes, const Material& m, facet_sampler s, size_t n, const float* o,
+                const float* in, int in_width, float* out);
   Runtime& rt_;
   ProgramCache& cache_;
 };

@@ -184,8 +184,8 @@ def _sampler(sampler):
 def sample(material, wo, u, sampler="vndf", context=None):
     """Directions wi drawn at views wo from points u in [0, 1)², by one of the samplers of
     `facet integrate` (uniform, cosine, ndf, vndf: GGX's visible normals), with their density
-    per solid angle: (wi (..., 3), pdf (...)), float32. A point that draws no direction above
-    the horizon gives wi = 0 and pdf = 0."""
+    per solid angle: (wi (..., 3), pdf (...)), float32 (wi a view of channel-major storage, as
+    eval's results). A point that draws no direction above the horizon gives wi = 0 and pdf = 0."""
     _sampler(sampler)
     vo, lead_o = _directions("wo", wo, _np.float32)
     uu, lead_u = _directions("u", u, _np.float32, width=2)
@@ -193,8 +193,8 @@ def sample(material, wo, u, sampler="vndf", context=None):
         raise ValueError(f"wo and u: expected the same leading shape, not wo {lead_o + (3,)}, u {lead_u + (2,)}")
     if uu.size and (uu.min() < 0 or uu.max() > 1):
         raise ValueError("u: expected values in [0, 1]")
-    wi, p = (context or default_context())._c.sample(_material(material), sampler, vo, uu)
-    return wi.reshape(lead_o + (3,)), p.reshape(lead_o)
+    planes = (context or default_context())._c.sample(_material(material), sampler, vo, uu)
+    return _np.moveaxis(planes[:3].reshape((3,) + lead_o), 0, -1), planes[3].reshape(lead_o)
 
 
 def pdf(material, wo, wi, sampler="vndf", context=None):

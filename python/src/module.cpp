@@ -32,30 +32,6 @@ namespace {
 template <typename T>
 using Array = py::array_t<T, py::array::c_style | py::array::forcecast>;
 
-// The columns of an (n, k) array as k planes of float (the kernels' structure of arrays).
-template <typename T>
-std::vector<std::vector<T>> planes_of(const Array<T>& a, int k) {
-  const size_t n = size_t(a.shape(0));
-  std::vector<std::vector<T>> p(static_cast<size_t>(k));
-  for (auto& plane : p) plane.resize(n);
-  const T* src = a.data();
-  for (size_t i = 0; i < n; ++i)
-    for (int c = 0; c < k; ++c) p[size_t(c)][i] = src[i * size_t(k) + size_t(c)];
-  return p;
-}
-
-// k planes of n values as an (n, k) array (k = 1: shape (n,)).
-template <typename T, typename S>
-py::array_t<T> array_of(const S* planes, size_t n, int k) {
-  const std::vector<py::ssize_t> shape = k == 1 ? std::vector<py::ssize_t>{py::ssize_t(n)}
-                                                : std::vector<py::ssize_t>{py::ssize_t(n), py::ssize_t(k)};
-  py::array_t<T> out(shape);
-  T* dst = out.mutable_data();
-  for (size_t i = 0; i < n; ++i)
-    for (int c = 0; c < k; ++c) dst[i * size_t(k) + size_t(c)] = T(planes[size_t(c) * n + i]);
-  return out;
-}
-
 struct Context {
   explicit Context(const std::string& device) : session(device), evaluator(session.rt, session.cache),
                                                  drawer(session.rt, session.cache),
@@ -134,31 +110,25 @@ struct Context {
     return ev.seconds();
   }
 
-  py::tuple sample(const Material& m, const std::string& sampler, const Array<float>& wo, const Array<float>& u) {
+  // Directions drawn at views wo (n, 3) from points u (n, 2), both read in place: (4, n) planes
+  // l.x, l.y, l.z, density.
+  py::array_t<float> sample(const Material& m, const std::string& sampler, const Array<float>& wo, const Array<float>& u) {
     const facet_sampler s = parse_draw_sampler(sampler);
     const size_t n = size_t(wo.shape(0));
-    const auto o = planes_of<float>(wo, 3), uv = planes_of<float>(u, 2);
-    const float* op[3] = {o[0].data(), o[1].data(), o[2].data()};
-    DrawResult r;
-    {
-      py::gil_scoped_release nogil;
-      r = drawer.draw(m, s, n, op, uv[0].data(), uv[1].data());
-    }
-    return py::make_tuple(array_of<float>(r.planes.data(), n, 3), array_of<float>(r.planes.data() + 3 * n, n, 1));
+    py::array_t<float> out(std::vector<py::ssize_t>{4, py::ssize_t(n)});
+    py::gil_scoped_release nogil;
+    drawer.draw(m, s, n, wo.data(), u.data(), out.mutable_data());
+    return out;
   }
 
+  // The density of directions wi at views wo, (n, 3) rows both, read in place: (n,).
   py::array_t<float> pdf(const Material& m, const std::string& sampler, const Array<float>& wo, const Array<float>& wi) {
     const facet_sampler s = parse_draw_sampler(sampler);
     const size_t n = size_t(wo.shape(0));
-    const auto o = planes_of<float>(wo, 3), l = planes_of<float>(wi, 3);
-    const float* op[3] = {o[0].data(), o[1].data(), o[2].data()};
-    const float* lp[3] = {l[0].data(), l[1].data(), l[2].data()};
-    DrawResult r;
-    {
-      py::gil_scoped_release nogil;
-      r = drawer.pdf(m, s, n, op, lp);
-    }
-    return array_of<float>(r.planes.data(), n, 1);
+    py::array_t<float> out(std::vector<py::ssize_t>{py::ssize_t(n)});
+    py::gil_scoped_release nogil;
+    drawer.pdf(m, s, n, wo.data(), wi.data(), out.mutable_data());
+    return out;
   }
 
   // The fields of `facet integrate --json`, as JSON text.
