@@ -231,8 +231,9 @@ def integrate(material, quantity="albedo", theta=0.0, method="quadrature", sampl
 
 
 def read_exr(path):
-    """Every channel of an EXR (every subimage) as {name: (height, width) float32}, row 0 at the
-    top: to build a G-buffer dict for shade, or to compare with a renderer's passes."""
+    """Every channel of an EXR's first part as {name: (height, width) float32}, row 0 at the
+    top: to build a G-buffer dict for shade, or to compare with a renderer's passes (shade
+    itself searches every part of a file)."""
     return _facet.read_exr(_os.fspath(path))
 
 
