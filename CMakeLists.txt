@@ -11,7 +11,19 @@ endif()
 option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FACET_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FACET_BUILD_CLI "Build the command-line program build/facet" ON)
-option(FACET_BUILD_PYTHON "Build the Python extension facet._facet (pybind11)" OFF)
+option(FACET_BUILD_PYTHON "Build the Python extension facet._facet (pybind11)" ON)
+# The Python package's wheel from a module the main build made (python/CMakeLists.txt): nothing
+# else is configured or built.
+set(FACET_PREBUILT_MODULE "" CACHE FILEPATH "A built facet._facet module for the wheel to take")
+if(FACET_PREBUILT_MODULE)
+  add_subdirectory(python)
+  return()
+endif()
+# Debian's python3 (the one scripts/python_test.sh makes its venv from), not another on PATH: the
+# module is built for one interpreter's ABI.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
 
 find_package(OpenCL REQUIRED)
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4, which only exists with
@@ -28,7 +40,8 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 
 # --- Kernels embedded into the binary, includes resolved -------------------------------------
 file(GLOB_RECURSE FACET_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
-set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl sample.cl shade.cl shade_env.cl shade_prefiltered.cl prefilter.cl)
+set(FACET_KERNEL_PROGRAMS eval.cl integrate.cl reduce.cl sample.cl shade.cl environment/reference.cl environment/prefiltered.cl
+  environment/prefilter.cl)
 add_executable(facet_embed host/cl/embed_tool.cpp)
 set(FACET_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
@@ -42,8 +55,10 @@ add_custom_command(
 add_library(facet_core STATIC
   host/cl/runtime.cpp
   host/cl/program_cache.cpp
+  host/cl/launch.cpp
   host/model/material.cpp
   host/model/resolved.cpp
+  host/model/fields.cpp
   host/model/gaussian_c.cpp
   host/truth/brdf.cpp
   host/truth/reference.cpp
@@ -64,16 +79,29 @@ add_library(facet_core STATIC
   host/report/html.cpp
   host/report/env_report.cpp
   host/report/integrate_output.cpp
+  host/report/material_output.cpp
   host/shade/gbuffer.cpp
   host/shade/scene.cpp
+  host/shade/plan.cpp
+  host/shade/inputs.cpp
+  host/shade/lights.cpp
+  host/shade/surface.cpp
   host/shade/shader.cpp
-  host/shade/environment.cpp
-  host/shade/env_estimator.cpp
-  host/shade/prefilter.cpp
-  host/shade/env_prefiltered.cpp
-  host/shade/batch.cpp
   host/shade/demo.cpp
-  host/shade/sky.cpp
+  host/environment/types.cpp
+  host/environment/map.cpp
+  host/environment/cache.cpp
+  host/environment/precompute.cpp
+  host/environment/reference.cpp
+  host/environment/prefiltered.cpp
+  host/environment/light.cpp
+  host/environment/sky.cpp
+  host/batch/frames.cpp
+  host/batch/resume.cpp
+  host/batch/frame_report.cpp
+  host/batch/encode.cpp
+  host/batch/pipeline.cpp
+  host/report/shade_json.cpp
   host/check/stability.cpp
   host/check/stiff_integrals.cpp
   host/check/tolerance_sweep.cpp

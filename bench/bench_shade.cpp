@@ -22,11 +22,11 @@
 #include "cl/session.h"
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
-#include "shade/batch.h"
+#include "batch/pipeline.h"
 #include "integrate/integrator.h"
 #include "shade/demo.h"
-#include "shade/prefilter.h"
-#include "shade/sky.h"
+#include "environment/precompute.h"
+#include "environment/sky.h"
 
 using namespace facet;
 namespace fs = std::filesystem;
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
   auto env_kernel = [&](const ShadeOptions& o) {
     shader.shade(lit, gb, o);  // warm-up: build, precomputation
     double best = 1e30;
-    for (int k = 0; k < 3; ++k) best = std::min(best, shader.shade(lit, gb, o).env_seconds);
+    for (int k = 0; k < 3; ++k) best = std::min(best, shader.shade(lit, gb, o).environment->seconds);
     return best;
   };
   ShadeOptions pf_opts, ref_opts;

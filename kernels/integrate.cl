@@ -1,6 +1,7 @@
 /* Hemisphere integration: one point per work-item, a contribution c = w · integrand / pdf, and
- * a work-group reduction of c and c² (per channel) in local memory; facet_reduce then sums the
- * group partials of each segment. Quantities, points and samplers: shared/model.h. The model is
+ * a work-group reduction of c and c² (per channel) in local memory; facet_reduce (reduce.cl, a
+ * program of its own: it depends on the precision alone) then sums the group partials of each
+ * segment. Quantities, points and samplers: shared/model.h. The model is
  * specialized as in eval.cl (specialize.h); quantity, points and sampler likewise when
  * FACET_QUANTITY, FACET_POINTS, FACET_SAMPLER are defined. */
 #include "brdf.h"
@@ -121,24 +122,6 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
   }
   if (idx >= count) c = rgb_splat(R(0.0));
   group_reduce(scratch, c, partials);
-}
-
-/* Sums the group partials (6 values each) of one segment per work-group: segment s covers
- * groups [s·per_segment, (s + 1)·per_segment). out receives 6 values per segment. */
-__kernel void facet_reduce(__global const real* partials, uint per_segment, __local real* scratch,
-                           __global real* out) {
-  const uint lid = get_local_id(0), n = get_local_size(0), seg = get_group_id(0);
-  real acc[6] = {R(0.0), R(0.0), R(0.0), R(0.0), R(0.0), R(0.0)};
-  for (uint g = lid; g < per_segment; g += n)
-    for (int k = 0; k < 6; ++k) acc[k] += partials[(seg * per_segment + g) * 6 + k];
-  for (int k = 0; k < 6; ++k) scratch[k * n + lid] = acc[k];
-  barrier(CLK_LOCAL_MEM_FENCE);
-  for (uint stride = n / 2; stride > 0; stride /= 2) {
-    if (lid < stride)
-      for (int k = 0; k < 6; ++k) scratch[k * n + lid] += scratch[k * n + lid + stride];
-    barrier(CLK_LOCAL_MEM_FENCE);
-  }
-  if (lid < 6) out[seg * 6 + lid] = scratch[lid * n];
 }
 
 /* Directions for the χ² tests of the samplers (tests/test_samplers.cpp): out holds 4 planes of

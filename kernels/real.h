@@ -35,14 +35,13 @@ typedef float real;
 #endif
 #define FACET_INV_SQRT_PI R(0.564189583547756286948)
 
-/* A 3-vector of scalars. PoCL vectorizes across work-items; OpenCL's float3 type blocks that
- * (docs/pocl.md), while a struct of scalars is split into registers by the compiler. The unused
- * pad_ makes each struct larger than 16 bytes, so that the x86-64 calling convention passes and
- * returns it in memory: at 12 bytes it travels as { <2 x float>, float }, and a select or phi of
- * that pair (rgb_splat on one branch, a sum on the other) is a <2 x float> operation that keeps
- * the work-item loop scalar. Nothing stores these structs: the pad costs nothing once inlined. */
-typedef struct { real x, y, z, pad_[2]; } v3;
-typedef struct { real r, g, b, pad_[2]; } rgb;
+#include "codegen.h"
+
+/* A 3-vector of scalars, and a colour. PoCL vectorizes across work-items; OpenCL's float3 type
+ * blocks that (docs/pocl.md), while a struct of scalars is split into registers by the compiler
+ * (padded: codegen.h). */
+typedef struct { real x, y, z; FACET_PAD3; } v3;
+typedef struct { real r, g, b; FACET_PAD3; } rgb;
 
 FACET_FN v3 v3_make(real x, real y, real z) { v3 a; a.x = x; a.y = y; a.z = z; return a; }
 /* Sums of products as fma chains: PoCL 3.1 runs LLVM's SLP vectorizer before it builds the
@@ -55,21 +54,6 @@ FACET_FN rgb rgb_scale(rgb c, real s) { return rgb_make(c.r * s, c.g * s, c.b * 
 FACET_FN rgb rgb_add(rgb a, rgb b) { return rgb_make(a.r + b.r, a.g + b.g, a.b + b.b); }
 
 FACET_FN real sqr(real x) { return x * x; }
-
-/* a b, as an fma with a zero addend (equal to a b but for the sign of a zero product). PoCL 3.1's
- * early SLP pass pairs the two operands of any binary operator whose subtrees look alike (the
- * NDF's 1/(π αx αy e²) against the map's t_max/(1 − t)²) into <2 x float>, which then keeps the
- * work-item loop scalar (docs/pocl.md); an fma's operands are never paired. */
-FACET_FN real mul_unpaired(real a, real b) { return fma(a, b, R(0.0)); }
-
-/* fmax(x, c) for c > 0, to the bit, for every x but NaN (kept as NaN), by the integer order of
- * IEEE bit patterns (every negative float is a negative integer). For the second of a pair of
- * clamps, n·v beside n·l: two fmax would be the isomorphic pair that the SLP pass packs. */
-#if defined(FACET_DOUBLE) && FACET_DOUBLE
-FACET_FN real fmax_bits(real x, real c) { return as_double(max(as_long(x), as_long(c))); }
-#else
-FACET_FN real fmax_bits(real x, real c) { return as_float(max(as_int(x), as_int(c))); }
-#endif
 
 /* Terms that can leave the normal range before the BRDF does are computed times 2^64 ("scaled"):
  * an exponential lobe at grazing can be subnormal while D · G/(4 n·l n·v) is not (V <= 2.5e17).

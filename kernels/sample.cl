@@ -2,7 +2,8 @@
  * at views o into directions l and their densities, facet_pdf gives the density of given
  * directions l. The inputs are rows read in place (C-ordered NumPy arrays: o and l (n, 3), u
  * (n, 2)); the outputs are planes. Programs are specialized by specialize.h's defines (the NDF)
- * and by FACET_SAMPLER. Bulk and tail kernels as in eval.cl. */
+ * and by FACET_SAMPLER. Bulk and tail entry points: launch.h. */
+#include "launch.h"
 #include "sampling/draw.h"
 #include "specialize.h"
 
@@ -17,11 +18,6 @@
   __constant real *params, int ndf, int sampler, __global const real *o, __global const real *in, \
       uint n, __global real *restrict out
 #define FACET_DRAW_PASS params, ndf, sampler, o, in, n, out
-
-/* A row's second and third offsets, 1 and 2, hidden from clang's SLP pass as in eval.cl. */
-#define FACET_ROW_OFFSETS                         \
-  const uint one = get_local_size(0) != 0, two = one + one
-#define FACET_ROW3(p, i) v3_make((p)[3 * (i)], (p)[3 * (i) + one], (p)[3 * (i) + two])
 
 /* out: l (3 planes of n), then its density. A view below the horizon gets l = 0 and density 0. */
 FACET_INLINE void draw_at(size_t i, FACET_DRAW_ARGS) {
@@ -44,13 +40,7 @@ FACET_INLINE void pdf_at(size_t i, FACET_DRAW_ARGS) {
   out[i] = draw_pdf(FACET_SAMPLER_ID, FACET_NDF_ID, facet_lobe_from_params(params), FACET_ROW3(in, i), FACET_ROW3(o, i));
 }
 
-__kernel void facet_draw(FACET_DRAW_ARGS) { draw_at(get_global_id(0), FACET_DRAW_PASS); }
-__kernel void facet_draw_tail(FACET_DRAW_ARGS) {
-  const size_t i = get_global_id(0);
-  if (i < n) draw_at(i, FACET_DRAW_PASS);
-}
-__kernel void facet_pdf(FACET_DRAW_ARGS) { pdf_at(get_global_id(0), FACET_DRAW_PASS); }
-__kernel void facet_pdf_tail(FACET_DRAW_ARGS) {
-  const size_t i = get_global_id(0);
-  if (i < n) pdf_at(i, FACET_DRAW_PASS);
-}
+#define FACET_DRAW_AT(gid, indexed) draw_at(gid, FACET_DRAW_PASS)
+#define FACET_PDF_AT(gid, indexed) pdf_at(gid, FACET_DRAW_PASS)
+FACET_BULK_TAIL(facet_draw, FACET_DRAW_ARGS, n, FACET_DRAW_AT)
+FACET_BULK_TAIL(facet_pdf, FACET_DRAW_ARGS, n, FACET_PDF_AT)

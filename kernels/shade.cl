@@ -4,6 +4,7 @@
  * A specialized build (specialize.h) fixes the model of every material (FACET_NDF etc.), the
  * channels present (FACET_CHANNELS), the light count (FACET_LIGHT_COUNT) and the light types
  * (FACET_LIGHT_TYPES, bits 1 << FACET_LIGHT_*). */
+#include "launch.h"
 #include "surface.h"
 
 #ifdef FACET_LIGHT_COUNT
@@ -21,22 +22,18 @@ FACET_FN void aov_put(__global float* aov, uint n, size_t i, int plane, real v, 
   aov[plane * n + i] = lit ? (float)v : 0.0f;
 }
 
-#define FACET_SHADE_ARGS                                                                             \
-  __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,     \
-      __constant int *models, int n_materials, __constant real *lights, int n_lights, real cx, real cy, \
-      real cz, uint n, __global const uint *index, uint count, int indexed, __global float *restrict out,  \
+#define FACET_SHADE_ARGS                                                                        \
+  FACET_SURFACE_ARGS, __constant real *lights, int n_lights, __global float *restrict out,       \
       __global uchar *restrict status, int aov_planes, __global float *restrict aov
-#define FACET_SHADE_PASS(indexed)                                                                    \
-  planes, plane_at, channels, materials, models, n_materials, lights, n_lights, cx, cy, cz, n, index, count, \
-      indexed, out, status, aov_planes, aov
+#define FACET_SHADE_PASS(indexed) \
+  FACET_SURFACE_PASS(indexed), lights, n_lights, out, status, aov_planes, aov
 
 /* Work-item gid shades pixel gid, or with `indexed` pixel index[gid] (the host's one launch per
  * model of a scene that mixes models). out: 4 planes (R, G, B, A); status: one per pixel; aov
  * (when aov_planes > 0): FACET_AOV_LIST. */
 FACET_INLINE void shade_pixel(size_t gid, FACET_SHADE_ARGS) {
-  const size_t i = indexed ? (size_t)index[gid] : gid;
-  const facet_pixel px = {planes, plane_at, n, i, channels};
-  const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
+  size_t i;
+  const facet_surface s = facet_surface_of(gid, &i, FACET_SURFACE_PASS(indexed));
   const int lit = s.status == FACET_STATUS_OK;
   rgb Ld = rgb_splat(R(0.0)), Ls = rgb_splat(R(0.0));
   real sumD = R(0.0), sumG = R(0.0), sumF = R(0.0);
@@ -55,10 +52,9 @@ FACET_INLINE void shade_pixel(size_t gid, FACET_SHADE_ARGS) {
      * far away. */
     const real q = point ? far_scale(lw) : R(1.0);
     const v3 lq = v3_scale(lw, q);
-    /* Made to depend on the view (s.v.z · 0 is +0, and NaN only for a rejected pixel, which fmax
-     * turns to FACET_TINY): independent, the light's normalization and the view's were a pair that
-     * PoCL's SLP pass packed in the Kulla-Conty programs (docs/pocl.md). */
-    const real d2 = fmax(fma(s.v.z, R(0.0), v3_dot(lq, lq)), (real)FACET_TINY);
+    /* Tied to the view: the light's normalization and the view's were a pair in the Kulla-Conty
+     * programs (s.v.z is NaN only for a rejected pixel, which fmax turns to FACET_TINY). */
+    const real d2 = fmax(tie_to(v3_dot(lq, lq), s.v.z), (real)FACET_TINY);
     const v3 l = to_local(v3_scale(lq, rsqrt(d2)), s.T, s.B, s.N);
     const facet_terms t = facet_brdf(s.mat, l, s.v);
     const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? (point ? q / d2 : R(1.0)) * l.z : R(0.0);
@@ -90,16 +86,8 @@ FACET_INLINE void shade_pixel(size_t gid, FACET_SHADE_ARGS) {
   }
 }
 
-/* The bulk kernels have no bounds test (the host launches them over the whole work-groups in
- * count), the _tail kernel takes the rest: a test would make PoCL gather every scene parameter on
- * every iteration (kernels/eval.cl says why). facet_shade reads pixel gid, and so its planes and
- * outputs by vector loads and stores; facet_shade_indexed reads pixel index[gid], by gathers and
- * scatters (1.3x slower on the prefiltered kernel when one kernel did both). The outputs are
- * restrict so that plane_at[] is known not to change across work-items: its reads leave the loop,
- * and a plane's address is then consecutive in gid; without it PoCL gathered every plane. */
-__kernel void facet_shade(FACET_SHADE_ARGS) { shade_pixel(get_global_id(0), FACET_SHADE_PASS(0)); }
-__kernel void facet_shade_indexed(FACET_SHADE_ARGS) { shade_pixel(get_global_id(0), FACET_SHADE_PASS(1)); }
-__kernel void facet_shade_tail(FACET_SHADE_ARGS) {
-  const size_t gid = get_global_id(0);
-  if (gid < count) shade_pixel(gid, FACET_SHADE_PASS(indexed));
-}
+/* Bulk, indexed and tail entry points (launch.h). The outputs are restrict so that plane_at[] is
+ * known not to change across work-items: its reads leave the loop, and a plane's address is then
+ * consecutive in gid (docs/pocl.md, "Planes"); without it PoCL gathered every plane. */
+#define FACET_SHADE_AT(gid, indexed) shade_pixel(gid, FACET_SHADE_PASS(indexed))
+FACET_BULK_INDEXED_TAIL(facet_shade, FACET_SHADE_ARGS, count, FACET_SHADE_AT)

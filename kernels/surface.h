@@ -4,6 +4,7 @@
 #ifndef FACET_SURFACE_H
 #define FACET_SURFACE_H
 #include "brdf.h"
+#include "codegen.h"
 #include "specialize.h"
 
 /* The roles present: fixed by FACET_CHANNELS in a specialized build, else the run-time bits. */
@@ -15,6 +16,7 @@
 
 typedef struct {
   int status;  /* FACET_STATUS_*: only OK pixels are shaded */
+  int id;      /* the material id (0 unless OK) */
   v3 P;        /* position (world) */
   v3 T, B, N;  /* the shading frame (world) */
   v3 v;        /* towards the camera, in the frame */
@@ -162,9 +164,7 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
   const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
   /* The position (or the depth or view direction it was made from, host/shade/shader.cpp). */
   const real px_ = AT(POSITION, 0), py_ = AT(POSITION, 1), pz_ = AT(POSITION, 2);
-  /* x·0 is NaN exactly when x is not finite: one compare, not three (an SLP pair, docs/pocl.md). */
-  const real zero_unless_bad = fma(px_, R(0.0), fma(py_, R(0.0), pz_ * R(0.0)));
-  const int position_ok = zero_unless_bad == R(0.0);
+  const int position_ok = !any_nonfinite3(pz_, py_, px_);
   /* Read before the choice, not in it: a read in one arm of ?: is conditional, and PoCL gathers a
    * conditional read of a plane where it loads an unconditional one as a vector. */
   const int values_ok = pixel_values_ok(px);
@@ -177,14 +177,34 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
   const int lit = s.status == FACET_STATUS_OK;
   const real inv_n = pixel_frame(px, lit ? nlen2 : R(1.0), &s);
   s.P = v3_make(px_, py_, pz_); /* a rejected lane's NaN never reaches the output (shade.cl selects) */
-  /* The view made to depend on the frame (inv_n · 0 is +0: inv_n is finite): independent, the
-   * normal's sqrt and the view's rsqrt were a pair that PoCL's SLP pass packed in some kernels. */
-  const v3 to_camera = v3_make(fma(inv_n, R(0.0), camera.x - s.P.x), camera.y - s.P.y, camera.z - s.P.z);
+  /* The view tied to the frame (inv_n is finite): the normal's sqrt and the view's rsqrt. */
+  const v3 to_camera = v3_make(tie_to(camera.x - s.P.x, inv_n), camera.y - s.P.y, camera.z - s.P.z);
   s.v = to_local(normalized(to_camera), s.T, s.B, s.N);
-  s.mat = pixel_material(px, lit ? id : 0, lit, materials, models);
+  s.id = lit ? id : 0;
+  s.mat = pixel_material(px, s.id, lit, materials, models);
   return s;
 }
 #undef AT
 #undef HAS
+
+/* What every surface kernel (shade.cl, the environment's) takes first: the G-buffer's planes and
+ * where each role's plane is in them, the roles present, the material records (FACET_P_COUNT reals
+ * and FACET_MODEL_FIELD_COUNT ints per id, n_materials ids), the camera, the pixel count n, and
+ * the pixels of this launch: index[0 .. count) when indexed, else 0 .. count (launch.h). */
+#define FACET_SURFACE_ARGS                                                                          \
+  __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,  \
+      __constant int *models, int n_materials, real cx, real cy, real cz, uint n,                      \
+      __global const uint *index, uint count, int indexed
+/* The same, with `indexed` given (a constant in the bulk kernels). */
+#define FACET_SURFACE_PASS(indexed_) \
+  planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed_
+
+/* Work-item gid's pixel: *pixel, its index in the planes, and the surface it shows. */
+FACET_INLINE facet_surface facet_surface_of(size_t gid, size_t* pixel, FACET_SURFACE_ARGS) {
+  const size_t i = indexed ? (size_t)index[gid] : gid;
+  *pixel = i;
+  const facet_pixel px = {planes, plane_at, n, i, channels};
+  return facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
+}
 
 #endif

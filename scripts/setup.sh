@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev                                                   # tests, benchmarks
   llvm-15                                                                         # llvm-dis-15: the vectorization guard reads PoCL's IR
   slurm-wlm munge python3                                                         # the Slurm array-job test (tests/slurm_array.sh)
-  python3-venv python3-dev                                                        # the Python package (pip install ., tests/python)
+  python3-venv python3-dev pybind11-dev                                           # the Python package (facet._facet, pip install ., tests/python)
 )
 
 missing=()

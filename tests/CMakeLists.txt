@@ -12,11 +12,11 @@ function(facet_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE facet_test_support)
   target_compile_definitions(${name} PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
-                                             FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                             FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             FACET_GUARD_CACHE="${CMAKE_BINARY_DIR}/pocl-guard-cache")
   # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds. The timeout
-  # is for a hung test, not a time limit: on a slow 2-core machine with a cold kernel cache the
-  # heaviest entries (KernelVsReference.*) take close to 2 minutes.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # is for a hung test, not a time limit. Extra arguments are more test properties.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ARGN})
 endfunction()
 
 facet_test(test_kernel_vs_reference)
@@ -28,7 +28,8 @@ facet_test(test_gaussian_c)
 facet_test(test_slice)
 facet_test(test_integrate)
 facet_test(test_tolerance)
-facet_test(test_vectorization)
+# The guard's tests share its PoCL cache one at a time (test_vectorization.cpp says why).
+facet_test(test_vectorization RESOURCE_LOCK facet_guard_cache)
 facet_test(test_callfree)
 facet_test(test_samplers)
 facet_test(test_shade)

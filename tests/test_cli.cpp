@@ -79,7 +79,7 @@ TEST(Cli, BadInput) {
   expect_error("eval --ndf blinn-phong --alpha 1e-5 --wi 0,0,1 --wo 0,0,1", "--alpha 1e-05 is out of range: expected a value in [0.0015, 10]");
   expect_error("eval --exponent 1e39 --ndf blinn-phong --wi 0,0,1 --wo 0,0,1", "--exponent 1e+39 is out of range");
   expect_error("eval --ndf blinn-phong --roughness 0.03 --wi 0,0,1 --wo 0,0,1",
-               "--roughness 0.03 gives the Blinn-Phong width α = r² = 0.0009, outside [0.0015, 10]");
+               "--roughness 0.03 gives the blinn-phong width α = r² = 0.0009, outside [0.0015, 10]");
   expect_error("eval --ndf ashikhmin-shirley --masking none --exponent 2e6 --wi 0,0,1 --wo 0,0,1", "--exponent 2000000 is out");
   expect_error("eval --ndf ashikhmin-shirley --masking none --nv 2e6 --wi 0,0,1 --wo 0,0,1", "--nv 2000000 is out");
   // Parameters the model does not read are checked too: a typo must not pass silently.

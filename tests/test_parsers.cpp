@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "io/csv_pairs.h"
-#include "shade/batch.h"
+#include "batch/pipeline.h"
 #include "support/cli_run.h"
 #include "support/temp_dir.h"
 
@@ -101,7 +101,7 @@ TEST(Parsers, FileNamesWithTheSeparatorCharacters) {
   EXPECT_EQ(expand_frames({(d / "g.####.exr").string()}, (d / "o.####.exr").string()).size(), 2u);
 
   EXPECT_NE(frames_error({(d / "g.####.exr").string()}, (d / "o.##.##.exr").string())
-                .find("--output '" + (d / "o.##.##.exr").string() + "': has more than one run of #s"),
+                .find("output '" + (d / "o.##.##.exr").string() + "': has more than one run of #s"),
             std::string::npos);
   EXPECT_NE(frames_error({(d / "g.##.##.exr").string()}, (d / "out").string() + "/").find("has more than one run of #s"),
             std::string::npos);

@@ -152,9 +152,7 @@ TEST(ShadeBlender, GenericKernelGivesTheSameImage) {
   for (auto& [id, m] : ggx.materials) m.ndf = FACET_NDF_GGX, m.masking = FACET_MASKING_SMITH;
   ShadeOptions spec, gen;
   gen.specialized = false;
-  std::string a, b;
-  shade_program_key(ggx, spec, &a);
-  shade_program_key(ggx, gen, &b);
+  const std::string a = shade_variant(ggx, spec), b = shade_variant(ggx, gen);
   EXPECT_NE(a.find("specialized"), std::string::npos) << a;
   EXPECT_NE(b.find("generic"), std::string::npos) << b;
   const ShadeResult x = shader.shade(ggx, g, spec), y = shader.shade(ggx, g, gen);
@@ -330,9 +328,9 @@ TEST(ShadeScene, ErrorsNameTheField) {
       "materials.1.f0[1]: 1.5 is out of range: expected a value in [0, 1]");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "fresnel": "schlick", "ior": 0}}})",
       "materials.1.ior: 0 is out of range: expected a value in [0.1, 10]");
-  bad("{" + cam + light + R"("materials": {"1": {"ndf": "blinn-phong", "roughness": 0.001}}})", "materials.1.roughness: α = roughness², the Blinn-Phong width α 1e-06 is out of range: expected [0.0015, 10]");
+  bad("{" + cam + light + R"("materials": {"1": {"ndf": "blinn-phong", "roughness": 0.001}}})", "materials.1.roughness: 0.001 gives the blinn-phong width α = r² = 1e-06, outside [0.0015, 10]");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ward", "masking": "smith"}}})",
-      "materials.1.masking: masking 'smith' does not apply to ndf 'ward'");
+      "materials.1.masking: 'smith' does not apply to ndf 'ward'");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggxx"}}})", "materials.1.ndf: 'ggxx' is unknown; expected one of");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "alpha": 1e400}}})", "s.json: not valid JSON");
   bad(R"({"camera": {"position": [0, 0, 5], "fov": 40}, )" + light + R"("materials": {"1": {"ndf": "ggx"}}})",

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "io/exr_image.h"
-#include "shade/environment.h"
+#include "environment/map.h"
 #include "shade/shader.h"
 #include "support/device.h"
 #include "support/env_scenes.h"
@@ -105,7 +105,7 @@ TEST(EnvironmentShade, WhiteFurnaceGivesTheDirectionalAlbedo) {
     ShadeOptions o;
     o.env.spp = 1024;
     const ShadeResult r = shader.shade(scene, g, o);
-    ASSERT_TRUE(r.has_environment);
+    ASSERT_TRUE(r.environment);
     double worst = 0;
     int outside = 0;
     for (int i = 0; i < n; ++i) {
@@ -117,9 +117,9 @@ TEST(EnvironmentShade, WhiteFurnaceGivesTheDirectionalAlbedo) {
       const double got = r.rgba[i];
       const double rel = std::abs(got - want) / want;
       worst = std::max(worst, rel);
-      outside += rel > 4 * r.env_error[i] + 1e-6;
+      outside += rel > 4 * r.environment->error[i] + 1e-6;
       EXPECT_LT(rel, 5e-3) << material << " pixel " << i << " (view " << t << " rad): " << got << " vs " << want;
-      EXPECT_EQ(r.env_passes[i], 1024u);
+      EXPECT_EQ(r.environment->passes[i], 1024u);
     }
     EXPECT_LE(outside, 2) << material << ": the error estimate is too small (worst " << worst << ")";
     std::printf("%s: worst relative error %.2e\n", material.c_str(), worst);
@@ -141,8 +141,8 @@ TEST(EnvironmentShade, ToleranceAddsSamplesWhereNeeded) {
   const ShadeResult r = shader.shade(scene, g, o);
   uint32_t most = 0, least = ~0u;
   for (int i = 0; i < 16; ++i) {
-    most = std::max(most, r.env_passes[i]), least = std::min(least, r.env_passes[i]);
-    if (r.env_passes[i] < 4096) EXPECT_LE(r.env_error[i], 1e-2) << "pixel " << i;
+    most = std::max(most, r.environment->passes[i]), least = std::min(least, r.environment->passes[i]);
+    if (r.environment->passes[i] < 4096) EXPECT_LE(r.environment->error[i], 1e-2) << "pixel " << i;
   }
   EXPECT_GT(most, least) << "every pixel took the same samples";
   std::printf("--tol 1e-2: %u to %u passes per pixel\n", least, most);
@@ -164,7 +164,7 @@ TEST(EnvironmentShade, MatchesCyclesUnderAnHdrWorld) {
   const auto &gloss = c.gloss, &diffuse = c.diffuse, &sg = c.gloss_signed, &sd = c.diffuse_signed;
   std::vector<double> est;
   for (size_t i = 0; i < g.pixels(); ++i)
-    if (s.status[i] == FACET_STATUS_OK) est.push_back(s.env_error[i]);
+    if (s.status[i] == FACET_STATUS_OK) est.push_back(s.environment->error[i]);
   ASSERT_GT(gloss.size(), 5000u);
   ASSERT_GT(diffuse.size(), 2000u);
   const double mg = median(gloss), md = median(diffuse);

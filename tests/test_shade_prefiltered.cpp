@@ -14,7 +14,7 @@
 #include "integrate/compensation.h"
 #include "integrate/gauss_legendre.h"
 #include "io/exr_image.h"
-#include "shade/prefilter.h"
+#include "environment/precompute.h"
 #include "support/cli_run.h"
 #include "support/device.h"
 #include "support/env_scenes.h"
@@ -61,8 +61,8 @@ TEST(Prefiltered, WhiteFurnaceGivesTheDirectionalAlbedo) {
         R"({"ndf": "ward", "masking": "none", "fresnel": "none", "alpha": 0.15})"}) {
     const Scene scene = furnace_scene(white, material);
     const ShadeResult r = shader.shade(scene, g, prefiltered());
-    ASSERT_TRUE(r.has_environment);
-    EXPECT_TRUE(r.env_error.empty()) << "the prefiltered estimator has no error estimate of its own";
+    ASSERT_TRUE(r.environment);
+    EXPECT_TRUE(r.environment->error.empty()) << "the prefiltered estimator has no error estimate of its own";
     double worst = 0, worst_grazing = 0;
     for (int i = 0; i < n; ++i) {
       const auto v = facing_row_view(i, n);

@@ -12,29 +12,43 @@
 namespace facet::test {
 namespace {
 
-// The NDFs of even or odd number (two ctest entries: each within its timeout on a cold kernel
-// cache and a slow machine).
-void same_results_as_generic(int part) {
+// Every NDF × masking × Fresnel: the program specialized to it against the generic program (whose
+// values test_kernel_vs_reference.cpp checks against the truth), over every parameter set of the
+// combination and the adversarial pairs, f and every term. Half the combinations carry a Lambert
+// base, in a checkerboard over masking × Fresnel, so that every masking and every Fresnel is
+// specialized with and without one. One ctest entry per NDF: each builds its 36 programs (4 for
+// the lobes) within the timeout on a cold kernel cache.
+void same_results_as_generic(facet_ndf ndf) {
   const Directions d = adversarial_pairs();
-  for (int n = part; n < FACET_NDF_COUNT; n += 2)
-    for (auto [g, f] : combinations(facet_ndf(n))) {
-      Material m = parameter_sets(facet_ndf(n), g, f)[1];
-      m.diffuse = FACET_DIFFUSE_LAMBERT;
-      EvalOptions spec, gen;
-      gen.specialized = false;
-      const EvalResult a = evaluator().run(m, d, spec), b = evaluator().run(m, d, gen);
-      for (size_t i = 0; i < d.size(); ++i)
-        for (int c = 0; c < 3; ++c) {
-          const double x = a.f(i, c), y = b.f(i, c);
+  size_t compared = 0;
+  for (auto [g, f] : combinations(ndf)) {
+    const bool lambert = (int(g) + int(f)) % 2 == 0;
+    for (Material m : parameter_sets(ndf, g, f)) {
+      m.diffuse = lambert ? FACET_DIFFUSE_LAMBERT : FACET_DIFFUSE_NONE;
+      for (bool terms : {false, true}) {
+        EvalOptions spec, gen;
+        spec.terms = gen.terms = terms;
+        gen.specialized = false;
+        const EvalResult a = evaluator().run(m, d, spec), b = evaluator().run(m, d, gen);
+        ASSERT_EQ(a.planes.size(), b.planes.size());
+        for (size_t k = 0; k < a.planes.size(); ++k) {
+          const double x = a.planes[k], y = b.planes[k];
+          ++compared;
           // The same source: only instruction selection (FMA contraction) may differ.
           ASSERT_LE(std::abs(x - y), 8 * FLT_EPSILON * std::max(std::abs(y), double(FLT_MIN)))
-              << describe(m) << " pair " << i << ": " << x << " vs " << y;
+              << describe(m) << (terms ? " terms" : "") << " plane " << k / d.size() << " pair " << k % d.size()
+              << ": " << x << " vs " << y;
         }
+      }
     }
+  }
+  EXPECT_GT(compared, 100000u);
 }
 
-TEST(Specialization, SameResultsAsGenericEvenNdfs) { same_results_as_generic(0); }
-TEST(Specialization, SameResultsAsGenericOddNdfs) { same_results_as_generic(1); }
+#define FACET_NDF_TEST_(e, ...) \
+  TEST(Specialization, SameResultsAsGeneric##e) { same_results_as_generic(FACET_NDF_##e); }
+FACET_NDF_LIST(FACET_NDF_TEST_)
+#undef FACET_NDF_TEST_
 
 TEST(Specialization, KeysAndCache) {
   Material m;

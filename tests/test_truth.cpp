@@ -56,7 +56,7 @@ void check_ndf(facet_ndf ndf) {
   EXPECT_GT(compared, 1000u);
 }
 
-#define FACET_NDF_TEST_(e, s) \
+#define FACET_NDF_TEST_(e, ...) \
   TEST(Truth, e) { check_ndf(FACET_NDF_##e); }
 FACET_NDF_LIST(FACET_NDF_TEST_)
 

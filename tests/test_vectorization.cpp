@@ -1,4 +1,4 @@
-// The vectorization guard: builds specialized variants on a fresh PoCL cache and reads each
+// The vectorization guard: builds specialized variants in a PoCL cache of its own and reads each
 // kernel's work-group function (its IR, with llvm-dis-15) for the SIMD work-item loop. It fails
 // naming every variant that stayed scalar, with what blocked it (the calls left, or 2-wide
 // vectors), unless that variant is in kKnownScalar (the known debt, which may only shrink: a
@@ -37,13 +37,23 @@ namespace fs = std::filesystem;
 namespace facet::test {
 namespace {
 
-// Before any OpenCL call: a fresh cache (a cached program builds nothing), keeping the kernel
-// compiler's IR (parallel.bc: the work-group function after PoCL built the work-item loop).
+// Before any OpenCL call: the guard's own PoCL cache, kept between runs (build/pocl-guard-cache),
+// in which PoCL leaves what its kernel compiler made of each kernel (parallel.bc: the work-group
+// function after it built the work-item loop). A warm run builds nothing and reads the IR kept
+// there; PoCL stamps a program's last_accessed file at each build and each cache hit, which tells
+// a probe the programs it used. The guard's tests take the cache one at a time (RESOURCE_LOCK in
+// tests/CMakeLists.txt), so no other process stamps it meanwhile.
 const fs::path kCache = [] {
-  char tmpl[] = "/tmp/facet-vec-XXXXXX";
-  const fs::path dir = mkdtemp(tmpl);
+  const fs::path dir = FACET_GUARD_CACHE;
+  fs::create_directories(dir);
   setenv("POCL_CACHE_DIR", dir.c_str(), 1);
   setenv("POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES", "1", 1);
+  // The compiler's scratch files that PoCL leaves beside the programs: not kept.
+  std::atexit([] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(FACET_GUARD_CACHE, ec))
+      if (e.path().filename().string().rfind("tempfile_", 0) == 0) fs::remove(e.path(), ec);
+  });
   return dir;
 }();
 
@@ -102,28 +112,50 @@ Outcome read_ir(const fs::path& bc) {
   return o;
 }
 
-// Runs `build`, then reads the work-group functions PoCL compiled since the last call.
+// Runs `build`, then reads the work-group functions of every program it used (built or taken
+// from the cache): each kernel's, at every local size PoCL compiled it for.
 class Probe {
  public:
   template <typename F>
   std::map<std::string, Outcome> run(F build) {
+    stamps();  // before the first build of the process: what the cache held
     build();
     std::map<std::string, Outcome> out;
-    for (const auto& e : fs::recursive_directory_iterator(kCache)) {
-      const fs::path p = e.path();
-      if (p.filename() != "parallel.bc" || seen().count(p)) continue;
-      seen().insert(p);
-      const std::string kernel = p.parent_path().parent_path().filename().string();
-      if (kernel == "facet_reduce" || kernel == "facet_sample") continue;  // reductions, the χ² helper
-      out[kernel] = read_ir(p);
+    for (const fs::path& program : programs()) {
+      const auto stamp = fs::last_write_time(program / "last_accessed");
+      auto [it, fresh] = stamps().emplace(program, stamp);
+      if (!fresh && it->second == stamp) continue;  // not used by this probe
+      it->second = stamp;
+      for (const auto& kernel : fs::directory_iterator(program)) {
+        const std::string name = kernel.path().filename().string();
+        if (!kernel.is_directory() || name == "facet_reduce" || name == "facet_sample") continue;  // reductions, the χ² helper
+        for (const auto& size : fs::directory_iterator(kernel.path())) {
+          const fs::path bc = size.path() / "parallel.bc";
+          Outcome o = fs::exists(bc) ? read_ir(bc)
+                                     : Outcome{false, fmt::format("no parallel.bc in {} (remove the guard's cache)", size.path().string())};
+          if (!out.count(name) || !o.vectorized) out[name] = o;  // the worst of its local sizes
+        }
+      }
     }
     return out;
   }
 
  private:
-  // Across probes: the tests of one process share the cache.
-  static std::set<fs::path>& seen() {
-    static std::set<fs::path> s;
+  // The programs in the cache: <2 letters>/<hash>/ with a last_accessed file.
+  static std::vector<fs::path> programs() {
+    std::vector<fs::path> out;
+    for (const auto& a : fs::directory_iterator(kCache))
+      if (a.is_directory())
+        for (const auto& b : fs::directory_iterator(a.path()))
+          if (fs::exists(b.path() / "last_accessed")) out.push_back(b.path());
+    return out;
+  }
+  static std::map<fs::path, fs::file_time_type>& stamps() {
+    static std::map<fs::path, fs::file_time_type> s = [] {
+      std::map<fs::path, fs::file_time_type> m;
+      for (const fs::path& p : programs()) m[p] = fs::last_write_time(p / "last_accessed");
+      return m;
+    }();
     return s;
   }
 };
@@ -137,7 +169,9 @@ bool pocl_x86() {
 
 Directions some_pairs() {
   Directions d;
-  for (int i = 0; i < 333; ++i) {  // two work-groups and a tail: the bulk and the _tail kernels
+  // Two whole work-groups: the bulk kernels. The _tail kernels, under their bounds test, take the
+  // last partial work-group only and read by masked gathers by design; the guard leaves them out.
+  for (int i = 0; i < 256; ++i) {
     const double t = 0.1 + 0.0025 * i;
     d.lx.push_back(std::sin(t)), d.ly.push_back(0), d.lz.push_back(std::cos(t));
     d.vx.push_back(-std::sin(t) * 0.5), d.vy.push_back(0.3), d.vz.push_back(std::sqrt(1 - 0.25 * std::sin(t) * std::sin(t) - 0.09));
@@ -322,7 +356,7 @@ TEST(Vectorization, SampleKernelsEveryNdfAndSampler) {
   Probe probe;
   Guard guard;
   Drawer drawer(runtime(), programs());
-  const size_t n = 333;  // two work-groups and a tail
+  const size_t n = 256;  // two work-groups: the bulk kernels
   std::vector<float> o, l, u, out(4 * n);
   for (size_t i = 0; i < n; ++i) {
     o.insert(o.end(), {0.5f, 0.1f, 0.86f});
@@ -344,18 +378,19 @@ TEST(Vectorization, SampleKernelsEveryNdfAndSampler) {
   guard.expect_clean();
 }
 
-// A 64 × 2 G-buffer facing the camera: normals tilted by up to 0.9 rad, material ids 1 and 2
-// alternating (a one-material scene maps both to the same model).
+// A 128 × 2 G-buffer facing the camera: normals tilted by up to 0.9 rad, material ids 1 and 2
+// alternating (a one-material scene maps both to the same model): two work-groups of a one-model
+// scene, one of each model's pixels of a scene that mixes two (the _indexed kernels).
 GBuffer small_gbuffer() {
   GBuffer g;
-  g.width = 64, g.height = 2;
-  const size_t n = 128;
+  g.width = 128, g.height = 2;
+  const size_t n = 256;
   std::vector<std::vector<float>> N(3, std::vector<float>(n)), P(3, std::vector<float>(n, 0.f)),
       M(1, std::vector<float>(n));
   for (size_t i = 0; i < n; ++i) {
     const double th = 0.9 * double(i) / n, ph = 0.7 * double(i);
     N[0][i] = float(std::sin(th) * std::cos(ph)), N[1][i] = float(std::sin(th) * std::sin(ph)), N[2][i] = float(std::cos(th));
-    P[0][i] = float(i % 64) / 64.f - 0.5f, P[1][i] = float(i / 64) - 0.5f;
+    P[0][i] = float(i % 128) / 128.f - 0.5f, P[1][i] = float(i / 128) - 0.5f;
     M[0][i] = float(1 + i % 2);
   }
   g.planes = {{Role::Normal, N}, {Role::Position, P}, {Role::Material, M}};

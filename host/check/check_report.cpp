@@ -98,7 +98,7 @@ std::string check_markdown(const CheckOutcome& c) {
        << ". Truths: ndf and furnace are identities (= 1); albedo is the double reference. '!' marks an "
        << "estimate that misses its stated error.\n\n```\n" << stiff_integrals_summary(c.integrals)
        << "```\n\nEvery estimate:\n\n```\n" << stiff_integrals_table(c.integrals) << "```\n";
-  if (c.tolerance) md << "\n## --tol on random cases\n\n```\n" << tolerance_sweep_summary(*c.tolerance) << "```\n";
+  if (c.tolerance) md << "\n## A tolerance on random cases\n\n```\n" << tolerance_sweep_summary(*c.tolerance) << "```\n";
   return md.str();
 }
 

@@ -107,7 +107,7 @@ std::string tolerance_sweep_summary(const ToleranceSweep& s) {
   double total = 0, returned = 0;
   for (const auto& c : s.cases) total += c.seconds, returned += c.seconds_returned;
   std::string out = fmt::format(
-      "--tol {:.0e} on {} random cases against the double reference: {} wrong, {} short of the tolerance (and saying "
+      "a tolerance of {:.0e} on {} random cases against the double reference: {} wrong, {} short of the tolerance (and saying "
       "so); device time {:.3f} s in all, {:.2f}x the returned estimates' (worst case {:.2f}x)\n",
       s.tol, s.cases.size(), s.wrong(), s.short_of_tolerance(), total, total / returned, s.worst_cost_ratio());
   const auto costliest = std::max_element(s.cases.begin(), s.cases.end(), [](const auto& x, const auto& y) {

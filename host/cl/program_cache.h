@@ -13,11 +13,14 @@
 
 namespace facet {
 
+// -DNAME=VALUE, in order.
+using Defines = std::vector<std::pair<std::string, std::string>>;
+
 // What identifies a program variant: the embedded source, its feature defines (in order),
 // the precision and the device. Specialization is data: a different key, a different program.
 struct ProgramKey {
-  std::string source;                                      // embedded name, e.g. "eval.cl"
-  std::vector<std::pair<std::string, std::string>> defines;  // -DNAME=VALUE
+  std::string source;  // embedded name, e.g. "eval.cl"
+  Defines defines;
   Precision precision = Precision::Float;
   bool fast_math = false;  // -cl-fast-relaxed-math
   auto tie() const { return std::tie(source, defines, precision, fast_math); }

@@ -26,7 +26,7 @@ void register_check(CLI::App& app, GlobalOptions& global) {
   cmd->callback([a, &global] {
     if (a->precision != "float" && a->precision != "double" && a->precision != "both")
       throw std::invalid_argument(fmt::format("--precision '{}' is unknown; expected float, double or both", a->precision));
-    check_model_filter(a->model, a->full);
+    check_model_filter(a->model, a->full, "--model", "--full");
     CheckOptions o;
     o.full = a->full;
     o.model_filter = a->model;

@@ -9,9 +9,9 @@
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
-#include "shade/batch.h"
+#include "batch/pipeline.h"
 #include "shade/demo.h"
-#include "shade/sky.h"
+#include "environment/sky.h"
 
 namespace facet::cli {
 
@@ -52,11 +52,10 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     if (r.failed) throw std::runtime_error(r.frames.front().message);
     Image shaded = read_exr(opath);
     write_preview(ppath, shaded);
-    std::string variant;
-    shade_program_key(scene, o.shade, &variant);
+    const std::string variant = shade_variant(scene, o.shade);
     fmt::print("G-buffer {} ({}x{}, {} channels)\nscene    {} (6 materials: GGX, Beckmann, Ward-GMD; sun + point light)\n",
                gpath.string(), w, h, g.channels.size(), spath.string());
-    fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}\n", opath.string(), r.frames.front().seconds * 1e3,
+    fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}\n", opath.string(), r.frames.front().shading.seconds * 1e3,
                session.rt.info.name, variant, ppath.string());
     if (!*env) return;
     const fs::path sky = fs::path(*dir) / "demo_sky.exr", espath = fs::path(*dir) / "demo_env_scene.json";
@@ -64,11 +63,11 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     write_exr(sky, procedural_sky(2048), {false, "zip"});
     write_atomically(espath, [&](const fs::path& tmp) { std::ofstream(tmp) << demo_env_scene_json("demo_sky.exr"); });
     const Scene env_scene = read_scene(espath);
-    o.shade.env.method = *env_method == "reference" ? EnvMethod::Reference : EnvMethod::Prefiltered;
+    o.shade.env.method = parse_env_method(*env_method);
     const BatchReport er = run_batch(shader, env_scene, {Frame{{gpath}, eopath, gpath.string()}}, o);
     if (er.failed) throw std::runtime_error(er.frames.front().message);
     write_preview(eppath, read_exr(eopath));
-    const EnvironmentReport& e = er.frames.front().environment;
+    const EnvironmentSummary& e = *er.frames.front().shading.environment;
     fmt::print("sky      {} (procedural, 2048x1024) and {}\nenv-lit  {} in {:.3f} s on the device ({}{}), preview {}\n",
                sky.string(), espath.string(), eopath.string(), e.seconds, env_method_name(o.shade.env.method),
                o.shade.env.method == EnvMethod::Prefiltered

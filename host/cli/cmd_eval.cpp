@@ -14,6 +14,7 @@
 #include "eval/slice.h"
 #include "io/csv_pairs.h"
 #include "io/exr_image.h"
+#include "report/material_output.h"
 
 namespace facet::cli {
 
@@ -32,7 +33,7 @@ nlohmann::json rgb_json(const EvalResult& r, size_t i, int first_plane) {
           r.planes[(first_plane + 2) * r.n + i]};
 }
 
-void run_pair(const EvalArgs& a, const Material& m, const EvalOptions& o, Evaluator& ev, bool verbose) {
+void run_pair(const EvalArgs& a, const ResolvedMaterial& m, const EvalOptions& o, Evaluator& ev, bool verbose) {
   if (a.wi.empty() || a.wo.empty()) throw std::invalid_argument("--wi and --wo must be given together");
   Directions d;
   d.push(checked_direction(parse_triple(a.wi, "--wi", false), "--wi"),
@@ -82,7 +83,7 @@ nlohmann::json stats_json(const EvalResult& r) {
   return {{"channels", channels}, {"non_finite", bad}};
 }
 
-void run_slice(const EvalArgs& a, const Material& m, const EvalOptions& o, Session& s, Evaluator& ev,
+void run_slice(const EvalArgs& a, const ResolvedMaterial& m, const EvalOptions& o, Session& s, Evaluator& ev,
                bool verbose) {
   check_integer_range("--size", a.size, 1, 8192);
   check_degrees("--phi-d", a.phi_d, -360, 360);
@@ -126,7 +127,7 @@ void run_slice(const EvalArgs& a, const Material& m, const EvalOptions& o, Sessi
   fmt::print("non-finite values: {}\nwrote    {}\n", stats["non_finite"].get<size_t>(), a.slice);
 }
 
-void run_csv(const EvalArgs& a, const Material& m, const EvalOptions& o, Evaluator& ev) {
+void run_csv(const EvalArgs& a, const ResolvedMaterial& m, const EvalOptions& o, Evaluator& ev) {
   if (a.output.empty()) throw std::invalid_argument("--csv needs --output FILE.csv for the results");
   const Directions d = read_pairs_csv(a.csv);
   const EvalResult r = ev.run(m, d, o);
@@ -177,10 +178,11 @@ void register_eval(CLI::App& app, GlobalOptions& global) {
       Integrator in(s.rt, s.cache);
       add_compensation(m, in);
     }
+    const ResolvedMaterial rm = resolve(m);  // once for the job
     if (global.verbose && !a->json) fmt::print("device   {} [{}]\n", s.rt.info.name, s.rt.info.platform_name);
-    if (!a->slice.empty()) run_slice(*a, m, o, s, ev, global.verbose);
-    else if (!a->csv.empty()) run_csv(*a, m, o, ev);
-    else run_pair(*a, m, o, ev, global.verbose);
+    if (!a->slice.empty()) run_slice(*a, rm, o, s, ev, global.verbose);
+    else if (!a->csv.empty()) run_csv(*a, rm, o, ev);
+    else run_pair(*a, rm, o, ev, global.verbose);
   });
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cl/session.h"
+#include "report/material_output.h"
 #include "cli/commands.h"
 #include "integrate/compensation.h"
 #include "integrate/request.h"
@@ -107,7 +108,7 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     const IntegrateOutcome o = run_request(in, r);
     if (o.table && !a->output.empty()) write_albedo_table(a->output, *o.table);
     nlohmann::json j = integrate_json(o);
-    j["model"] = material_json(r.material);
+    j["model"] = material_json(resolve(r.material));
     if (a->json) fmt::print("{}\n", j.dump(2));
     else fmt::print("{}", integrate_text(o, a->output));
     const auto short_of = short_of_tolerance(o);

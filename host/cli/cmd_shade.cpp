@@ -13,7 +13,8 @@
 #include "core/interrupt.h"
 #include "core/memory.h"
 #include "report/env_report.h"
-#include "shade/batch.h"
+#include "batch/pipeline.h"
+#include "report/shade_json.h"
 
 namespace facet::cli {
 
@@ -26,6 +27,13 @@ struct ShadeArgs {
   double tol = 0;
   std::string env_method = "reference", env_report;
 };
+
+// A frame's message as the command line says it: with the flag that decided a failure.
+std::string frame_message(const FrameReport& f) {
+  if (f.strict) return f.message + " (--strict: not written)";
+  if (f.over_budget) return f.message + " (--max-memory)";
+  return f.message;
+}
 }  // namespace
 
 void register_shade(CLI::App& app, GlobalOptions& global) {
@@ -54,8 +62,7 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--json", a->json, "Print a JSON report");
   cmd->add_option("--env-method", a->env_method,
                   "Environment estimator: reference (MIS quasi-Monte Carlo, per-pixel error; default) or prefiltered "
-                  "(split sum, precomputed once per map and model and cached on disk)")
-      ->check(CLI::IsMember({"reference", "prefiltered"}));
+                  "(split sum, precomputed once per map and model and cached on disk)");
   cmd->add_option("--spp", a->spp, "Environment: passes per pixel, each a point of the lobe, cosine and map samplers (default 64)");
   cmd->add_option("--tol", a->tol, "Environment: add samples until each pixel's relative error estimate is below this");
   cmd->add_option("--max-spp", a->max_spp, "Environment: the cap on passes per pixel with --tol (default 4096)");
@@ -67,10 +74,11 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     Scene scene = read_scene(a->scene);
     for (const auto& c : a->channels) apply_channel_override(scene.channels, c);
     check_integer_range("--jobs", a->jobs, 1, 64);
-    check_integer_range("--spp", a->spp, 2, 1 << 20);
-    check_integer_range("--max-spp", a->max_spp, 2, 1 << 24);
-    if (!(a->tol >= 0 && a->tol < 1))
-      throw std::invalid_argument(fmt::format("--tol {:g} is out of range: expected a relative error in [0, 1) (0: off)", a->tol));
+    ShadeOptions so;
+    so.env = environment_options(a->env_method, a->spp, a->tol, a->max_spp);
+    so.specialized = !a->generic;
+    so.aovs = a->aov || scene.output.aov;  // command-line flags win over the scene file's output options
+    so.env.progress = !a->json && isatty(STDERR_FILENO);
     // Checked before any frame is shaded (read_scene checks the scene's own value).
     if (!a->compression.empty()) check_exr_compression(a->compression, "--compression");
     const std::string compression = a->compression.empty() ? scene.output.compression : a->compression;
@@ -79,14 +87,13 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
       std::vector<Frame> one = expand_frames(a->inputs, (std::filesystem::temp_directory_path() / "facet-env-report").string());
       if (one.size() != 1)
         throw std::invalid_argument(fmt::format("--env-report takes one G-buffer, got {} frames", one.size()));
+      if (!scene.has_environment)
+        throw std::invalid_argument("--env-report: the scene has no environment (expected \"environment\": {\"map\": ...})");
       Session session(global.device);
       Shader shader(session.rt, session.cache);
-      ShadeOptions so;
-      so.specialized = !a->generic;
       EnvReportOptions ro;
       if (a->tol > 0) ro.tol = a->tol;
       ro.max_spp = int(a->max_spp);
-      so.env.progress = !a->json && isatty(STDERR_FILENO);
       const GBuffer g = read_gbuffer(one[0].inputs, scene.channels);
       fmt::print("{}", write_env_report(a->env_report, shader, scene, g, so, ro, a->json));
       return;
@@ -97,48 +104,24 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
     Session session(global.device);
     Shader shader(session.rt, session.cache);
     BatchOptions o;
-    // Command-line flags win over the scene file's output options.
-    o.shade.aovs = a->aov || scene.output.aov;
-    o.shade.specialized = !a->generic;
-    o.shade.env.method = a->env_method == "prefiltered" ? EnvMethod::Prefiltered : EnvMethod::Reference;
-    o.shade.env.spp = int(a->spp), o.shade.env.tol = a->tol, o.shade.env.max_spp = int(a->max_spp);
+    o.shade = so;
     o.exr = {!(a->as_float || scene.output.as_float), compression};
     o.force = a->force;
     o.strict = a->strict;
     if (!a->max_memory.empty()) o.max_memory = parse_memory_size(a->max_memory, "--max-memory");
     o.jobs = int(a->jobs);
     o.progress = !a->json && isatty(STDERR_FILENO);
-    o.shade.env.progress = o.progress;
-    std::string variant;
-    shade_program_key(scene, o.shade, &variant);
+    const std::string variant = shade_variant(scene, o.shade);
     if (global.verbose && !a->json) fmt::print("kernel   {}\ndevice   {}\nframes   {}\n", variant, session.rt.info.name, frames.size());
     const BatchReport r = run_batch(shader, scene, frames, o);
     if (a->json) {
       nlohmann::json fs = nlohmann::json::array();
       for (const auto& f : r.frames) {
-        nlohmann::json pixels;
-#define FACET_STATUS_JSON_(e, name) pixels[name] = f.pixels[FACET_STATUS_##e];
-        FACET_STATUS_LIST(FACET_STATUS_JSON_)
-#undef FACET_STATUS_JSON_
-        fs.push_back({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", f.message},
-                      {"kernel", f.kernel}, {"seconds", f.seconds}, {"decode_seconds", f.decode_seconds},
-                      {"shade_seconds", f.shade_seconds}, {"encode_seconds", f.encode_seconds}, {"pixels", pixels},
-                      {"unknown_material_ids", f.unknown_ids}, {"clamped_to_half", f.clamped},
-                      {"bad_normals", f.bad_normals}, {"bad_values", f.bad_values}});
-        if (f.environment.present) {
-          const EnvironmentReport& e = f.environment;
-          if (e.method == EnvMethod::Prefiltered)
-            fs.back()["environment"] = {{"method", "prefiltered"}, {"seconds", e.seconds},
-                                        {"precompute_seconds", e.precompute_seconds}, {"precomputed_from_cache", e.from_cache},
-                                        {"relative_error", nullptr},
-                                        {"texels_repaired", {{"nonfinite", e.texels_nonfinite}, {"negative", e.texels_negative}}}};
-          else
-            fs.back()["environment"] = {{"method", "reference"}, {"seconds", e.seconds},
-                                        {"relative_error", {{"median", e.error_median}, {"p90", e.error_p90}, {"max", e.error_max}}},
-                                        {"passes_per_pixel", {{"mean", e.passes_mean}, {"max", e.passes_max}}},
-                                        {"samples_per_pass", 3}, {"unconverged_pixels", e.unconverged},
-                                        {"texels_repaired", {{"nonfinite", e.texels_nonfinite}, {"negative", e.texels_negative}}}};
-        }
+        nlohmann::json j = frame_json(f.shading);
+        j.update({{"input", f.name}, {"output", f.output}, {"status", f.status}, {"message", frame_message(f)},
+                  {"decode_seconds", f.decode_seconds}, {"shade_seconds", f.shade_seconds},
+                  {"encode_seconds", f.encode_seconds}});
+        fs.push_back(j);
       }
       fmt::print("{}\n", nlohmann::json{{"kernel", variant}, {"shaded", r.shaded}, {"skipped", r.skipped},
                                         {"failed", r.failed}, {"not_started", r.not_started},
@@ -148,11 +131,11 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
                              .dump(2));
     } else {
       for (const auto& f : r.frames)
-        if (global.verbose && !f.kernel.empty()) fmt::print("{}: {}\n", f.name, f.kernel);
+        if (global.verbose && !f.shading.kernel.empty()) fmt::print("{}: {}\n", f.name, f.shading.kernel);
       for (const auto& f : r.frames)
         if (f.status != "not started" && (f.status != "shaded" || !f.message.empty()))
           fmt::print(stderr, "facet: {}: {} {}: {}\n", f.status == "failed" ? "error" : "warning", f.name, f.status,
-                     f.message + (f.status == "skipped" ? " (use --force)" : ""));
+                     frame_message(f) + (f.status == "skipped" ? " (use --force)" : ""));
       if (r.stale_removed)
         fmt::print(stderr, "facet: removed {} temporary file(s) left by processes that no longer run\n", r.stale_removed);
       fmt::print("{} shaded, {} skipped, {} failed{} in {:.2f} s ({})\n", r.shaded, r.skipped, r.failed,

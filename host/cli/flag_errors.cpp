@@ -36,6 +36,9 @@ std::string flag_message(const std::exception& e, const CLI::App& app) {
     const std::string flag = flag_of(p->field);
     const std::string channel = p->component >= 0 ? fmt::format(" (channel {})", "rgb"[p->component]) : "";
     if (find_flag(app, flag)) return fmt::format("{} {}", flag, p->problem(channel));
+  } else if (const auto* c = dynamic_cast<const FieldConflict*>(&e)) {
+    const std::string a = flag_of(c->field), b = flag_of(c->other);
+    if (find_flag(app, a) && find_flag(app, b)) return fmt::format("{} and {} both given: {}", a, b, c->hint);
   } else if (const auto* f = dynamic_cast<const FieldError*>(&e)) {
     const std::string flag = flag_of(f->field);
     if (find_flag(app, flag)) return fmt::format("{} {}", flag, f->detail);

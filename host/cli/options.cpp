@@ -6,7 +6,8 @@
 #include <fmt/ranges.h>
 
 #include "core/parse.h"
-#include "model/gaussian_c.h"
+#include "integrate/request.h"
+#include "model/fields.h"
 #include "model/resolved.h"
 
 namespace facet::cli {
@@ -15,9 +16,8 @@ void MaterialFlags::add_to(CLI::App& app) {
   app.add_option("--ndf", ndf_, fmt::format("Model: {} (default ggx)", fmt::join(ndf_names(), " | ")))
       ->group("Model");
   app.add_option("--masking", masking_,
-                 fmt::format("Masking-shadowing: {} (default smith-correlated; none for ward, "
-                             "ward-gmd, ashikhmin-shirley)",
-                             fmt::join(masking_names(), " | ")))
+                 fmt::format("Masking-shadowing: {} (default smith-correlated; none for {})",
+                             fmt::join(masking_names(), " | "), ndf_names_where(true)))
       ->group("Model");
   app.add_option("--fresnel", fresnel_,
                  fmt::format("Fresnel: {} (default schlick)", fmt::join(fresnel_names(), " | ")))
@@ -50,139 +50,27 @@ void MaterialFlags::add_to(CLI::App& app) {
                                                        range_text(limits::albedo)))->group("Parameters");
 }
 
-namespace {
-// Prefixes a name parser's message with the flag it came from: "--ndf 'ggxx' is unknown; ...".
-template <typename F>
-auto flagged(const char* flag, F parse) {
-  try {
-    return parse();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("{} {}", flag, e.what()));
-  }
-}
-}  // namespace
-
 Material MaterialFlags::build() const {
-  Material m;
-  m.ndf = flagged("--ndf", [&] { return parse_ndf(ndf_); });
-  const bool lobe = FACET_NDF_IS_LOBE(m.ndf);
-  m.masking = masking_.empty() ? (lobe ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED)
-                               : flagged("--masking", [&] { return parse_masking(masking_); });
-  if (!fresnel_.empty()) m.fresnel = flagged("--fresnel", [&] { return parse_fresnel(fresnel_); });
-
-  if (o_alpha_->count() && o_roughness_->count())
-    throw std::invalid_argument("--alpha and --roughness both given: use one (α = r²)");
-  if (o_roughness_->count()) {
-    check_range(roughness_, limits::roughness, "roughness");
-    m.alpha_x = roughness_ * roughness_;
-  } else if (o_alpha_->count()) {
-    m.alpha_x = alpha_;
-  }
-  m.alpha_y = o_alpha_y_->count() ? alpha_y_ : m.alpha_x;
-
-  if (m.ndf == FACET_NDF_BLINN_PHONG && !o_exponent_->count() && (o_alpha_->count() || o_roughness_->count())) {
-    try {
-      m.exponent_x = m.exponent_y = blinn_phong_exponent(m.alpha_x, "alpha");
-    } catch (const ParameterError& e) {
-      if (!o_roughness_->count()) throw;
-      throw std::invalid_argument(fmt::format("--roughness {} gives the Blinn-Phong width α = r² = {}, outside {}",
-                                              roughness_, m.alpha_x, range_text(e.range)));
-    }
-  } else if (o_exponent_->count()) {
-    m.exponent_x = m.exponent_y = exponent_;
-  }
-  if (o_nu_->count()) m.exponent_x = nu_;
-  if (o_nv_->count()) m.exponent_y = nv_;
-
-  if (!f0_.empty()) {
-    const auto v = parse_triple(f0_, "--f0", true);
-    m.f0 = {v.x, v.y, v.z};
-  }
-  m.ior = ior_;
-  if (!eta_.empty()) {
-    const auto v = parse_triple(eta_, "--eta", true);
-    m.eta = {v.x, v.y, v.z};
-  }
-  if (!k_.empty()) {
-    const auto v = parse_triple(k_, "--k", true);
-    m.k = {v.x, v.y, v.z};
-  }
-  if (!diffuse_.empty()) {
-    const auto v = parse_triple(diffuse_, "--diffuse", true);
-    m.diffuse = FACET_DIFFUSE_LAMBERT;
-    m.diffuse_albedo = {v.x, v.y, v.z};
-  }
-  try {
-    validate(m);
-  } catch (const ParameterError& e) {
-    // The exponents have three flags: name the one the user gave.
-    const bool exponent_field = e.field == "exponent" || e.field == "nu" || e.field == "nv";
-    const bool own_flag = (e.field == "nu" && o_nu_->count()) || (e.field == "nv" && o_nv_->count());
-    if (!exponent_field || own_flag) throw;
-    const char* given = o_exponent_->count() ? "exponent" : e.field == "exponent" && o_nv_->count() ? "nv" : e.field.c_str();
-    throw ParameterError(given, e.component, e.value, e.range);
-  }
-  return m;
+  MaterialFields f;
+  auto text = [](const std::string& v) { return v.empty() ? std::nullopt : std::optional<std::string>(v); };
+  auto number = [](const CLI::Option* o, double v) { return o->count() ? std::optional<double>(v) : std::nullopt; };
+  auto colour = [](const std::string& v, const char* flag) {
+    if (v.empty()) return std::optional<Rgb>();
+    const auto t = parse_triple(v, flag, true);
+    return std::optional<Rgb>(Rgb{t.x, t.y, t.z});
+  };
+  f.ndf = ndf_, f.masking = text(masking_), f.fresnel = text(fresnel_);
+  f.alpha = number(o_alpha_, alpha_), f.alpha_y = number(o_alpha_y_, alpha_y_), f.roughness = number(o_roughness_, roughness_);
+  f.exponent = number(o_exponent_, exponent_), f.nu = number(o_nu_, nu_), f.nv = number(o_nv_, nv_);
+  f.ior = ior_;
+  f.f0 = colour(f0_, "--f0"), f.eta = colour(eta_, "--eta"), f.k = colour(k_, "--k"), f.diffuse = colour(diffuse_, "--diffuse");
+  return build_material(f);
 }
 
-Precision parse_precision(const std::string& s) {
-  if (s == "float") return Precision::Float;
-  if (s == "double") return Precision::Double;
-  throw std::invalid_argument(fmt::format("--precision '{}' is unknown; expected float or double", s));
-}
 
 }  // namespace facet::cli
 
 namespace facet::cli {
-
-nlohmann::json material_json(const Material& m) {
-  nlohmann::json j{{"ndf", ndf_name(m.ndf)},
-                   {"masking", masking_name(m.masking)},
-                   {"fresnel", fresnel_name(m.fresnel)},
-                   {"diffuse", diffuse_name(m.diffuse)}};
-  switch (m.ndf) {
-  case FACET_NDF_BLINN_PHONG: j["exponent"] = m.exponent_x; break;
-  case FACET_NDF_ASHIKHMIN_SHIRLEY: j["nu"] = m.exponent_x; j["nv"] = m.exponent_y; break;
-  case FACET_NDF_GAUSSIAN:
-    j["alpha"] = m.alpha_x;
-    j["gaussian_c"] = resolve(m).gaussian_c;
-    break;
-  default: j["alpha"] = m.alpha_x; j["alpha_y"] = m.alpha_y;
-  }
-  switch (m.fresnel) {
-  case FACET_FRESNEL_SCHLICK: j["f0"] = m.f0; break;
-  case FACET_FRESNEL_DIELECTRIC: j["ior"] = m.ior; break;
-  case FACET_FRESNEL_CONDUCTOR: j["eta"] = m.eta; j["k"] = m.k; break;
-  default: break;
-  }
-  if (m.diffuse == FACET_DIFFUSE_LAMBERT) j["diffuse_albedo"] = m.diffuse_albedo;
-  if (m.compensate) j["kulla_conty"] = {{"E_avg", m.ms_eavg}, {"F_ms", m.ms_f}};
-  return j;
-}
-
-std::string material_summary(const Material& m) {
-  std::string s = model_label(m);
-  switch (m.ndf) {
-  case FACET_NDF_BLINN_PHONG: s += fmt::format("  exponent {}", m.exponent_x); break;
-  case FACET_NDF_ASHIKHMIN_SHIRLEY: s += fmt::format("  nu {} nv {}", m.exponent_x, m.exponent_y); break;
-  case FACET_NDF_GAUSSIAN: {
-    double err = 0;
-    const double c = gaussian_normalization(std::max(m.alpha_x, double(FACET_ALPHA_MIN)), &err);
-    s += fmt::format("  m {}  c {:.10g} (so that ∫D(n·h)dω = 1; Gauss-Kronrod in double, integral error ≤ {:.1e})",
-                     m.alpha_x, c, err);
-    break;
-  }
-  default: s += fmt::format("  alpha {} x {}", m.alpha_x, m.alpha_y);
-  }
-  switch (m.fresnel) {
-  case FACET_FRESNEL_SCHLICK: s += fmt::format("  f0 {}", fmt::join(m.f0, ",")); break;
-  case FACET_FRESNEL_DIELECTRIC: s += fmt::format("  ior {}", m.ior); break;
-  case FACET_FRESNEL_CONDUCTOR: s += fmt::format("  eta {}  k {}", fmt::join(m.eta, ","), fmt::join(m.k, ",")); break;
-  default: break;
-  }
-  if (m.diffuse == FACET_DIFFUSE_LAMBERT) s += fmt::format("  diffuse {}", fmt::join(m.diffuse_albedo, ","));
-  return s;
-}
 
 void print_error(const std::string& message) { fmt::print(stderr, "facet: error: {}\n", message); }
 
@@ -199,8 +87,7 @@ std::vector<double> parse_theta_list(const std::string& s) {
     if (end != t.c_str() + t.size() || !std::isfinite(v))
       throw std::invalid_argument(
           fmt::format("--theta '{}': '{}' is not a number; expected degrees in [0, 90)", s, t));
-    if (v < 0 || v >= 90)
-      throw std::invalid_argument(fmt::format("--theta {} is invalid: expected degrees in [0, 90)", v));
+    check_theta(v);
     return v;
   };
   std::vector<double> out;

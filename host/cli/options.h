@@ -19,8 +19,8 @@ struct GlobalOptions {
 class MaterialFlags {
  public:
   void add_to(CLI::App& app);
-  // Validated material; throws std::invalid_argument naming the flag, or a ParameterError on the
-  // field of the flag the user gave (flag_message spells it as that flag).
+  // The validated material (model/fields.h, build_material): its errors name fields, which
+  // flag_message spells as the flags; a malformed colour names its flag.
   Material build() const;
 
  private:
@@ -30,15 +30,9 @@ class MaterialFlags {
               *o_exponent_ = nullptr, *o_nu_ = nullptr, *o_nv_ = nullptr;
 };
 
-Precision parse_precision(const std::string& s);
-
 }  // namespace facet::cli
 
-#include <nlohmann/json.hpp>
 namespace facet::cli {
-// The model and its parameters, for --json output and summaries.
-nlohmann::json material_json(const Material& m);
-std::string material_summary(const Material& m);
 // Prints an error to stderr as "facet: error: ..." (the CLI's one error format).
 void print_error(const std::string& message);
 }  // namespace facet::cli

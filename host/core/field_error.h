@@ -14,4 +14,12 @@ struct FieldError : std::invalid_argument {
   std::string field, detail;
 };
 
+// Two fields that exclude each other, both given: what() is "alpha and roughness both given: use
+// one (α = r²)"; a front end spells both fields its way.
+struct FieldConflict : FieldError {
+  FieldConflict(std::string a, std::string b, std::string hint_)
+      : FieldError(a, "and " + b + " both given: " + hint_), other(std::move(b)), hint(std::move(hint_)) {}
+  std::string other, hint;
+};
+
 }  // namespace facet

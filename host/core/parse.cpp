@@ -1,5 +1,8 @@
 #include "core/parse.h"
 
+#include "core/field_error.h"
+#include "core/precision.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -69,6 +72,12 @@ glm::dvec3 checked_direction(const glm::dvec3& d, const std::string& what) {
     throw std::invalid_argument(fmt::format("{} ({}, {}, {}) is invalid: expected a finite, non-zero direction",
                                             what, d.x, d.y, d.z));
   return u;
+}
+
+Precision parse_precision(const std::string& s) {
+  if (s == "float") return Precision::Float;
+  if (s == "double") return Precision::Double;
+  throw FieldError("precision", fmt::format("'{}' is unknown; expected float or double", s));
 }
 
 }  // namespace facet

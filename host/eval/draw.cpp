@@ -7,6 +7,8 @@
 #include <fmt/ranges.h>
 
 #include "cl/buffers.h"
+#include "core/field_error.h"
+#include "cl/launch.h"
 #include "model/resolved.h"
 
 namespace facet {
@@ -26,7 +28,7 @@ facet_sampler parse_draw_sampler(const std::string& name) {
   if (FACET_SAMPLER_##e != FACET_SAMPLER_SLOPE && name == s) return FACET_SAMPLER_##e;
   FACET_SAMPLER_LIST(FACET_DRAW_SAMPLER_)
 #undef FACET_DRAW_SAMPLER_
-  throw std::invalid_argument(fmt::format("'{}' is unknown; expected one of: {}", name, fmt::join(draw_sampler_names(), ", ")));
+  throw FieldError("sampler", fmt::format("'{}' is unknown; expected one of: {}", name, fmt::join(draw_sampler_names(), ", ")));
 }
 
 double Drawer::draw(const Material& m, facet_sampler s, size_t n, const float* o, const float* u, float* out) {
@@ -39,9 +41,8 @@ double Drawer::pdf(const Material& m, facet_sampler s, size_t n, const float* o,
 
 double Drawer::launch(const char* name, int planes, const Material& m, facet_sampler s, size_t n, const float* o,
                       const float* in, int in_width, float* out) {
-  validate(m);
+  const ResolvedMaterial rm = resolve(m);  // validates
   if (n == 0) return 0;
-  const ResolvedMaterial rm = resolve(m);
   ProgramKey key;
   key.source = "sample.cl";
   key.defines = model_defines(m);
@@ -52,34 +53,22 @@ double Drawer::launch(const char* name, int planes, const Material& m, facet_sam
                       const_cast<float*>(p));
   };
   const cl::Buffer ob = rows(o, 3), ib = rows(in, in_width);
-  const cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), Precision::Float);
   const size_t bytes = size_t(planes) * n * sizeof(float);
   cl::Buffer result(rt_.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, bytes, out);
-  // Whole work-groups to the bulk kernel, the rest to the _tail kernel (kernels/eval.cl says why).
-  const size_t local = std::min<size_t>(128, rt_.info.max_work_group), bulk = n / local * local;
-  std::vector<cl::Event> events;
-  for (const bool tail : {false, true}) {
-    if (tail ? bulk == n : bulk == 0) continue;
-    cl::Kernel k(program, tail ? (std::string(name) + "_tail").c_str() : name);
-    int i = 0;
-    k.setArg(i++, params);
-    k.setArg(i++, int(m.ndf));
-    k.setArg(i++, int(s));
-    k.setArg(i++, ob);
-    k.setArg(i++, ib);
-    k.setArg(i++, cl_uint(n));
-    k.setArg(i++, result);
-    events.emplace_back();
-    rt_.queue.enqueueNDRangeKernel(k, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
-                                   cl::NDRange(local), nullptr, &events.back());
-  }
+  KernelArgs args;
+  args.buffer("params", upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), Precision::Float))
+      .i32("ndf", m.ndf)
+      .i32("sampler", s)
+      .buffer("o", ob)
+      .buffer("in", ib)
+      .u32("n", n)
+      .buffer("out", result);
+  const Launched events = launch_bulk_and_tail(rt_, program, name, n, args);
   // Mapping makes the device's writes visible in the host memory (a no-op on a CPU device).
   void* mapped = rt_.queue.enqueueMapBuffer(result, CL_TRUE, CL_MAP_READ, 0, bytes);
   rt_.queue.enqueueUnmapMemObject(result, mapped);
   rt_.queue.finish();
-  double seconds = 0;
-  for (const auto& e : events) seconds += event_seconds(e);
-  return seconds;
+  return events.seconds();
 }
 
 }  // namespace facet

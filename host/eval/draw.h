@@ -11,7 +11,7 @@
 namespace facet {
 
 // "uniform", "cosine", "ndf", "vndf" (the samplers with a density for any direction); throws
-// std::invalid_argument naming the others.
+// FieldError "sampler" naming them for another.
 facet_sampler parse_draw_sampler(const std::string& name);
 std::vector<std::string> draw_sampler_names();  // those it takes, in FACET_SAMPLER_LIST order
 

@@ -46,51 +46,31 @@ std::string Evaluator::variant(const Material& m, const EvalOptions& o) {
                      precision_name(o.precision), o.fast_math ? " fast-math" : "");
 }
 
-double Launched::seconds() const {
-  double s = 0;
-  for (const auto& e : events) s += event_seconds(e);
-  return s;
-}
-
 Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs, cl::Buffer& out,
                            const EvalOptions& o) {
   if (o.precision != pairs.precision) throw std::logic_error("Evaluator::launch: precision of the pairs differs");
   const Material& m = rm.material;
   const cl::Program& program = cache_.get(eval_program_key(m, o));
   const std::string name = std::string(pairs.rows_layout ? "facet_eval_rows" : "facet_eval") + (o.terms ? "_terms" : "");
-  cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
-  // 128 work-items along x: PoCL vectorizes across a work-group (docs/pocl.md). The bulk kernel
-  // takes the whole work-groups, the _tail kernel the rest (kernels/eval.cl).
-  const size_t local = std::min<size_t>(128, rt_.info.max_work_group);
-  const size_t bulk = pairs.n / local * local;
-  Launched r;
-  for (const bool tail : {false, true}) {
-    if (tail ? bulk == pairs.n : bulk == 0) continue;
-    cl::Kernel kernel(program, (tail ? name + "_tail" : name).c_str());
-    cl_uint a = 0;
-    if (pairs.rows_layout) {
-      kernel.setArg(a++, pairs.l[0]), kernel.setArg(a++, pairs.v[0]);
-      kernel.setArg(a++, pairs.nonfinite);
-    } else {
-      for (const auto& b : pairs.l) kernel.setArg(a++, b);
-      for (const auto& b : pairs.v) kernel.setArg(a++, b);
-    }
-    kernel.setArg(a++, out);
-    kernel.setArg(a++, params);
-    kernel.setArg(a++, int(m.ndf));
-    kernel.setArg(a++, int(m.masking));
-    kernel.setArg(a++, int(m.fresnel));
-    kernel.setArg(a++, int(m.diffuse));
-    kernel.setArg(a++, cl_uint(pairs.n));
-    r.events.emplace_back();
-    rt_.queue.enqueueNDRangeKernel(kernel, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
-                                   cl::NDRange(local), nullptr, &r.events.back());
+  KernelArgs args;
+  if (pairs.rows_layout) {
+    args.buffer("l", pairs.l[0]).buffer("v", pairs.v[0]).buffer("nonfinite", pairs.nonfinite);
+  } else {
+    const char* names[] = {"lx", "ly", "lz", "vx", "vy", "vz"};
+    for (int k = 0; k < 6; ++k) args.buffer(names[k], k < 3 ? pairs.l[k] : pairs.v[k - 3]);
   }
-  return r;
+  args.buffer("out", out)
+      .buffer("params", upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision))
+      .i32("ndf", m.ndf)
+      .i32("masking", m.masking)
+      .i32("fresnel", m.fresnel)
+      .i32("diffuse", m.diffuse)
+      .u32("n", pairs.n);
+  return launch_bulk_and_tail(rt_, program, name, pairs.n, args);
 }
 
-EvalResult Evaluator::run(const Material& m, const Directions& d, const EvalOptions& o) {
-  const ResolvedMaterial rm = resolve(m);
+EvalResult Evaluator::run(const ResolvedMaterial& rm, const Directions& d, const EvalOptions& o) {
+  const Material& m = rm.material;
   EvalResult r;
   r.n = d.size();
   r.terms = o.terms;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "cl/launch.h"
 #include "cl/program_cache.h"
 #include "eval/directions.h"
 #include "model/resolved.h"
@@ -54,24 +55,16 @@ struct DevicePairs {
   DevicePairs(size_t n_, Precision p) : n(n_), precision(p) {}
 };
 
-// The events of one evaluation: the bulk launch and, when n is not a whole number of
-// work-groups, the tail's (kernels/eval.cl).
-struct Launched {
-  std::vector<cl::Event> events;
-  void wait() const {
-    for (const auto& e : events) e.wait();
-  }
-  double seconds() const;  // device time, summed
-};
-
 class Evaluator {
  public:
   Evaluator(Runtime& rt, ProgramCache& cache) : rt_(rt), cache_(cache) {}
-  // Validates the material (std::invalid_argument), then evaluates every pair.
-  EvalResult run(const Material& m, const Directions& d, const EvalOptions& o = {});
+  // Evaluates every pair; the Material overload resolves (validates) it first.
+  EvalResult run(const ResolvedMaterial& m, const Directions& d, const EvalOptions& o = {});
+  EvalResult run(const Material& m, const Directions& d, const EvalOptions& o = {}) { return run(resolve(m), d, o); }
 
   // Enqueues one evaluation of resident pairs into `out` (3 planes, or 10 with terms, of the
-  // pairs' precision) and returns its events. o.precision must match the pairs'.
+  // pairs' precision) and returns its events (the bulk launch and, when n is not a whole number
+  // of work-groups, the tail's: kernels/launch.h). o.precision must match the pairs'.
   Launched launch(const ResolvedMaterial& m, const DevicePairs& pairs, cl::Buffer& out, const EvalOptions& o);
   // The variant's description: source, specialization, precision.
   static std::string variant(const Material& m, const EvalOptions& o);

@@ -79,8 +79,7 @@ double add_compensation(Material& m, Integrator& in, const IntegrateOptions& o) 
 
 Material CompensationCache::with_table(const Material& m, Integrator& in) {
   if (!m.compensate || m.ms_eavg != 0) return m;
-  std::string key = model_label(m) + ":";
-  for (float p : resolve(m).params) key += fmt::format("{:a},", p);
+  const std::string key = material_key(m);
   auto it = done_.find(key);
   if (it == done_.end()) {
     Material c = m;

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "cl/buffers.h"
+#include "cl/launch.h"
 #include "core/field_error.h"
 #include "integrate/gauss_legendre.h"
 
@@ -65,11 +66,6 @@ void read_as(Runtime& rt, const cl::Buffer& b, size_t n, double* out) {
   rt.queue.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(T), t.data());
   std::copy(t.begin(), t.end(), out);
 }
-size_t pow2_at_most(size_t v) {
-  size_t p = 1;
-  while (p * 2 <= v) p *= 2;
-  return p;
-}
 }  // namespace
 
 std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
@@ -79,41 +75,42 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
   const bool dbl = o.precision == Precision::Double;
   const size_t real_size = dbl ? sizeof(double) : sizeof(float);
   const cl::Program& program = cache_.get(integrate_program_key(in, e, o));
-  cl::Kernel k(program, "facet_integrate");
-  cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision);
-  cl::Buffer nodes = upload(rt_, gl, o.precision);
-  const size_t local = std::min<size_t>(128, pow2_at_most(rt_.info.max_work_group));
+  const size_t local = work_group(rt_, program, "facet_integrate");
   const size_t groups = (count + local - 1) / local, stride = groups * local;
   if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
   cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * segments * real_size);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * segments * real_size);
   const Material& m = in.material;
-  int a = 0;
-  k.setArg(a++, params);
-  for (int id : {int(m.ndf), int(m.masking), int(m.fresnel), int(m.diffuse), int(in.quantity), int(e.points),
-                 int(e.sampler)})
-    k.setArg(a++, id);
-  for (double c : {in.o.x, in.o.y, in.o.z}) dbl ? k.setArg(a++, c) : k.setArg(a++, float(c));
-  k.setArg(a++, nodes);
-  k.setArg(a++, cl_uint(qn));
-  k.setArg(a++, cl_uint(seed));
-  k.setArg(a++, cl_uint(count));
-  k.setArg(a++, cl_uint(stride));
-  k.setArg(a++, cl::Local(6 * local * real_size));
-  k.setArg(a++, partials);
-  cl::Kernel r(program, "facet_reduce");
-  const size_t rlocal = std::min<size_t>(256, pow2_at_most(rt_.info.max_work_group));
-  r.setArg(0, partials);
-  r.setArg(1, cl_uint(groups));
-  r.setArg(2, cl::Local(6 * rlocal * real_size));
-  r.setArg(3, out);
-  cl::Event e1, e2;
-  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(stride * segments), cl::NDRange(local), nullptr, &e1);
-  rt_.queue.enqueueNDRangeKernel(r, cl::NullRange, cl::NDRange(rlocal * segments), cl::NDRange(rlocal), nullptr, &e2);
+  KernelArgs args;
+  args.buffer("params", upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision))
+      .i32("ndf", m.ndf)
+      .i32("masking", m.masking)
+      .i32("fresnel", m.fresnel)
+      .i32("diffuse", m.diffuse)
+      .i32("quantity", in.quantity)
+      .i32("points", e.points)
+      .i32("sampler", e.sampler)
+      .real("ox", in.o.x, o.precision)
+      .real("oy", in.o.y, o.precision)
+      .real("oz", in.o.z, o.precision)
+      .buffer("qnodes", upload(rt_, gl, o.precision))
+      .u32("qn", qn)
+      .u32("seed", seed)
+      .u32("count", count)
+      .u32("stride", stride)
+      .local("scratch", 6 * local * real_size)
+      .buffer("partials", partials);
+  // Then facet_reduce: one work-group per segment sums its groups' partials.
+  const cl::Program& reducer = cache_.get(ProgramKey{"reduce.cl", {}, o.precision});
+  const size_t rlocal = work_group(rt_, reducer, "facet_reduce", 256);
+  KernelArgs rargs;
+  rargs.buffer("partials", partials).u32("per_segment", groups).local("scratch", 6 * rlocal * real_size).buffer("out", out);
+  Launched ev = facet::launch(rt_, program, "facet_integrate", 0, stride * segments, local, args);
+  ev += facet::launch(rt_, reducer, "facet_reduce", 0, rlocal * segments, rlocal, rargs);
   std::vector<double> flat(6 * size_t(segments));
   dbl ? read_as<double>(rt_, out, flat.size(), flat.data()) : read_as<float>(rt_, out, flat.size(), flat.data());
-  est.seconds += event_seconds(e1) + event_seconds(e2);
+  est.seconds += ev.seconds();
   est.launches += 1;
   std::vector<Sums> sums(segments);
   for (unsigned g = 0; g < segments; ++g) std::copy_n(flat.begin() + 6 * g, 6, sums[g].s);
@@ -125,26 +122,31 @@ std::vector<glm::dvec4> Integrator::sample(const Integral& in, facet_sampler sam
   IntegrateOptions o;
   o.specialized = false;
   const cl::Program& program = cache_.get(integrate_program_key(in, Estimator{FACET_POINTS_RANDOM, sampler}, o));
-  cl::Kernel k(program, "facet_sample");
-  cl::Buffer params = upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), Precision::Float);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 4 * n * sizeof(float));
   const glm::dvec3 dir = glm::normalize(in.o);
-  int a = 0;
-  k.setArg(a++, params);
-  k.setArg(a++, int(in.material.ndf));
-  k.setArg(a++, int(in.quantity));
-  k.setArg(a++, int(sampler));
-  for (double c : {dir.x, dir.y, dir.z}) k.setArg(a++, float(c));
-  k.setArg(a++, cl_uint(seed));
-  k.setArg(a++, cl_uint(n));
-  k.setArg(a++, out);
-  const size_t local = 128, global = (n + local - 1) / local * local;
-  rt_.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local));
+  KernelArgs args;
+  args.buffer("params", upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), Precision::Float))
+      .i32("ndf", in.material.ndf)
+      .i32("quantity", in.quantity)
+      .i32("sampler", sampler)
+      .f32("ox", dir.x)
+      .f32("oy", dir.y)
+      .f32("oz", dir.z)
+      .u32("seed", seed)
+      .u32("count", n)
+      .buffer("out", out);
+  launch_rounded(rt_, program, "facet_sample", n, args);
   std::vector<double> v(4 * n);
   read_as<float>(rt_, out, 4 * n, v.data());
   std::vector<glm::dvec4> r(n);
   for (size_t i = 0; i < n; ++i) r[i] = {v[i], v[n + i], v[2 * n + i], v[3 * n + i]};
   return r;
+}
+
+void check_samples(long long samples) {
+  if (samples < (long long)kMinSamples || samples > (long long)kMaxSamples)
+    throw FieldError("samples", fmt::format("{} is out of range: expected an integer in [{}, {}]", samples, kMinSamples,
+                                            kMaxSamples));
 }
 
 bool integrand_has_kinks(const Integral& in) {
@@ -164,8 +166,8 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   Integral in = in_raw;
   unsigned n = 32;
   while (n < std::min(start_n, max_n)) n *= 2;
-  Estimate est = run(in, Estimator{}, size_t(n) * n, o);  // Q_n against Q_{n/2} (and validates)
   const ResolvedMaterial rm = resolve(in.material);
+  Estimate est = run(in, rm, Estimator{}, size_t(n) * n, o);  // Q_n against Q_{n/2}
   est.estimator = "quadrature-adaptive";
   double prev[3] = {est.value[0], est.value[1], est.value[2]};
   // Stop when |Q_n − Q_{n/2}| <= tol, and for a kinked integrand only after a step before it of
@@ -193,8 +195,12 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   return est;
 }
 
-Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samples, const IntegrateOptions& o) {
-  const ResolvedMaterial rm = resolve(in_raw.material);
+Estimate Integrator::run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o) {
+  return run(in, resolve(in.material), e, samples, o);
+}
+
+Estimate Integrator::run(const Integral& in_raw, const ResolvedMaterial& rm, const Estimator& e, size_t samples,
+                         const IntegrateOptions& o) {
   Integral in = in_raw;
   const Material& m = in.material;
   if (FACET_NDF_IS_LOBE(m.ndf) && in.quantity != FACET_QUANTITY_ALBEDO)
@@ -209,9 +215,7 @@ Estimate Integrator::run(const Integral& in_raw, const Estimator& e, size_t samp
     if (!(in.o.z > double(FACET_COS_MIN)))
       throw std::invalid_argument("the outgoing direction must be above the horizon (θo < 90°)");
   }
-  if (samples < kMinSamples || samples > kMaxSamples)
-    throw FieldError("samples", fmt::format("{} is out of range: expected an integer in [{}, {}]", samples,
-                                            kMinSamples, kMaxSamples));
+  check_samples((long long)std::min<size_t>(samples, size_t(1) << 62));
   const bool dbl = o.precision == Precision::Double;
   if (!dbl) {  // the float kernel sees a float direction
     in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));

@@ -70,8 +70,10 @@ struct IntegrateOptions {
   std::vector<std::pair<std::string, std::string>> defines;
 };
 
-// The sample counts run() takes: a launch indexes its points with a 32-bit uint.
+// The sample counts run() takes: a launch indexes its points with a 32-bit uint. check_samples
+// throws FieldError "samples" for a count outside them.
 constexpr size_t kMinSamples = 4, kMaxSamples = 0xffffffff;
+void check_samples(long long samples);
 
 class Integrator {
  public:
@@ -100,6 +102,9 @@ class Integrator {
   ProgramCache& programs() const { return cache_; }
 
  private:
+  // run, with the material resolved by the caller (once for a job).
+  Estimate run(const Integral& in, const ResolvedMaterial& rm, const Estimator& e, size_t samples,
+               const IntegrateOptions& o);
   struct Sums {
     double s[6] = {0, 0, 0, 0, 0, 0};
   };

@@ -1,6 +1,7 @@
 #include "integrate/request.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -21,8 +22,16 @@ void check_request_quantity(const std::string& quantity) {
     throw FieldError("quantity", fmt::format("'{}' is unknown; expected one of: {}", quantity, fmt::join(names, ", ")));
 }
 
+void check_theta(double degrees) {
+  if (!(degrees >= 0 && degrees < 90))
+    throw FieldError("theta", fmt::format("{} is invalid: expected degrees in [0, 90)", degrees));
+}
+
 IntegrateOutcome run_request(Integrator& in, const IntegrateRequest& r) {
   check_request_quantity(r.quantity);
+  for (double t : r.thetas) check_theta(t);
+  if (!(r.tol >= 0 && std::isfinite(r.tol)))
+    throw FieldError("tolerance", fmt::format("{} is invalid: expected a finite value > 0 (0: none)", r.tol));
   IntegrateOutcome out;
   out.request = r;
   Effort& effort = out.request.effort;

@@ -28,6 +28,8 @@ struct IntegrateRequest {
 // The quantities a request takes; check_request_quantity throws FieldError "quantity" for another.
 std::vector<std::string> request_quantities();
 void check_request_quantity(const std::string& quantity);
+// θo in degrees, in [0, 90): FieldError "theta" otherwise (at 90° the view is on the horizon).
+void check_theta(double degrees);
 
 struct IntegrateOutcome {
   IntegrateRequest request;            // as run

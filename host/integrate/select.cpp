@@ -71,7 +71,7 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
       q, q_reached  ? "reaches the tolerance"
          : in_reach ? fmt::format("stops at the {}-node rule short of the tolerance", kMaxRule)
                     : fmt::format("stops: the tolerance is below what {} sums can carry ({:.1e} of the value); "
-                                  "--precision double reaches it",
+                                  "double precision reaches it",
                                   precision_name(o.precision), kernel_rounding(o.precision))));
 
   // The other estimators: only those whose smallest believable run undercuts the quadrature.

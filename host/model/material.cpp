@@ -7,16 +7,20 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/field_error.h"
+
 
 namespace facet {
 
 namespace {
 #define FACET_NAME_(e, s) s,
-const char* const kNdfNames[] = {FACET_NDF_LIST(FACET_NAME_)};
+#define FACET_NDF_NAME_(e, s, kind, params, shape) s,
+const char* const kNdfNames[] = {FACET_NDF_LIST(FACET_NDF_NAME_)};
 const char* const kMaskingNames[] = {FACET_MASKING_LIST(FACET_NAME_)};
 const char* const kFresnelNames[] = {FACET_FRESNEL_LIST(FACET_NAME_)};
 const char* const kDiffuseNames[] = {FACET_DIFFUSE_LIST(FACET_NAME_)};
 #undef FACET_NAME_
+#undef FACET_NDF_NAME_
 
 template <size_t N>
 int parse_name(const char* const (&names)[N], const std::string& s) {
@@ -41,6 +45,20 @@ facet_diffuse parse_diffuse(const std::string& s) {
   return facet_diffuse(parse_name(kDiffuseNames, s));
 }
 std::vector<std::string> ndf_names() { return {std::begin(kNdfNames), std::end(kNdfNames)}; }
+
+facet_ndf_params ndf_params(facet_ndf v) {
+#define FACET_NDF_PARAMS_(e, s, kind, params, shape) FACET_PARAMS_##params,
+  static const facet_ndf_params table[] = {FACET_NDF_LIST(FACET_NDF_PARAMS_)};
+#undef FACET_NDF_PARAMS_
+  return table[v];
+}
+
+std::string ndf_names_where(bool lobe) {
+  std::vector<std::string> names;
+  for (int n = 0; n < FACET_NDF_COUNT; ++n)
+    if (bool(FACET_NDF_IS_LOBE(n)) == lobe) names.push_back(kNdfNames[n]);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
 std::vector<std::string> masking_names() {
   return {std::begin(kMaskingNames), std::end(kMaskingNames)};
 }
@@ -66,14 +84,14 @@ void check_range(double v, Range r, const std::string& field, int component) {
 
 void validate(const Material& m) {
   if (FACET_NDF_IS_LOBE(m.ndf) && m.masking != FACET_MASKING_NONE)
-    throw std::invalid_argument(fmt::format("masking '{}' does not apply to ndf '{}': that model has its own "
-                                            "geometric factor; use masking 'none'",
+    throw FieldError("masking", fmt::format("'{}' does not apply to ndf '{}': that model has its own geometric factor; "
+                                            "use masking 'none'",
                                             masking_name(m.masking), ndf_name(m.ndf)));
   check_range(m.alpha_x, limits::alpha, "alpha");
   check_range(m.alpha_y, limits::alpha, "alpha_y");
-  const bool as = m.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY;
-  check_range(m.exponent_x, limits::exponent, as ? "nu" : "exponent");
-  check_range(m.exponent_y, limits::exponent, as ? "nv" : "exponent");
+  const bool nu_nv = ndf_params(m.ndf) == FACET_PARAMS_EXPONENTS;
+  check_range(m.exponent_x, limits::exponent, nu_nv ? "nu" : "exponent");
+  check_range(m.exponent_y, limits::exponent, nu_nv ? "nv" : "exponent");
   check_range(m.ior, limits::ior, "ior");
   for (int c = 0; c < 3; ++c) {
     check_range(m.f0[c], limits::f0, "f0", c);
@@ -94,6 +112,15 @@ Material at_width(const Material& m, double alpha) {
   const double w = std::max(alpha, double(FACET_EXPONENT_ALPHA_MIN));
   r.exponent_x = r.exponent_y = std::max(0.0, 2 / (w * w) - 2);
   return r;
+}
+
+std::string material_key(const Material& m) {
+  std::string k = model_label(m) + ":";
+  for (double v : {m.alpha_x, m.alpha_y, m.exponent_x, m.exponent_y, m.ior, m.ms_eavg}) k += fmt::format("{:a},", v);
+  for (const Rgb* c : {&m.f0, &m.eta, &m.k, &m.diffuse_albedo, &m.ms_f})
+    for (double v : *c) k += fmt::format("{:a},", v);
+  for (double v : m.ms_table) k += fmt::format("{:a},", v);
+  return k;
 }
 
 std::string model_label(const Material& m) {

@@ -44,6 +44,10 @@ facet_masking parse_masking(const std::string& s);
 facet_fresnel parse_fresnel(const std::string& s);
 facet_diffuse parse_diffuse(const std::string& s);
 std::vector<std::string> ndf_names();
+// The traits of shared/model.h's FACET_NDF_LIST: what sets a model's width, and the names of the
+// models of one kind ("ward, ward-gmd, ashikhmin-shirley, ward-duer" for the lobes).
+facet_ndf_params ndf_params(facet_ndf v);
+std::string ndf_names_where(bool lobe);
 std::vector<std::string> masking_names();
 std::vector<std::string> fresnel_names();
 
@@ -89,7 +93,7 @@ std::string range_text(Range r);  // "[0, 10]"
 void check_range(double v, Range r, const std::string& field, int component = -1);
 
 // Checks every parameter against its range (also those the chosen model does not read) and
-// throws ParameterError; throws std::invalid_argument for a masking term on a model that has its
+// throws ParameterError; throws FieldError "masking" for a masking term on a model that has its
 // own (FACET_NDF_IS_LOBE: Ward and its variants, Ashikhmin-Shirley).
 void validate(const Material& m);
 
@@ -104,5 +108,9 @@ Material at_width(const Material& m, double alpha);
 
 // "ggx/smith-correlated/schlick" (+ "+lambert").
 std::string model_label(const Material& m);
+
+// What identifies a material for caches of what is computed from it (its Kulla-Conty table, its
+// prefiltered albedo tables): the model label and every parameter, to the bit.
+std::string material_key(const Material& m);
 
 }  // namespace facet

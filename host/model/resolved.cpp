@@ -16,21 +16,18 @@ ResolvedMaterial resolve(const Material& m) {
   validate(m);
   ResolvedMaterial r;
   r.material = m;
-  switch (m.ndf) {
-  case FACET_NDF_GAUSSIAN:
-    r.alpha_x = r.alpha_y = clamped(m.alpha_x);
-    r.gaussian_c = gaussian_normalization(r.alpha_x);
+  const bool isotropic = FACET_NDF_IS_ISOTROPIC(m.ndf);
+  switch (ndf_params(m.ndf)) {
+  case FACET_PARAMS_EXPONENT:
+  case FACET_PARAMS_EXPONENTS:
+    r.exponent_x = m.exponent_x, r.exponent_y = isotropic ? m.exponent_x : m.exponent_y;
+    r.alpha_x = width_of_exponent(r.exponent_x), r.alpha_y = width_of_exponent(r.exponent_y);
     break;
-  case FACET_NDF_BLINN_PHONG:
-    r.exponent_x = r.exponent_y = m.exponent_x;
-    r.alpha_x = r.alpha_y = width_of_exponent(m.exponent_x);
+  case FACET_PARAMS_WIDTH:
+    r.alpha_x = clamped(m.alpha_x), r.alpha_y = isotropic ? r.alpha_x : clamped(m.alpha_y);
     break;
-  case FACET_NDF_ASHIKHMIN_SHIRLEY:
-    r.exponent_x = m.exponent_x, r.exponent_y = m.exponent_y;
-    r.alpha_x = width_of_exponent(m.exponent_x), r.alpha_y = width_of_exponent(m.exponent_y);
-    break;
-  default: r.alpha_x = clamped(m.alpha_x), r.alpha_y = clamped(m.alpha_y);
   }
+  if (m.ndf == FACET_NDF_GAUSSIAN) r.gaussian_c = gaussian_normalization(r.alpha_x, &r.gaussian_c_error);
   auto& p = r.params;
   p[FACET_P_ALPHA_X] = r.alpha_x;
   p[FACET_P_ALPHA_Y] = r.alpha_y;

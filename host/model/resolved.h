@@ -19,10 +19,11 @@ struct ResolvedMaterial {
   double alpha_x = 0, alpha_y = 0;
   double exponent_x = 0, exponent_y = 0;  // Blinn-Phong e (both), Ashikhmin-Shirley nu, nv
   double gaussian_c = 0;                  // the Gaussian's c(m) (model/gaussian_c.h); 0 for the others
+  double gaussian_c_error = 0;            // its quadrature's error estimate on ∫ exp(−(θ/m)²) cosθ sinθ dθ
   std::array<double, FACET_P_COUNT> params{};
 };
 
-// Validates m (throws ParameterError or std::invalid_argument, as validate does) and resolves it.
+// Validates m (throws ParameterError or FieldError, as validate does) and resolves it.
 ResolvedMaterial resolve(const Material& m);
 
 // The defines that specialize a program to m's models (kernels/specialize.h): FACET_NDF, FACET_MASKING,

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/luminance.h"
 #include "io/atomic_file.h"
 #include "io/exr_image.h"
 #include "report/html.h"
@@ -19,13 +20,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kLuma[3] = {FACET_LUMA_R, FACET_LUMA_G, FACET_LUMA_B};
-
-std::vector<double> luminance(const ShadeResult& r) {
+std::vector<double> luminances(const ShadeResult& r) {
   const size_t n = r.status.size();
   std::vector<double> y(n, 0.0);
-  for (size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) y[i] += kLuma[c] * r.rgba[size_t(c) * n + i];
+  for (size_t i = 0; i < n; ++i) y[i] = luminance<double>(r.rgba[i], r.rgba[n + i], r.rgba[2 * n + i]);
   return y;
 }
 
@@ -109,7 +107,7 @@ void geometry(const Scene& scene, const GBuffer& g, std::vector<double>& nv, std
 std::string write_env_report(const std::string& dir, Shader& shader, const Scene& scene_in, const GBuffer& g,
                              const ShadeOptions& base, const EnvReportOptions& o, bool json) {
   if (!scene_in.has_environment)
-    throw std::invalid_argument("--env-report: the scene has no environment (expected \"environment\": {\"map\": ...})");
+    throw std::invalid_argument("the scene has no environment (expected \"environment\": {\"map\": ...})");
   Scene scene = scene_in;
   scene.lights.clear();  // the environment's light alone
   const fs::path d(dir);
@@ -122,12 +120,12 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   truth_o.env.tol = o.tol, truth_o.env.max_spp = o.max_spp, truth_o.env.spp = 64;
   truth_o.env.seed = 0x7f4a7c15u;  // independent of the rows' randomizations
   const ShadeResult truth = shader.shade(scene, g, truth_o);
-  const std::vector<double> ty = luminance(truth);
+  const std::vector<double> ty = luminances(truth);
   std::vector<uint8_t> lit(n, 0);
   for (size_t i = 0; i < n; ++i) lit[i] = truth.status[i] == FACET_STATUS_OK && ty[i] > 0;
   std::vector<double> truth_err, truth_passes;
   for (size_t i = 0; i < n; ++i)
-    if (lit[i]) truth_err.push_back(truth.env_error[i]), truth_passes.push_back(truth.env_passes[i]);
+    if (lit[i]) truth_err.push_back(truth.environment->error[i]), truth_passes.push_back(truth.environment->passes[i]);
   const Quantiles tq = quantiles(truth_err);
   double passes_mean = 0;
   for (double p : truth_passes) passes_mean += p / double(std::max<size_t>(1, truth_passes.size()));
@@ -135,7 +133,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   ShadeOptions pf_o = truth_o;
   pf_o.env.method = EnvMethod::Prefiltered;
   const ShadeResult pf = shader.shade(scene, g, pf_o);
-  const std::vector<double> pf_err = relative_errors(luminance(pf), ty, lit);
+  const std::vector<double> pf_err = relative_errors(luminances(pf), ty, lit);
   const Quantiles pq = quantiles(finite(pf_err));
 
   struct Row {
@@ -149,7 +147,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
     ShadeOptions ro = truth_o;
     ro.env.tol = 0, ro.env.spp = spp, ro.env.randomizations = std::min(4, std::max(2, spp / 2)), ro.env.seed = 0;
     const ShadeResult r = shader.shade(scene, g, ro);
-    Row row{spp, r.env_seconds, {}, relative_errors(luminance(r), ty, lit)};
+    Row row{spp, r.environment->seconds, {}, relative_errors(luminances(r), ty, lit)};
     row.q = quantiles(finite(row.err));
     rows.push_back(std::move(row));
   }
@@ -186,9 +184,9 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   nlohmann::json rep{{"frame", {{"width", g.width}, {"height", g.height}, {"lit_pixels", tq.count}}},
                      {"truth", {{"estimator", "reference"}, {"tol", o.tol}, {"max_spp", o.max_spp},
                                 {"passes_mean", passes_mean}, {"error_estimate", to_json(tq)},
-                                {"unconverged_pixels", truth.env_unconverged}, {"seconds", truth.env_seconds}}},
-                     {"prefiltered", {{"seconds", pf.env_seconds}, {"precompute_seconds", pf.env_precompute_seconds},
-                                      {"precomputed_from_cache", pf.env_from_cache}, {"relative_error", to_json(pq)}}},
+                                {"unconverged_pixels", truth.environment->unconverged}, {"seconds", truth.environment->seconds}}},
+                     {"prefiltered", {{"seconds", pf.environment->seconds}, {"precompute_seconds", pf.environment->precompute_seconds},
+                                      {"precomputed_from_cache", pf.environment->from_cache}, {"relative_error", to_json(pq)}}},
                      {"reference", nlohmann::json::array()},
                      {"reference_passes_to_beat_prefiltered", beats ? nlohmann::json(beats->spp) : nlohmann::json(nullptr)},
                      {"where", nlohmann::json::array()}};
@@ -205,7 +203,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
     ref_med.x.push_back(r.seconds), ref_med.y.push_back(r.q.median);
     ref_p90.x.push_back(r.seconds), ref_p90.y.push_back(r.q.p90);
   }
-  const Series pf_med{"prefiltered, median", {pf.env_seconds}, {pq.median}}, pf_p90{"prefiltered, p90", {pf.env_seconds}, {pq.p90}};
+  const Series pf_med{"prefiltered, median", {pf.environment->seconds}, {pq.median}}, pf_p90{"prefiltered, p90", {pf.environment->seconds}, {pq.p90}};
   auto cell = [](double x) { return std::isfinite(x) ? fmt::format("{:.2e}", x) : std::string("–"); };
   std::string html = html_head("facet environment report") +
                      fmt::format("<h1>facet environment report</h1><p>{}×{} pixels, {} lit. Map: {}. Device times are "
@@ -219,7 +217,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
                    {ref_med, ref_p90, pf_med, pf_p90});
   html += "<table><tr><th>estimator</th><th>device s</th><th>median</th><th>p90</th><th>max</th></tr>\n";
   html += fmt::format("<tr><td>prefiltered (precomputation {:.3f} s{})</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                      pf.env_precompute_seconds, pf.env_from_cache ? ", from the disk cache" : "", pf.env_seconds,
+                      pf.environment->precompute_seconds, pf.environment->from_cache ? ", from the disk cache" : "", pf.environment->seconds,
                       cell(pq.median), cell(pq.p90), cell(pq.max));
   for (const Row& r : rows)
     html += fmt::format("<tr><td>reference, {} passes</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", r.spp,
@@ -227,7 +225,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   html += "</table>\n" +
           (beats ? fmt::format("<p>The reference beats the prefiltered median error from {} passes ({:.1f}× its device "
                                "time).</p>\n",
-                               beats->spp, beats->seconds / std::max(pf.env_seconds, 1e-12))
+                               beats->spp, beats->seconds / std::max(pf.environment->seconds, 1e-12))
                  : fmt::format("<p>The reference does not reach the prefiltered median error within {} passes.</p>\n",
                                rows.back().spp));
   html += fmt::format("<h2>Where</h2>\n<table><tr><th>pixels</th><th>count</th><th>prefiltered median</th><th>p90</th>"
@@ -250,7 +248,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   write_atomically(d / "report.html", [&](const fs::path& tmp) { std::ofstream(tmp) << html; });
   if (json) return fmt::format("{}\n", (d / "report.json").string());
   return fmt::format("wrote {}, {} and the heat maps\nprefiltered: median relative error {} in {:.4f} s; reference: {}\n",
-                     (d / "report.json").string(), (d / "report.html").string(), cell(pq.median), pf.env_seconds,
+                     (d / "report.json").string(), (d / "report.html").string(), cell(pq.median), pf.environment->seconds,
                      beats ? fmt::format("{} passes ({:.4f} s) to beat it", beats->spp, beats->seconds)
                            : fmt::format("not better within {} passes", rows.back().spp));
 }

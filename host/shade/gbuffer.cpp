@@ -142,8 +142,8 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
     // Checked against the header before any allocation (a small file may declare a huge image).
     const double need = double(spec.width) * double(spec.height) * double(chans.size()) * sizeof(float);
     if (budget && need > double(budget))
-      throw std::runtime_error(fmt::format("{}: declares {}x{} pixels; its {} wanted channels need {} decoded, over "
-                                           "the memory budget of {} left for this frame (--max-memory)",
+      throw OverBudget(fmt::format("{}: declares {}x{} pixels; its {} wanted channels need {} decoded, over "
+                                   "the memory budget of {} left for this frame",
                                            f.path, spec.width, spec.height, chans.size(), format_bytes(need),
                                            format_bytes(double(budget))));
     if (budget) budget -= size_t(need);

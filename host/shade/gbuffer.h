@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,11 +59,16 @@ struct GBuffer {
   }
 };
 
+// A frame refused before it is read: its header declares more decoded data than the budget.
+struct OverBudget : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Reads the mapped channels of an EXR (every subimage is searched). A missing channel of a
 // required or overridden role throws, naming the file, the role, the channel, what the map
 // expects and the channels found; a preset's optional role that is absent is left out.
 // max_bytes (0: none) bounds the decoded planes: a file whose header declares more is refused
-// before anything is allocated, naming the file, its size and --max-memory.
+// before anything is allocated (OverBudget, naming the file, its size and the budget).
 GBuffer read_gbuffer(const std::filesystem::path& path, const ChannelMap& map, size_t max_bytes = 0);
 
 // The same over several files (one EXR per pass): each channel comes from the first file that

@@ -13,9 +13,10 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "core/field_error.h"
 #include "core/hash.h"
-
 #include "core/parse.h"
+#include "model/fields.h"
 #include "io/exr_image.h"
 #include "io/text_file.h"
 
@@ -80,58 +81,35 @@ struct Ctx {
   static constexpr double kFar = 1e30;
 };
 
+// A "materials" entry: its fields by type (an error names the field's path), then the rules of
+// build_material, whose errors name the field under path.
 Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   if (!j.is_object()) c.fail(path, "expected an object");
   c.only(j, path, {"ndf", "masking", "fresnel", "alpha", "roughness", "alpha_y", "exponent", "nu", "nv", "f0", "ior",
                    "eta", "k", "diffuse", "compensate"});
-  Material m;
-  auto wrap = [&](const std::string& field, auto fn) {
-    try {
-      fn();
-    } catch (const ParameterError& e) {
-      c.fail(path + "." + e.field + (e.component >= 0 ? fmt::format("[{}]", e.component) : ""), e.problem());
-    } catch (const std::invalid_argument& e) {
-      c.fail(path + "." + field, e.what());
-    }
-  };
-  wrap("ndf", [&] { m.ndf = parse_ndf(c.string(c.need(j, "ndf", path), path + ".ndf")); });
-  const bool lobe = FACET_NDF_IS_LOBE(m.ndf);
-  m.masking = lobe ? FACET_MASKING_NONE : FACET_MASKING_SMITH_CORRELATED;
-  if (j.contains("masking")) wrap("masking", [&] { m.masking = parse_masking(c.string(j["masking"], path + ".masking")); });
-  if (j.contains("fresnel")) wrap("fresnel", [&] { m.fresnel = parse_fresnel(c.string(j["fresnel"], path + ".fresnel")); });
-  if (j.contains("alpha") && j.contains("roughness")) c.fail(path, "give alpha or roughness, not both");
-  if (j.contains("alpha")) m.alpha_x = c.number(j["alpha"], path + ".alpha");
-  if (j.contains("roughness")) {
-    const double r = c.number(j["roughness"], path + ".roughness");
-    wrap("roughness", [&] { check_range(r, limits::roughness, "roughness"); });
-    m.alpha_x = r * r;
-  }
-  m.alpha_y = j.contains("alpha_y") ? c.number(j["alpha_y"], path + ".alpha_y") : m.alpha_x;
-  const bool width_given = j.contains("alpha") || j.contains("roughness");
-  if (m.ndf == FACET_NDF_BLINN_PHONG && width_given && !j.contains("exponent")) {
-    try {
-      m.exponent_x = m.exponent_y = blinn_phong_exponent(m.alpha_x, "alpha");
-    } catch (const ParameterError& e) {
-      const bool r = j.contains("roughness");
-      c.fail(path + (r ? ".roughness" : ".alpha"),
-             fmt::format("{}Blinn-Phong width α {} is out of range: expected {}", r ? "α = roughness², the " : "the ",
-                         m.alpha_x, range_text(e.range)));
-    }
-  }
-  if (j.contains("exponent")) m.exponent_x = m.exponent_y = c.number(j["exponent"], path + ".exponent");
-  if (j.contains("nu")) m.exponent_x = c.number(j["nu"], path + ".nu");
-  if (j.contains("nv")) m.exponent_y = c.number(j["nv"], path + ".nv");
-  if (j.contains("f0")) m.f0 = c.triple(j["f0"], path + ".f0", true);
-  if (j.contains("ior")) m.ior = c.number(j["ior"], path + ".ior");
-  if (j.contains("eta")) m.eta = c.triple(j["eta"], path + ".eta", true);
-  if (j.contains("k")) m.k = c.triple(j["k"], path + ".k", true);
-  if (j.contains("diffuse")) m.diffuse = FACET_DIFFUSE_LAMBERT, m.diffuse_albedo = c.triple(j["diffuse"], path + ".diffuse", true);
+  MaterialFields f;
+  auto at = [&](const char* key) { return path + "." + key; };
+  f.ndf = c.string(c.need(j, "ndf", path), at("ndf"));
+  for (auto [key, field] : {std::pair{"masking", &f.masking}, {"fresnel", &f.fresnel}})
+    if (j.contains(key)) *field = c.string(j[key], at(key));
+  for (auto [key, field] : {std::pair{"alpha", &f.alpha}, {"roughness", &f.roughness}, {"alpha_y", &f.alpha_y},
+                            {"exponent", &f.exponent}, {"nu", &f.nu}, {"nv", &f.nv}, {"ior", &f.ior}})
+    if (j.contains(key)) *field = c.number(j[key], at(key));
+  for (auto [key, field] : {std::pair{"f0", &f.f0}, {"eta", &f.eta}, {"k", &f.k}, {"diffuse", &f.diffuse}})
+    if (j.contains(key)) *field = c.triple(j[key], at(key), true);
   if (j.contains("compensate")) {
-    if (!j["compensate"].is_boolean()) c.fail(path + ".compensate", "expected true or false");
-    m.compensate = j["compensate"].get<bool>();
+    if (!j["compensate"].is_boolean()) c.fail(at("compensate"), "expected true or false");
+    f.compensate = j["compensate"].get<bool>();
   }
-  wrap("masking", [&] { validate(m); });
-  return m;
+  try {
+    return build_material(f);
+  } catch (const ParameterError& e) {
+    c.fail(path + "." + e.field + (e.component >= 0 ? fmt::format("[{}]", e.component) : ""), e.problem());
+  } catch (const FieldConflict& e) {
+    c.fail(path, e.what());
+  } catch (const FieldError& e) {
+    c.fail(path + "." + e.field, e.detail);
+  }
 }
 
 }  // namespace

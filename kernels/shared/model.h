@@ -11,16 +11,23 @@
 #ifndef FACET_SHARED_MODEL_H
 #define FACET_SHARED_MODEL_H
 
-/* X(ENUM_SUFFIX, "cli-name") lists; the enum value is the position in the list. */
+/* X(ENUM_SUFFIX, "cli-name", ...) lists; the enum value is the position in the list.
+ * The models carry their traits as columns, X(ENUM_SUFFIX, "cli-name", KIND, PARAMS, SHAPE):
+ *  KIND    MICROFACET: an NDF D, with a masking term and a Fresnel; LOBE: a whole specular lobe
+ *          with its own geometric factor (times the Fresnel), which takes masking none;
+ *  PARAMS  what sets its width: WIDTH (α: alpha, alpha_y), EXPONENT (Blinn-Phong's e: exponent),
+ *          EXPONENTS (Ashikhmin-Shirley's nu, nv); every model also takes a width (α = r²), from
+ *          which an exponent model derives its exponents (FACET_EXPONENT_ALPHA_MIN);
+ *  SHAPE   ISOTROPIC (one width: a per-pixel anisotropy does not apply) or ANISOTROPIC. */
 #define FACET_NDF_LIST(X)                                                                       \
-  X(GAUSSIAN, "gaussian")                                                                       \
-  X(BECKMANN, "beckmann")                                                                       \
-  X(GGX, "ggx")                                                                                 \
-  X(BLINN_PHONG, "blinn-phong")                                                                 \
-  X(WARD, "ward")                                                                               \
-  X(WARD_GMD, "ward-gmd")                                                                       \
-  X(ASHIKHMIN_SHIRLEY, "ashikhmin-shirley")                                                     \
-  X(WARD_DUER, "ward-duer")
+  X(GAUSSIAN, "gaussian", MICROFACET, WIDTH, ISOTROPIC)                                         \
+  X(BECKMANN, "beckmann", MICROFACET, WIDTH, ANISOTROPIC)                                       \
+  X(GGX, "ggx", MICROFACET, WIDTH, ANISOTROPIC)                                                 \
+  X(BLINN_PHONG, "blinn-phong", MICROFACET, EXPONENT, ISOTROPIC)                                \
+  X(WARD, "ward", LOBE, WIDTH, ANISOTROPIC)                                                     \
+  X(WARD_GMD, "ward-gmd", LOBE, WIDTH, ANISOTROPIC)                                             \
+  X(ASHIKHMIN_SHIRLEY, "ashikhmin-shirley", LOBE, EXPONENTS, ANISOTROPIC)                       \
+  X(WARD_DUER, "ward-duer", LOBE, WIDTH, ANISOTROPIC)
 
 #define FACET_MASKING_LIST(X)                                                                   \
   X(NONE, "none")                                                                               \
@@ -43,7 +50,7 @@
   X(NONE, "none")                                                                               \
   X(LAMBERT, "lambert")
 
-#define FACET_ENUM_NDF_(e, s) FACET_NDF_##e,
+#define FACET_ENUM_NDF_(e, s, kind, params, shape) FACET_NDF_##e,
 #define FACET_ENUM_MASKING_(e, s) FACET_MASKING_##e,
 #define FACET_ENUM_FRESNEL_(e, s) FACET_FRESNEL_##e,
 #define FACET_ENUM_DIFFUSE_(e, s) FACET_DIFFUSE_##e,
@@ -52,13 +59,18 @@ enum facet_masking { FACET_MASKING_LIST(FACET_ENUM_MASKING_) FACET_MASKING_COUNT
 enum facet_fresnel { FACET_FRESNEL_LIST(FACET_ENUM_FRESNEL_) FACET_FRESNEL_COUNT };
 enum facet_diffuse { FACET_DIFFUSE_LIST(FACET_ENUM_DIFFUSE_) FACET_DIFFUSE_COUNT };
 
-/* Ward, Ward-GMD, Ward-Dür and Ashikhmin-Shirley are complete specular lobes with their own
- * geometric factor: they take no masking term (masking must be NONE). The others are microfacet NDFs. */
-#define FACET_NDF_IS_LOBE(ndf)                                                                  \
-  ((ndf) == FACET_NDF_WARD || (ndf) == FACET_NDF_WARD_GMD || (ndf) == FACET_NDF_ASHIKHMIN_SHIRLEY ||  \
-   (ndf) == FACET_NDF_WARD_DUER)
-/* The isotropic models take one width, αx (a per-pixel anisotropy does not apply to them). */
-#define FACET_NDF_IS_ISOTROPIC(ndf) ((ndf) == FACET_NDF_GAUSSIAN || (ndf) == FACET_NDF_BLINN_PHONG)
+/* The traits as bit sets over the model IDs, and tests of one model. */
+enum facet_ndf_params { FACET_PARAMS_WIDTH, FACET_PARAMS_EXPONENT, FACET_PARAMS_EXPONENTS };
+#define FACET_TRAIT_LOBE_MICROFACET 0
+#define FACET_TRAIT_LOBE_LOBE 1
+#define FACET_TRAIT_ISOTROPIC_ISOTROPIC 1
+#define FACET_TRAIT_ISOTROPIC_ANISOTROPIC 0
+#define FACET_LOBE_BIT_(e, s, kind, params, shape) | (FACET_TRAIT_LOBE_##kind << FACET_NDF_##e)
+#define FACET_ISOTROPIC_BIT_(e, s, kind, params, shape) | (FACET_TRAIT_ISOTROPIC_##shape << FACET_NDF_##e)
+#define FACET_NDF_LOBES (0 FACET_NDF_LIST(FACET_LOBE_BIT_))
+#define FACET_NDF_ISOTROPIC (0 FACET_NDF_LIST(FACET_ISOTROPIC_BIT_))
+#define FACET_NDF_IS_LOBE(ndf) ((FACET_NDF_LOBES >> (ndf)) & 1)
+#define FACET_NDF_IS_ISOTROPIC(ndf) ((FACET_NDF_ISOTROPIC >> (ndf)) & 1)
 
 /* Hemisphere integration (kernels/integrate.cl).
  * Quantities:  NDF      ∫ D(m) (n·m) dω_m                                   (over m)

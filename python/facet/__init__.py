@@ -175,25 +175,18 @@ def eval(material, wi, wo, terms=False, precision="float", out=None, context=Non
     return {k: view(k) for k in ("f", "D", "G1_wo", "G1_wi", "G", "F")}
 
 
-def _sampler(sampler):
-    if sampler not in SAMPLERS:
-        raise ValueError(f"sampler: '{sampler}' is unknown; expected one of: {', '.join(SAMPLERS)}")
-    return sampler
-
-
 def sample(material, wo, u, sampler="vndf", context=None):
     """Directions wi drawn at views wo from points u in [0, 1)², by one of the samplers of
     `facet integrate` (uniform, cosine, ndf, vndf: GGX's visible normals), with their density
     per solid angle: (wi (..., 3), pdf (...)), float32 (wi a view of channel-major storage, as
     eval's results). A point that draws no direction above the horizon gives wi = 0 and pdf = 0."""
-    _sampler(sampler)
     vo, lead_o = _directions("wo", wo, _np.float32)
     uu, lead_u = _directions("u", u, _np.float32, width=2)
     if lead_o != lead_u:
         raise ValueError(f"wo and u: expected the same leading shape, not wo {lead_o + (3,)}, u {lead_u + (2,)}")
     if uu.size and (uu.min() < 0 or uu.max() > 1):
         raise ValueError("u: expected values in [0, 1]")
-    planes = (context or default_context())._c.sample(_material(material), sampler, vo, uu)
+    planes = (context or default_context())._c.sample(_material(material), str(sampler), vo, uu)
     return _np.moveaxis(planes[:3].reshape((3,) + lead_o), 0, -1), planes[3].reshape(lead_o)
 
 
@@ -201,11 +194,10 @@ def pdf(material, wo, wi, sampler="vndf", context=None):
     """The density per solid angle of directions wi at views wo under `sampler` (the density
     `sample` returns for the directions it draws): shape (...), float32; 0 below either
     horizon."""
-    _sampler(sampler)
     vo, lead_o = _directions("wo", wo, _np.float32)
     li, lead_i = _directions("wi", wi, _np.float32)
     _same_shape(("wo", "wi"), (lead_o, lead_i))
-    return (context or default_context())._c.pdf(_material(material), sampler, vo, li).reshape(lead_o)
+    return (context or default_context())._c.pdf(_material(material), str(sampler), vo, li).reshape(lead_o)
 
 
 def integrate(material, quantity="albedo", theta=0.0, method="quadrature", samples=65536, tol=0.0,
@@ -216,17 +208,8 @@ def integrate(material, quantity="albedo", theta=0.0, method="quadrature", sampl
     value to that error. Returns the dict of --json (value, error_estimate, samples, seconds,
     estimator, ...)."""
     thetas = [float(t) for t in _np.atleast_1d(theta)]
-    for t in thetas:
-        if not (0 <= t <= 90):
-            raise ValueError(f"theta: {t} is out of range: expected degrees in [0, 90]")
-    if not (tol >= 0 and _math.isfinite(tol)):
-        raise ValueError(f"tol: {tol} is invalid: expected a finite value >= 0")
-    if int(samples) < 4:
-        raise ValueError(f"samples: {samples} is out of range: expected at least 4")
-    if precision not in ("float", "double"):
-        raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
     text = (context or default_context())._c.integrate(_material(material), quantity, thetas, method, int(samples),
-                                                       float(tol), precision == "double")
+                                                       float(tol), str(precision))
     return _json.loads(text)
 
 
@@ -276,19 +259,12 @@ def shade(gbuffer, scene, aov=False, env_method="reference", spp=64, tol=0.0, ma
     channel map. env_method, spp, tol, max_spp: the environment's estimator (as --env-method,
     --spp, --tol, --max-spp).
 
-    Returns a dict: rgba (h, w, 4) float32, status (h, w) (FACET_STATUS per pixel), pixels
-    (count per status), unknown_material_ids, seconds (device), kernel (the variant built), with
-    aov=True aov {diffuse, specular (h, w, 3), D, G, F (h, w)}, and for a scene with an
-    environment, environment {method, seconds, relative_error (h, w) per pixel for the reference
-    estimator, passes, ...}."""
-    if env_method not in ("reference", "prefiltered"):
-        raise ValueError(f"env_method: '{env_method}' is unknown; expected reference or prefiltered")
-    if not (2 <= int(spp) <= 1 << 20):
-        raise ValueError(f"spp: {spp} is out of range: expected 2 to {1 << 20}")
-    if not (2 <= int(max_spp) <= 1 << 24):
-        raise ValueError(f"max_spp: {max_spp} is out of range: expected 2 to {1 << 24}")
-    if not (0 <= tol < 1):
-        raise ValueError(f"tol: {tol} is out of range: expected a relative error in [0, 1) (0: off)")
+    Returns the fields `facet shade --json` reports for a frame (kernel, seconds, pixels per
+    status, unknown_material_ids, and for a scene with an environment, environment {method,
+    seconds, relative_error quantiles, passes_per_pixel, ...}), and the images: rgba (h, w, 4)
+    float32, status (h, w) (FACET_STATUS per pixel), with aov=True aov {diffuse, specular (h, w, 3),
+    D, G, F (h, w)}, and for the reference estimator environment["relative_error_image"] and
+    environment["passes_image"] (h, w), each pixel's error estimate and passes."""
     a = _facet.ShadeArgs()
     if isinstance(scene, dict):
         a.scene, a.scene_is_path = _json.dumps(scene), False
@@ -309,22 +285,22 @@ def shade(gbuffer, scene, aov=False, env_method="reference", spp=64, tol=0.0, ma
         raise TypeError("gbuffer: expected an EXR path, a list of EXR paths or a dict of role -> array")
     a.channels = [f"{role}={names}" for role, names in (channels or {}).items()]
     a.aov, a.generic = bool(aov), bool(generic)
-    a.env_method, a.spp, a.max_spp, a.tol = env_method, int(spp), int(max_spp), float(tol)
-    r = (context or default_context())._c.shade(a, arrays)
-    r["rgba"] = _np.moveaxis(r["rgba"], 0, -1)
-    r["status"] = r["status"][0]
-    if r["aov"] is not None:
-        planes, names = r["aov"], _facet.aov_channels
+    a.env_method, a.spp, a.max_spp, a.tol = str(env_method), int(spp), int(max_spp), float(tol)
+    text, images = (context or default_context())._c.shade(a, arrays)
+    r = _json.loads(text)
+    r["rgba"] = _np.moveaxis(images["rgba"], 0, -1)
+    r["status"] = images["status"][0]
+    r["aov"] = None
+    if images["aov"] is not None:
+        planes, names = images["aov"], _facet.aov_channels
         groups = {}
         for i, name in enumerate(names):
             groups.setdefault(name.split(".")[0], []).append(i)
         r["aov"] = {g: (planes[i[0]] if len(i) == 1 else _np.moveaxis(planes[i[0]:i[-1] + 1], 0, -1))
                     for g, i in groups.items()}
-    env = r.get("environment")
-    if env is not None:
+    if "environment" in r:
         for key in ("relative_error", "passes"):
-            if env[key] is not None:
-                env[key] = env[key][0]
+            r["environment"][key + "_image"] = None if images[key] is None else images[key][0]
     return r
 
 

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "check/check_report.h"
+#include "core/field_error.h"
 #include "cl/buffers.h"
 #include "cl/session.h"
 #include "eval/draw.h"
@@ -21,6 +22,8 @@
 #include "integrate/request.h"
 #include "report/integrate_output.h"
 #include "io/exr_image.h"
+#include "batch/frame_report.h"
+#include "report/shade_json.h"
 #include "shade/scene.h"
 #include "shade/shader.h"
 
@@ -28,6 +31,13 @@ namespace py = pybind11;
 using namespace facet;
 
 namespace {
+
+// A library field as the keyword of facet's Python functions that sets it.
+std::string keyword_of(const std::string& field) {
+  if (field == "tolerance") return "tol";
+  if (field == "estimator") return "method";
+  return field;
+}
 
 template <typename T>
 using Array = py::array_t<T, py::array::c_style | py::array::forcecast>;
@@ -133,15 +143,16 @@ struct Context {
 
   // The fields of `facet integrate --json`, as JSON text.
   std::string integrate(const Material& m, const std::string& quantity, const std::vector<double>& thetas,
-                        const std::string& method, size_t samples, double tol, bool dbl) {
+                        const std::string& method, long long samples, double tol, const std::string& precision) {
     check_request_quantity(quantity);
+    check_samples(samples);
     IntegrateRequest r;
     r.quantity = quantity;
     r.material = ready(m);
     r.thetas = thetas;
     r.effort.estimator = parse_estimator(method);
-    r.effort.samples = samples;
-    r.effort.options.precision = dbl ? Precision::Double : Precision::Float;
+    r.effort.samples = size_t(samples);
+    r.effort.options.precision = parse_precision(precision);
     r.tol = tol;
     py::gil_scoped_release nogil;
     return integrate_json(run_request(integrator, r)).dump();
@@ -203,12 +214,13 @@ struct ShadeArgs {
   std::vector<std::string> channels;  // ROLE=CHANNEL[,CHANNEL...] overrides for the files
   bool aov = false, generic = false;
   std::string env_method = "reference";
-  int spp = 64, max_spp = 4096;
+  long long spp = 64, max_spp = 4096;
   double tol = 0;
 };
 
-// One frame shaded as `facet shade` shades it; the planes as (count, h, w) arrays.
-py::dict shade_frame(Shader& shader, const ShadeArgs& a, const py::dict& arrays) {
+// One frame shaded as `facet shade` shades it: the fields of its --json report for the frame
+// (report/shade_json.h) as JSON text, and the planes as (count, h, w) arrays.
+py::tuple shade_frame(Shader& shader, const ShadeArgs& a, const py::dict& arrays) {
   Scene scene;
   try {  // the parser's errors name the field: bad arguments here
     scene = a.scene_is_path ? read_scene(a.scene) : parse_scene(a.scene, "scene");
@@ -219,8 +231,7 @@ py::dict shade_frame(Shader& shader, const ShadeArgs& a, const py::dict& arrays)
   ShadeOptions o;
   o.aovs = a.aov;
   o.specialized = !a.generic;
-  o.env.method = a.env_method == "prefiltered" ? EnvMethod::Prefiltered : EnvMethod::Reference;
-  o.env.spp = a.spp, o.env.max_spp = a.max_spp, o.env.tol = a.tol;
+  o.env = environment_options(a.env_method, a.spp, a.tol, a.max_spp);
   GBuffer g;
   if (a.paths.empty()) g = gbuffer_of(arrays);
   ShadeResult r;
@@ -230,32 +241,14 @@ py::dict shade_frame(Shader& shader, const ShadeArgs& a, const py::dict& arrays)
     r = shader.shade(scene, std::move(g), o);
   }
   const int h = r.height, w = r.width;
-  py::dict d;
-  d["rgba"] = planes_array(r.rgba, 4, h, w);
-  d["aov"] = r.aov.empty() ? py::object(py::none()) : py::object(planes_array(r.aov, FACET_AOV_COUNT, h, w));
-  d["status"] = planes_array(r.status, 1, h, w);
-  py::dict pixels;
-#define FACET_STATUS_DICT_(e, name) pixels[name] = r.counts[FACET_STATUS_##e];
-  FACET_STATUS_LIST(FACET_STATUS_DICT_)
-#undef FACET_STATUS_DICT_
-  d["pixels"] = pixels;
-  d["unknown_material_ids"] = r.unknown_ids;
-  d["seconds"] = r.seconds;
-  d["kernel"] = r.variant;
-  if (r.has_environment) {
-    py::dict e;
-    e["method"] = env_method_name(r.env_method);
-    e["seconds"] = r.env_seconds;
-    e["precompute_seconds"] = r.env_precompute_seconds;
-    e["precomputed_from_cache"] = r.env_from_cache;
-    const bool reference = r.env_method == EnvMethod::Reference;
-    e["relative_error"] = reference ? py::object(planes_array(r.env_error, 1, h, w)) : py::object(py::none());
-    e["passes"] = reference ? py::object(planes_array(r.env_passes, 1, h, w)) : py::object(py::none());
-    e["unconverged_pixels"] = r.env_unconverged;
-    e["texels_repaired"] = py::dict(py::arg("nonfinite") = r.env_nonfinite, py::arg("negative") = r.env_negative);
-    d["environment"] = e;
-  }
-  return d;
+  py::dict images;
+  images["rgba"] = planes_array(r.rgba, 4, h, w);
+  images["aov"] = r.aov.empty() ? py::object(py::none()) : py::object(planes_array(r.aov, FACET_AOV_COUNT, h, w));
+  images["status"] = planes_array(r.status, 1, h, w);
+  const bool per_pixel = r.environment && !r.environment->error.empty();
+  images["relative_error"] = per_pixel ? py::object(planes_array(r.environment->error, 1, h, w)) : py::object(py::none());
+  images["passes"] = per_pixel ? py::object(planes_array(r.environment->passes, 1, h, w)) : py::object(py::none());
+  return py::make_tuple(frame_json(summarize(r)).dump(), images);
 }
 
 // `facet check --json`'s report, as JSON text; written to report_dir too unless it is empty.
@@ -301,7 +294,11 @@ PYBIND11_MODULE(_facet, mod) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const std::invalid_argument& e) {  // ParameterError and FieldError too
+    } catch (const FieldConflict& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const FieldError& e) {  // the library's field, as the keyword that sets it
+      PyErr_SetString(PyExc_ValueError, fmt::format("{}: {}", keyword_of(e.field), e.detail).c_str());
+    } catch (const std::invalid_argument& e) {  // ParameterError too
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });

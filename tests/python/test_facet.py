@@ -155,8 +155,14 @@ def test_bad_input_names_the_argument():
         facet.sample(m, np.ones((1, 3)), np.ones((1, 2)) * 0.5, sampler="slope")
     with pytest.raises(ValueError, match=r"u: expected values in \[0, 1\]"):
         facet.sample(m, unit([[0, 0, 1]]), np.array([[0.5, 1.5]]))
-    with pytest.raises(ValueError, match=r"theta: 95.0 is out of range"):
+    with pytest.raises(ValueError, match=r"theta: 95 is invalid: expected degrees in \[0, 90\)"):
         facet.integrate(m, "albedo", theta=95)
+    with pytest.raises(ValueError, match=r"theta: 90 is invalid"):  # the CLI's range: at 90° the view is on the horizon
+        facet.integrate(m, "albedo", theta=90)
+    with pytest.raises(ValueError, match=r"samples: -1 is out of range: expected an integer in \[4, 4294967295\]"):
+        facet.integrate(m, "albedo", samples=-1)
+    with pytest.raises(ValueError, match=r"tol: -1 is invalid"):
+        facet.integrate(m, "albedo", tol=-1)
     with pytest.raises(ValueError, match=r"precision: 'half' is unknown"):
         facet.eval(m, np.ones((1, 3)), np.ones((1, 3)), precision="half")
     with pytest.raises(TypeError, match=r"material: expected a facet.Material"):
@@ -340,11 +346,15 @@ def test_shade_an_environment_with_its_error_estimate():
     r = facet.shade(data / "env_spheres.exr", data / "env_spheres.scene.json", spp=64)
     env = r["environment"]
     assert env["method"] == "reference" and env["seconds"] > 0
-    assert env["relative_error"].shape == r["status"].shape == env["passes"].shape
+    assert env["relative_error_image"].shape == r["status"].shape == env["passes_image"].shape
+    # The same summary as the CLI's --json: quantiles of the per-pixel estimates over the lit pixels.
+    lit_px = r["status"] == 0
+    assert env["relative_error"]["median"] == pytest.approx(np.sort(env["relative_error_image"][lit_px])[lit_px.sum() // 2])
+    assert env["passes_per_pixel"]["max"] == env["passes_image"].max()
     ref = facet.read_exr(data / "env_spheres.exr")
     lit = (ref["ViewLayer.IndexMA.X"] > 0.5) & (ref["ViewLayer.Combined.G"] > 1e-6)
     err = np.abs(r["rgba"][..., 1][lit] - ref["ViewLayer.Combined.G"][lit]) / ref["ViewLayer.Combined.G"][lit]
-    estimate = env["relative_error"][lit]
+    estimate = env["relative_error_image"][lit]
     assert lit.sum() > 10000 and np.median(err) < 0.05, np.median(err)
     assert np.median(err) < 1.5 * np.median(estimate) + 5e-3, (np.median(err), np.median(estimate))
 
@@ -361,8 +371,12 @@ def test_shade_bad_input_names_the_argument():
         facet.shade({**g, "material": np.ones((4, 5))}, scene)
     with pytest.raises(ValueError, match=r"gbuffer: the role 'normal' is required"):
         facet.shade({"position": g["position"]}, scene)
-    with pytest.raises(ValueError, match=r"spp: 1 is out of range"):
+    with pytest.raises(ValueError, match=r"spp: 1 is out of range: expected an integer in \[2, 1048576\]"):
         facet.shade(g, scene, spp=1)
+    with pytest.raises(ValueError, match=r"max_spp: 1e\+08 is out of range|max_spp: 100000000 is out of range"):
+        facet.shade(g, scene, max_spp=int(1e8))
+    with pytest.raises(ValueError, match=r"tol: 1 is out of range: expected a relative error in \[0, 1\)"):
+        facet.shade(g, scene, tol=1.0)
     with pytest.raises(ValueError, match=r"env_method: 'exact' is unknown"):
         facet.shade(g, scene, env_method="exact")
     with pytest.raises(ValueError, match=r"alpha.*12.*expected a value in \[0, 10\]"):

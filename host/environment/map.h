@@ -5,7 +5,7 @@
 // v = 0 at the bottom row (OpenImageIO's row 0 is the top row, v = 1, the zenith). The map is
 // looked up bilinearly between texel centres, periodic in u and clamped in v, as Cycles' "Linear".
 //
-// Sampling (kernels/environment.h): a texel with probability ∝ its weight, the largest luminance
+// Sampling (kernels/environment/map.h): a texel with probability ∝ its weight, the largest luminance
 // in its 3×3 neighbourhood (the support of the bilinear lookup) less the map's mean luminance (MIS
 // compensation: below the mean, the BSDF's sampler serves alone), times cos(latitude) of its row
 // (the solid angle of the row), from a Walker alias table (one lookup, no search); then a uniform

@@ -1,31 +1,23 @@
 #pragma once
 // What the prefiltered (split-sum) environment estimator precomputes, once per map and model
-// (kernels/prefilter.cl, kernels/shade_prefiltered.cl):
+// (kernels/environment/prefilter.cl and prefiltered.cl):
 // - the map prefiltered with a lobe's NDF at FACET_PF_LEVELS roughness levels, r_k = k/(K − 1),
 //   α = r² (level 0 the map itself), each level a lat-long image just fine enough for its lobe;
 // - the cosine-convolved map E(n)/π (the broad lobes' light);
 // - per material, the directional-albedo tables E(μ, r) of its specular lobe (FACET_PF_TABLE_LIST),
 //   by facet's own quadrature (integrate/quantities.h, albedo_table).
-// All three are kept on disk (prefilter_cache_dir), keyed by the map (path, size, modification
-// time, intensity) or the model and facet's version, so that a second run reads them back.
+// All three are kept on disk (cache.h), keyed by the map (path, size, modification time,
+// intensity) or the model and facet's version, so that a second run reads them back.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "cl/program_cache.h"
 #include "integrate/integrator.h"
-#include "shade/environment.h"
+#include "environment/cache.h"
+#include "environment/map.h"
 
 namespace facet {
-
-// A lat-long image in levels: level k is width[k] × width[k]/2 texels of RGB at texel offset[k].
-struct LevelImage {
-  std::vector<int> width;
-  std::vector<size_t> offset;
-  std::vector<float> rgb;
-  double seconds = 0;       // device time to build it (0 when read from the cache)
-  bool from_cache = false;
-};
 
 // The widths of the prefiltered levels of a map `map_width` wide: level 0 the map's, level k the
 // power of two at which a texel (2π/w) is at most the reflected lobe's width, ~2α_k, between 32
@@ -35,10 +27,6 @@ std::vector<int> prefilter_widths(int map_width);
 // Samples per texel of a level of `texels`: about 2^22 a level, 16 to 1024 (filtered importance
 // sampling makes few enough).
 int prefilter_samples(size_t texels);
-
-// Where the precomputed data is kept: $FACET_CACHE_DIR, else $XDG_CACHE_HOME/facet, else
-// ~/.cache/facet; empty when none is set.
-std::filesystem::path prefilter_cache_dir();
 
 class Prefilter {
  public:

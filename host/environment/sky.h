@@ -1,6 +1,6 @@
 #pragma once
 // A procedural HDR sky, as an equirectangular map in the environment's convention (Z up, Cycles'
-// lat-long; host/shade/environment.h): a blue gradient above the horizon with a glow around a sun
+// lat-long; host/environment/map.h): a blue gradient above the horizon with a glow around a sun
 // disk 1.5° in radius, and a grey ground below. Built in for `facet demo --env` and the
 // benchmarks, so that neither needs a file from elsewhere.
 #include <array>

@@ -1,6 +1,4 @@
-#include "shade/prefilter.h"
-
-#include <unistd.h>
+#include "environment/precompute.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "cl/buffers.h"
 #include "cl/kernel_sources.h"
+#include "cl/launch.h"
 #include "core/hash.h"
 #include "integrate/quantities.h"
 #include "model/resolved.h"
@@ -21,7 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kMagic[8] = {'F', 'A', 'C', 'E', 'T', 'P', 'F', '1'};
 
 // The map's mip chain (level m: w >> m by h >> m), each texel the mean of the 2 × 2 above it
 // weighted by their rows' solid angle (cos latitude); all levels down to a height of 1.
@@ -55,66 +54,10 @@ LevelImage mip_chain(const EnvironmentMap& env) {
 // The heights of a LevelImage's levels are half their widths, except the mip chain's last ones.
 size_t texels(int w) { return size_t(w) * size_t(std::max(1, w / 2)); }
 
-fs::path cache_file(const std::string& what) {
-  const fs::path dir = prefilter_cache_dir();
-  return dir.empty() ? fs::path() : dir / "prefiltered" / fmt::format("{:016x}.bin", fnv1a(what));
-}
-
-bool read_cached(const fs::path& p, LevelImage& img) {
-  if (p.empty()) return false;
-  std::ifstream in(p, std::ios::binary);
-  char magic[8];
-  uint32_t levels = 0;
-  uint64_t floats = 0;
-  if (!in.read(magic, 8) || std::memcmp(magic, kMagic, 8) != 0 || !in.read(reinterpret_cast<char*>(&levels), 4) ||
-      levels > 64)
-    return false;
-  img.width.resize(levels), img.offset.resize(levels);
-  in.read(reinterpret_cast<char*>(img.width.data()), levels * sizeof(int));
-  in.read(reinterpret_cast<char*>(&floats), 8);
-  if (!in || floats > (uint64_t(1) << 34)) return false;
-  img.rgb.resize(floats);
-  in.read(reinterpret_cast<char*>(img.rgb.data()), std::streamsize(floats * sizeof(float)));
-  if (!in) return false;
-  size_t off = 0;
-  for (uint32_t k = 0; k < levels; ++k) img.offset[k] = off, off += texels(img.width[k]);
-  return levels == 0 || off * 3 == floats;
-}
-
-// Written to a temporary of this process beside it, then renamed: a reader sees the whole file
-// or none. A cache that cannot be written is left alone (the data is only built again).
-void write_cached(const fs::path& p, const LevelImage& img) {
-  if (p.empty()) return;
-  std::error_code ec;
-  fs::create_directories(p.parent_path(), ec);
-  const fs::path tmp = p.string() + fmt::format(".tmp-{}", getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    const uint32_t levels = uint32_t(img.width.size());
-    const uint64_t floats = img.rgb.size();
-    out.write(kMagic, 8);
-    out.write(reinterpret_cast<const char*>(&levels), 4);
-    out.write(reinterpret_cast<const char*>(img.width.data()), levels * sizeof(int));
-    out.write(reinterpret_cast<const char*>(&floats), 8);
-    out.write(reinterpret_cast<const char*>(img.rgb.data()), std::streamsize(floats * sizeof(float)));
-    if (!out) {
-      out.close();
-      fs::remove(tmp, ec);
-      return;
-    }
-  }
-  fs::rename(tmp, p, ec);
-  if (ec) fs::remove(tmp, ec);
-}
-
-cl::Buffer upload(Runtime& rt, const void* data, size_t bytes) {
-  return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, std::max<size_t>(bytes, 4), const_cast<void*>(data));
-}
-
 // What decides the data besides the map or the model: this code's kernel and facet's version.
 std::string code_key() {
-  return fmt::format("{}|{:016x}|{:016x}", FACET_VERSION, fnv1a(std::string(kernel_source("prefilter.cl"))),
-                     fnv1a(std::string(kernel_source("shade_prefiltered.cl"))));
+  return fmt::format("{}|{:016x}|{:016x}", FACET_VERSION, fnv1a(std::string(kernel_source("environment/prefilter.cl"))),
+                     fnv1a(std::string(kernel_source("environment/prefiltered.cl"))));
 }
 
 }  // namespace
@@ -136,29 +79,23 @@ int prefilter_samples(size_t texels) {
   return s;
 }
 
-fs::path prefilter_cache_dir() {
-  if (const char* d = std::getenv("FACET_CACHE_DIR"); d && *d) return d;
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "facet";
-  if (const char* d = std::getenv("HOME"); d && *d) return fs::path(d) / ".cache" / "facet";
-  return {};
-}
-
 LevelImage Prefilter::build(const EnvironmentMap& env, int ndf, bool cosine) {
   const LevelImage mips = mip_chain(env);
   LevelImage out;
   out.width = cosine ? std::vector<int>{std::min(128, env.width)} : prefilter_widths(env.width);
-  const cl::Buffer src = upload(rt_, mips.rgb.data(), mips.rgb.size() * sizeof(float));
-  std::vector<cl_int> off(mips.offset.begin(), mips.offset.end());
-  const cl::Buffer src_off = upload(rt_, off.data(), off.size() * sizeof(cl_int));
-  const ProgramKey key{"prefilter.cl", {{"FACET_PF_NDF", std::to_string(ndf)}, {"FACET_PF_COSINE", cosine ? "1" : "0"}}};
-  cl::Kernel kr(cache_.get(key), "facet_prefilter_sample");
-  std::vector<cl::Event> events;
+  const cl::Buffer src = upload(rt_, mips.rgb);
+  const cl::Buffer src_off = upload(rt_, std::vector<cl_int>(mips.offset.begin(), mips.offset.end()));
+  const ProgramKey key{"environment/prefilter.cl", {{"FACET_PF_NDF", std::to_string(ndf)}, {"FACET_PF_COSINE", cosine ? "1" : "0"}}};
+  const cl::Program& program = cache_.get(key);
+  const size_t local = work_group(rt_, program, "facet_prefilter_sample", 64);
+  Launched events;
   std::vector<std::vector<float>> acc(out.width.size());
   std::vector<cl::Buffer> bufs(out.width.size());
+  std::vector<size_t> strides(out.width.size());
   for (size_t k = cosine ? 0 : 1; k < out.width.size(); ++k) {
     const int w = out.width[k], h = std::max(1, w / 2);
     const size_t n = size_t(w) * h;
-    const size_t local = 64, stride = (n + local - 1) / local * local;  // acc's plane length
+    const size_t stride = strides[k] = (n + local - 1) / local * local;  // acc's plane length
     const cl_uint samples = cosine ? 1024 : cl_uint(prefilter_samples(n));
     // Slices: samples a launch (a power of two, as samples), about 2^18 work-items each (the
     // host sums them), so that the small levels are not a thousand launches.
@@ -168,36 +105,34 @@ LevelImage Prefilter::build(const EnvironmentMap& env, int ndf, bool cosine) {
     rt_.queue.enqueueFillBuffer(bufs[k], 0.0f, 0, size_t(slices) * 4 * stride * sizeof(float));
     const double r = double(k) / (FACET_PF_LEVELS - 1);
     for (cl_uint s = 0; s < samples; s += slices) {
-      int a = 0;  // the arguments of kernels/prefilter.cl's facet_prefilter_sample, in order
-      kr.setArg(a++, src);
-      kr.setArg(a++, src_off);
-      kr.setArg(a++, cl_int(env.width));
-      kr.setArg(a++, cl_int(env.height));
-      kr.setArg(a++, cl_int(mips.width.size()));
-      kr.setArg(a++, cl_int(w));
-      kr.setArg(a++, cl_int(h));
-      kr.setArg(a++, cl_int(ndf));
-      kr.setArg(a++, float(std::max(r * r, double(FACET_ALPHA_MIN))));
-      kr.setArg(a++, cl_int(cosine));
-      kr.setArg(a++, s);
-      kr.setArg(a++, samples);
-      kr.setArg(a++, cl_uint(stride));
-      kr.setArg(a++, bufs[k]);
-      events.emplace_back();
-      rt_.queue.enqueueNDRangeKernel(kr, cl::NullRange, cl::NDRange(slices * stride), cl::NDRange(local), nullptr,
-                                     &events.back());
+      KernelArgs args;
+      args.buffer("mips", src)
+          .buffer("mip_off", src_off)
+          .i32("src_w", env.width)
+          .i32("src_h", env.height)
+          .i32("n_mips", mips.width.size())
+          .i32("w", w)
+          .i32("h", h)
+          .i32("ndf_arg", ndf)
+          .f32("alpha", std::max(r * r, double(FACET_ALPHA_MIN)))
+          .i32("cosine_arg", cosine)
+          .u32("first", s)
+          .u32("samples", samples)
+          .u32("stride", stride)
+          .buffer("acc", bufs[k]);
+      events += launch(rt_, program, "facet_prefilter_sample", 0, slices * stride, local, args);
     }
     acc[k].resize(size_t(slices) * 4 * stride);
     rt_.queue.enqueueReadBuffer(bufs[k], CL_FALSE, 0, acc[k].size() * sizeof(float), acc[k].data());
   }
   rt_.queue.finish();
-  for (const cl::Event& e : events) out.seconds += event_seconds(e);
+  out.seconds = events.seconds();
   size_t total = 0;
   for (int w : out.width) out.offset.push_back(total), total += texels(w);
   out.rgb.resize(3 * total);
   if (!cosine) std::copy(env.rgb.begin(), env.rgb.end(), out.rgb.begin());  // level 0: the map
   for (size_t k = cosine ? 0 : 1; k < out.width.size(); ++k) {
-    const size_t n = texels(out.width[k]), local = 64, stride = (n + local - 1) / local * local;
+    const size_t n = texels(out.width[k]), stride = strides[k];
     const size_t slices = acc[k].size() / (4 * stride);
     for (size_t i = 0; i < n; ++i) {
       double sum[4] = {0, 0, 0, 0};
@@ -239,8 +174,6 @@ std::vector<float> Prefilter::albedo_tables(const Material& base, double* second
   m.diffuse = FACET_DIFFUSE_NONE;
   m.compensate = false;
   const bool own = m.fresnel == FACET_FRESNEL_DIELECTRIC || m.fresnel == FACET_FRESNEL_CONDUCTOR;
-  // The record without its widths: the tables span them.
-  const auto p = resolve(at_width(m, 0.25)).params;
   // 48 × 48 Gauss-Legendre nodes over the slope map per node (tests/test_shade_prefiltered.cpp:
   // tables and their interpolation against the double reference under a white map).
   Effort effort;
@@ -248,9 +181,8 @@ std::vector<float> Prefilter::albedo_tables(const Material& base, double* second
   effort.samples = 48 * 48;
   std::string what = fmt::format("tables|{}|{}|{}|{}|{}|{}|", int(m.ndf), int(m.masking), int(m.fresnel), code_key(),
                                  table_nodes_name(TableNodes::EndPoints), effort.samples);
-  if (own)
-    for (int i : {FACET_P_IOR, FACET_P_ETA_R, FACET_P_ETA_G, FACET_P_ETA_B, FACET_P_K_R, FACET_P_K_G, FACET_P_K_B})
-      what += fmt::format("{:.9g},", p[size_t(i)]);
+  if (own)  // the parameters of its own Fresnel (the tables span the widths), as the kernels see them
+    for (double v : {m.ior, m.eta[0], m.eta[1], m.eta[2], m.k[0], m.k[1], m.k[2]}) what += fmt::format("{:.9g},", v);
   const fs::path file = cache_file(what);
   constexpr int N = FACET_PF_TABLE_SIZE;
   LevelImage img;

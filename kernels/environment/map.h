@@ -4,10 +4,10 @@
  * versions (environment_radiance, environment_pdf) are the tests' reference for these. */
 #ifndef FACET_ENVIRONMENT_H
 #define FACET_ENVIRONMENT_H
-#include "math/callfree.h"
-#include "math/divide.h"
-#include "real.h"
-#include "sampling/sequences.h"
+#include "../math/callfree.h"
+#include "../math/divide.h"
+#include "../real.h"
+#include "../sampling/sequences.h"
 
 typedef struct {
   __global const float* rgb;   /* w · h · 3, row 0 the top (v = 1) */

@@ -12,18 +12,16 @@
  * own RGB table. A width is the mean √(αx αy) of an anisotropic lobe; roughness above 1 reads
  * the last level and the last table row.
  * Pixel set-up, models and specialization as shade.cl (surface.h, specialize.h). */
-#include "environment.h"
-#include "surface.h"
+#include "map.h"
+#include "../launch.h"
+#include "../surface.h"
 
-#define FACET_PF_ARGS                                                                                    \
-  __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,         \
-      __constant int *models, int n_materials, real cx, real cy, real cz, uint n, __global const uint *index,    \
-      uint count, int indexed, __global const float *levels, __global const int *level_off,                   \
+#define FACET_PF_ARGS                                                                            \
+  FACET_SURFACE_ARGS, __global const float *levels, __global const int *level_off,                \
       __global const int *level_w, __global const float *irr, int irr_w, real env_cr, real env_sr, \
       __global const int *mat_set, __global const float *tables, __global float *restrict out
 #define FACET_PF_PASS(indexed) \
-  planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed, levels, \
-      level_off, level_w, irr, irr_w, env_cr, env_sr, mat_set, tables, out
+  FACET_SURFACE_PASS(indexed), levels, level_off, level_w, irr, irr_w, env_cr, env_sr, mat_set, tables, out
 
 /* Table t (FACET_PF_TABLE_LIST) of a material at node coordinates (x, y) = (μ, r)·(N − 1) in
  * [0, N − 1], bilinear between the nodes i/(N − 1). */
@@ -36,11 +34,10 @@ FACET_INLINE real table_at(__global const float* tab, int t, real x, real y) {
 }
 
 FACET_INLINE void pf_pixel(size_t gid, FACET_PF_ARGS) {
-  const size_t i = indexed ? (size_t)index[gid] : gid;
-  const facet_pixel px = {planes, plane_at, n, i, channels};
-  const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
+  size_t i;
+  const facet_surface s = facet_surface_of(gid, &i, FACET_SURFACE_PASS(indexed));
   const int lit = s.status == FACET_STATUS_OK;
-  const int id = lit ? (int)px.planes[(size_t)px.plane_at[FACET_PLANE(FACET_ROLE_MATERIAL, 0)] * n + i] : 0;
+  const int id = s.id;
   const facet_material m = s.mat;
   const real alpha = sqrt(m.lobe.ax * m.lobe.ay);
   const real mu = clamp(s.v.z, R(0.0), R(1.0));
@@ -51,11 +48,9 @@ FACET_INLINE void pf_pixel(size_t gid, FACET_PF_ARGS) {
   const v3 dl = v3_make(-s.v.x * k, -s.v.y * k, s.v.z * k + (R(1.0) - k));
   const v3 dw = normalized(v3_make(dl.x * s.T.x + dl.y * s.B.x + dl.z * s.N.x, dl.x * s.T.y + dl.y * s.B.y + dl.z * s.N.y,
                                    dl.x * s.T.z + dl.y * s.B.z + dl.z * s.N.z));
-  /* r = √min(α, 1), made to depend on dw (dw.x · 0 is +0: dw is finite): independent, its sqrt
-   * and normalized's were a pair that PoCL's SLP pass packed, and the extractelement kept the
-   * work-item loop scalar (docs/pocl.md). The table coordinates are written unalike for the
-   * same reason. */
-  const real r = sqrt(fma(dw.x, R(0.0), fmin(alpha, R(1.0))));
+  /* r = √min(α, 1), tied to dw (finite): its sqrt and normalized's were a pair. The table
+   * coordinates are written unalike for the same reason (codegen.h). */
+  const real r = sqrt(tie_to(fmin(alpha, R(1.0)), dw.x));
   const real tx = mu * (real)(FACET_PF_TABLE_SIZE - 1), ty = mul_unpaired(r, (real)(FACET_PF_TABLE_SIZE - 1));
   /* The level pair around r, read at dw's (u, v). */
   const facet_env e0 = {levels, 0, 0, 0, level_w[0], level_w[0] / 2, env_cr, env_sr};
@@ -100,10 +95,6 @@ FACET_INLINE void pf_pixel(size_t gid, FACET_PF_ARGS) {
   out[5 * n + i] = ok ? (float)(kd.b * li.b) : 0.0f;
 }
 
-/* Bulk (contiguous and indexed) and tail kernels, as in shade.cl. */
-__kernel void facet_env_prefiltered(FACET_PF_ARGS) { pf_pixel(get_global_id(0), FACET_PF_PASS(0)); }
-__kernel void facet_env_prefiltered_indexed(FACET_PF_ARGS) { pf_pixel(get_global_id(0), FACET_PF_PASS(1)); }
-__kernel void facet_env_prefiltered_tail(FACET_PF_ARGS) {
-  const size_t gid = get_global_id(0);
-  if (gid < count) pf_pixel(gid, FACET_PF_PASS(indexed));
-}
+/* Bulk, indexed and tail entry points (launch.h). */
+#define FACET_PF_AT(gid, indexed) pf_pixel(gid, FACET_PF_PASS(indexed))
+FACET_BULK_INDEXED_TAIL(facet_env_prefiltered, FACET_PF_ARGS, count, FACET_PF_AT)

@@ -1,4 +1,4 @@
-#include "shade/sky.h"
+#include "environment/sky.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "shade/environment.h"
+#include "environment/map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "core/hash.h"
+#include "core/luminance.h"
 
 namespace facet {
 
@@ -26,7 +27,7 @@ int find_channel(const OIIO::ImageSpec& spec, const std::string& c) {
   return -1;
 }
 
-double luminance(const float* p) { return FACET_LUMA_R * p[0] + FACET_LUMA_G * p[1] + FACET_LUMA_B * p[2]; }
+double luminance(const float* p) { return facet::luminance(p[0], p[1], p[2]); }  // in float
 
 // Vose's alias method: q[i] the probability of keeping texel i when it is drawn uniformly, alias[i]
 // the texel taken otherwise; the resulting probabilities are p (Σ = 1).

@@ -1,4 +1,4 @@
-#include "shade/env_prefiltered.h"
+#include "environment/prefiltered.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,28 +6,15 @@
 
 #include <fmt/format.h>
 
+#include "cl/buffers.h"
 #include "model/resolved.h"
 
 namespace facet {
 
-namespace {
 
-template <class T>
-cl::Buffer upload(Runtime& rt, const std::vector<T>& v) {
-  return cl::Buffer(rt.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, std::max<size_t>(v.size() * sizeof(T), 4),
-                    const_cast<T*>(v.data()));
-}
 
-// What decides a material's tables and level set: its model and its resolved record.
-std::string material_key(const Material& m) {
-  std::string k = model_label(m) + ":";
-  for (float p : resolve(m).params) k += fmt::format("{:a},", p);
-  return k;
-}
-
-}  // namespace
-
-void PrefilteredEstimator::prepare(const EnvironmentMap& env, const std::map<int, Material>& materials, EnvResult& r) {
+void PrefilteredEstimator::prepare(const EnvironmentMap& env, const std::map<int, Material>& materials,
+                                   EnvironmentResult& r) {
   r.from_cache = true;
   if (env.key != map_key_) levels_.clear(), irradiance_ = {}, map_key_ = env.key, scene_key_.clear();
   std::set<int> ndfs;
@@ -77,50 +64,42 @@ void PrefilteredEstimator::prepare(const EnvironmentMap& env, const std::map<int
   mat_set_ = upload(rt_, set), tables_ = upload(rt_, tables);
 }
 
-EnvResult PrefilteredEstimator::run(const EnvironmentMap& env, const std::map<int, Material>& materials,
-                                    const EnvPixels& px, const std::vector<EnvLaunch>& launches,
-                                    const std::vector<uint8_t>& lit) {
+EnvironmentEstimate PrefilteredEstimator::run(const EnvironmentMap& env, const std::map<int, Material>& materials,
+                                              const SurfaceInputs& px, const std::vector<SurfaceLaunch>& launches,
+                                              const std::vector<uint8_t>& lit) {
   const size_t n = px.n;
-  EnvResult r;
-  r.spec.assign(3 * n, 0.0f), r.broad.assign(3 * n, 0.0f);
+  EnvironmentEstimate e;
+  EnvironmentResult& r = e.result;
+  r.method = EnvMethod::Prefiltered;
+  e.spec.assign(3 * n, 0.0f), e.broad.assign(3 * n, 0.0f);
   if (env.black || n == 0 || materials.empty() || std::none_of(lit.begin(), lit.end(), [](uint8_t l) { return l; }))
-    return r;
+    return e;
   prepare(env, materials, r);
   cl::Buffer out(rt_.context, CL_MEM_READ_WRITE, 6 * n * sizeof(float));
   rt_.queue.enqueueFillBuffer(out, 0.0f, 0, 6 * n * sizeof(float));
   const double rot = env.rotation_deg * M_PI / 180;
-  std::vector<cl::Event> events;
-  std::vector<cl::Buffer> indices;
-  for (const EnvLaunch& l : launches) {
-    const bool indexed = !l.index.empty();
-    indices.push_back(indexed ? upload(rt_, l.index) : upload(rt_, std::vector<cl_uint>{0}));
-    const size_t count = indexed ? l.index.size() : n, local = 128, bulk = count / local * local;
-    const cl::Program& prog = cache_.get(l.key);
-    for (const bool tail : {false, true}) {
-      if (tail ? bulk == count : bulk == 0) continue;
-      cl::Kernel kr(prog, tail ? "facet_env_prefiltered_tail" : indexed ? "facet_env_prefiltered_indexed" : "facet_env_prefiltered");
-      int a = set_pixel_args(kr, px, indices.back(), count, indexed);  // then the rest of FACET_PF_ARGS
-      kr.setArg(a++, levels_buf_);
-      kr.setArg(a++, level_off_);
-      kr.setArg(a++, level_w_);
-      kr.setArg(a++, irr_buf_);
-      kr.setArg(a++, cl_int(irradiance_.width[0]));
-      kr.setArg(a++, float(std::cos(rot)));
-      kr.setArg(a++, float(std::sin(rot)));
-      kr.setArg(a++, mat_set_);
-      kr.setArg(a++, tables_);
-      kr.setArg(a++, out);
-      events.emplace_back();
-      rt_.queue.enqueueNDRangeKernel(kr, tail ? cl::NDRange(bulk) : cl::NullRange, cl::NDRange(tail ? local : bulk),
-                                     cl::NDRange(local), nullptr, &events.back());
-    }
+  Launched events;
+  for (const SurfaceLaunch& l : launches) {
+    const PixelSet pixels = pixel_set(rt_, l.index, n);
+    KernelArgs args = surface_args(px, pixels);
+    args.buffer("levels", levels_buf_)
+        .buffer("level_off", level_off_)
+        .buffer("level_w", level_w_)
+        .buffer("irr", irr_buf_)
+        .i32("irr_w", irradiance_.width[0])
+        .f32("env_cr", std::cos(rot))
+        .f32("env_sr", std::sin(rot))
+        .buffer("mat_set", mat_set_)
+        .buffer("tables", tables_)
+        .buffer("out", out);
+    events += launch_bulk_and_tail(rt_, cache_.get(l.key.program("environment/prefiltered.cl")), "facet_env_prefiltered", pixels.count, args, pixels.indexed);
   }
   std::vector<float> h(6 * n);
   rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, h.size() * sizeof(float), h.data());
-  std::copy(h.begin(), h.begin() + 3 * n, r.spec.begin());
-  std::copy(h.begin() + 3 * n, h.end(), r.broad.begin());
-  for (const cl::Event& e : events) r.seconds += event_seconds(e);
-  return r;
+  std::copy(h.begin(), h.begin() + 3 * n, e.spec.begin());
+  std::copy(h.begin() + 3 * n, h.end(), e.broad.begin());
+  r.seconds = events.seconds();
+  return e;
 }
 
 }  // namespace facet

@@ -8,20 +8,18 @@
  * facet_env_fold closes a randomization: its mean joins the running mean and the spread of the
  * randomizations' means (Welford), from which the host takes each pixel's error estimate.
  * Pixel set-up, models and specialization as shade.cl (surface.h, specialize.h). */
-#include "environment.h"
-#include "sampling/hemisphere.h"
-#include "sampling/sequences.h"
-#include "surface.h"
+#include "map.h"
+#include "../sampling/hemisphere.h"
+#include "../sampling/sequences.h"
+#include "../launch.h"
+#include "../surface.h"
 
-#define FACET_ENV_ARGS                                                                                \
-  __global const float *planes, __constant int *plane_at, int channels, __constant real *materials,      \
-      __constant int *models, int n_materials, real cx, real cy, real cz, uint n, __global const uint *index, \
-      uint count, int indexed, __global const float *env_rgb, __global const float *env_p,                 \
-      __global const float *env_q, __global const uint *env_alias, int env_w, int env_h, real env_cr,      \
+#define FACET_ENV_ARGS                                                                              \
+  FACET_SURFACE_ARGS, __global const float *env_rgb, __global const float *env_p,                    \
+      __global const float *env_q, __global const uint *env_alias, int env_w, int env_h, real env_cr, \
       real env_sr, uint seed, uint sample, uint strategy, __global float *restrict acc
 #define FACET_ENV_PASS(indexed) \
-  planes, plane_at, channels, materials, models, n_materials, cx, cy, cz, n, index, count, indexed, env_rgb, \
-      env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr, seed, sample, strategy, acc
+  FACET_SURFACE_PASS(indexed), env_rgb, env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr, seed, sample, strategy, acc
 
 /* The specular sampler's density per solid angle of l (0 where it draws none): m = (l + v)/|l + v|,
  * dω_l = 4 (v·m) dω_m (Walter 2007, eq. 14). */
@@ -48,9 +46,8 @@ FACET_FN real cosine_pdf(v3 l) { return fmax(l.z, R(0.0)) * R(0.3183098861837906
  * the pixel's specular and broad sums. (The three strategies in one work-item were three alike
  * BRDF evaluations, which PoCL's SLP pass paired instead of vectorizing the loop.) */
 FACET_INLINE void env_pass(size_t gid, FACET_ENV_ARGS) {
-  const size_t i = indexed ? (size_t)index[gid] : gid;
-  const facet_pixel px = {planes, plane_at, n, i, channels};
-  const facet_surface s = facet_surface_at(px, materials, models, n_materials, v3_make(cx, cy, cz));
+  size_t i;
+  const facet_surface s = facet_surface_of(gid, &i, FACET_SURFACE_PASS(indexed));
   const facet_env e = {env_rgb, env_p, env_q, env_alias, env_w, env_h, env_cr, env_sr};
   const int ndf = s.mat.ndf; /* FACET_NDF in a specialized build (brdf.h) */
   const facet_lobe a = s.mat.lobe;
@@ -87,13 +84,10 @@ FACET_INLINE void env_pass(size_t gid, FACET_ENV_ARGS) {
   acc[5 * n + i] += (float)(t.broad.b * L.b * w);
 }
 
-/* Bulk and tail kernels, as in shade.cl; by index only: a pass samples the pixels still above
- * their tolerance, at first the lit ones. */
-__kernel void facet_env_sample_indexed(FACET_ENV_ARGS) { env_pass(get_global_id(0), FACET_ENV_PASS(1)); }
-__kernel void facet_env_sample_tail(FACET_ENV_ARGS) {
-  const size_t gid = get_global_id(0);
-  if (gid < count) env_pass(gid, FACET_ENV_PASS(indexed));
-}
+/* Indexed and tail entry points (launch.h): a pass samples the pixels still above their
+ * tolerance, at first the lit ones. */
+#define FACET_ENV_PASS_AT(gid, indexed) env_pass(gid, FACET_ENV_PASS(indexed))
+FACET_INDEXED_TAIL(facet_env_sample, FACET_ENV_ARGS, count, FACET_ENV_PASS_AT)
 
 /* Ends randomization number reps[i] + 1 of `samples` passes: acc/samples (6 planes: specular RGB,
  * broad RGB) joins mean (6 planes), m2 gains the spread of the luminance of the total (Welford),

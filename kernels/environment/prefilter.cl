@@ -12,9 +12,9 @@
  * ch. 20, eq. 13, without its +1 bias: the coarse levels of a lat-long chain are poor filters), so
  * that few samples give a smooth result. acc: per slice, 4 planes (R, G, B, and the weight Σ n·l)
  * of `stride` >= w · h texels, summed and divided by the host at the end. */
-#include "environment.h"
-#include "sampling/hemisphere.h"
-#include "surface.h"
+#include "map.h"
+#include "../sampling/hemisphere.h"
+#include "../surface.h"
 
 /* The mip chain's level m: w >> m by h >> m texels at texel offset off[m]. */
 FACET_INLINE rgb mip_bilinear(__global const float* mips, __global const int* off, int w, int h, int m, real u, real v) {

@@ -1,0 +1,46 @@
+#include "shade/lights.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace facet {
+
+namespace {
+
+int type_bits(const std::vector<Light>& lights) {
+  int types = 0;
+  for (const Light& l : lights) types |= 1 << l.type;
+  return types;
+}
+
+}  // namespace
+
+std::vector<float> light_records(const std::vector<Light>& lights) {
+  std::vector<float> out(std::max<size_t>(1, lights.size() * FACET_LIGHT_FIELD_COUNT), 0.0f);
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    float* rec = &out[i * FACET_LIGHT_FIELD_COUNT];
+    rec[FACET_LIGHT_F_TYPE] = float(l.type);
+    for (int c = 0; c < 3; ++c) rec[FACET_LIGHT_F_VX + c] = float(l.vec[c]), rec[FACET_LIGHT_F_R + c] = float(l.rgb[c]);
+  }
+  return out;
+}
+
+Defines light_defines(const std::vector<Light>& lights) {
+  return {{"FACET_LIGHT_COUNT", std::to_string(lights.size())}, {"FACET_LIGHT_TYPES", std::to_string(type_bits(lights))}};
+}
+
+std::string lights_text(const std::vector<Light>& lights) {
+  if (lights.empty()) return "no lights";
+#define FACET_LIGHT_NAME_(e, s) s,
+  static const char* const names[] = {FACET_LIGHT_TYPE_LIST(FACET_LIGHT_NAME_)};
+#undef FACET_LIGHT_NAME_
+  std::vector<std::string> used;
+  for (int t = 0; t < FACET_LIGHT_TYPE_COUNT; ++t)
+    if ((type_bits(lights) >> t) & 1) used.push_back(names[t]);
+  return fmt::format("{} light(s), {}", lights.size(), fmt::join(used, " and "));
+}
+
+}  // namespace facet
