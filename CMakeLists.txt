@@ -125,8 +125,10 @@ endif()
 
 # --- CLI: build/facet ------------------------------------------------------------------------------
 if(FACET_BUILD_CLI)
-add_executable(facet
-  host/cli/main.cpp
+# The command line as a library (cli/app.h): the binary's main, and the tests that run it in
+# their own process.
+add_library(facet_cli STATIC
+  host/cli/app.cpp
   host/cli/options.cpp
   host/cli/flag_errors.cpp
   host/cli/cmd_devices.cpp
@@ -135,7 +137,10 @@ add_executable(facet
   host/cli/cmd_shade.cpp
   host/cli/cmd_demo.cpp
   host/cli/cmd_check.cpp)
-target_link_libraries(facet PRIVATE facet_core CLI11::CLI11)
+target_link_libraries(facet_cli PUBLIC facet_core CLI11::CLI11)
+target_compile_options(facet_cli PRIVATE -Wall -Wextra)
+add_executable(facet host/cli/main.cpp)
+target_link_libraries(facet PRIVATE facet_cli)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 

@@ -6,7 +6,13 @@ add_library(facet_test_support STATIC support/device.cpp support/grids.cpp suppo
 target_compile_definitions(facet_test_support PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
                                                   FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facet_test_support PUBLIC facet_core GTest::gtest GTest::gtest_main)
+# fmt before facet's libraries: the objects that include OpenImageIO's headers carry weak copies
+# of fmt's exception vtables (its bundled header-only fmt), and a test that needs one would pull
+# such an object, and with it OpenImageIO's few hundred shared libraries (about 0.9 s to start a
+# test process), unless libfmt is found first: given as a linker argument, which CMake keeps in
+# place, where the library itself would be moved after facet_core.
+target_link_libraries(facet_test_support PUBLIC "-Wl,$<TARGET_LINKER_FILE:fmt::fmt>" facet_cli facet_core GTest::gtest
+                      GTest::gtest_main)
 
 function(facet_test name)
   add_executable(${name} ${name}.cpp)
@@ -28,8 +34,7 @@ facet_test(test_gaussian_c)
 facet_test(test_slice)
 facet_test(test_integrate)
 facet_test(test_tolerance)
-# The guard's tests share its PoCL cache one at a time (test_vectorization.cpp says why).
-facet_test(test_vectorization RESOURCE_LOCK facet_guard_cache)
+facet_test(test_vectorization)
 facet_test(test_callfree)
 facet_test(test_samplers)
 facet_test(test_shade)
@@ -51,7 +56,7 @@ add_dependencies(test_cli facet)
 # with the reason, where Slurm cannot run).
 add_test(NAME Slurm.ArrayJob COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:facet>
                                      ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set_tests_properties(Slurm.ArrayJob PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+set_tests_properties(Slurm.ArrayJob PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # facet shade onto a full tmpfs (exit 77 = skipped, with the reason, where none can be mounted).
 add_test(NAME Batch.NoSpaceLeft COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_space.sh $<TARGET_FILE:facet>

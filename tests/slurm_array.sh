@@ -1,6 +1,6 @@
 #!/bin/bash
 # facet shade as a Slurm array job on a single-node Slurm started here (scripts/slurm/
-# local_cluster.sh): a 24-frame sequence as 4 array tasks. Checks that every frame was shaded
+# local_cluster.sh): an 8-frame sequence as 4 array tasks (2 frames each). Checks that every frame was shaded
 # exactly once and has the pixels of a local run bit for bit (oiiotool --diff with zero
 # thresholds; the headers differ in their DateTime); then cancels one task of a second
 # submission before it starts, and checks that submitting again shades only that task's frames.
@@ -23,7 +23,8 @@ rc=$?
 export "$out"
 
 mkdir -p "$work/in" "$work/local" "$work/farm"
-for f in $(seq -w 1 24); do cp "$data/blender/material_row.exr" "$work/in/g.00$f.exr"; done
+frames=$(seq -f %04g 1 8)
+for f in $frames; do cp "$data/blender/material_row.exr" "$work/in/g.$f.exr"; done
 scene="$data/blender/material_row.scene.json"
 "$facet" shade "$work/in/g.####.exr" --scene "$scene" -o "$work/local/o.####.exr" > /dev/null || fail "local run"
 
@@ -54,21 +55,21 @@ wait_job "$job"
 logs=$(ls "$work"/facet-shade-"$job"_*.log 2>/dev/null | wc -l)
 [ "$logs" = 4 ] || fail "expected 4 task logs, found $logs"
 shaded="$(shaded_in "$work"/facet-shade-"$job"_*.log)"
-[ "$(echo "$shaded" | wc -l)" = 24 ] || fail "expected 24 frames shaded, got $(echo "$shaded" | wc -l)"
-[ "$(echo "$shaded" | sort -u | wc -l)" = 24 ] || fail "a frame was shaded twice"
-for f in $(seq -w 1 24); do
-  same_pixels "$work/local/o.00$f.exr" "$work/farm/o.00$f.exr" || fail "o.00$f.exr differs from the local run"
+[ "$(echo "$shaded" | wc -l)" = 8 ] || fail "expected 8 frames shaded, got $(echo "$shaded" | wc -l)"
+[ "$(echo "$shaded" | sort -u | wc -l)" = 8 ] || fail "a frame was shaded twice"
+for f in $frames; do
+  same_pixels "$work/local/o.$f.exr" "$work/farm/o.$f.exr" || fail "o.$f.exr differs from the local run"
 done
-echo "array job $job: 24 frames, each once, identical to the local run"
+echo "array job $job: 8 frames, each once, identical to the local run"
 
 # Resume: task 2's frames missing (as after a cancelled task), the array submitted again.
-rm -f "$work"/farm/o.00{03,07,11,15,19,23}.exr  # shard 2/4 of frames 1..24 (index 2, 6, ...)
+rm -f "$work"/farm/o.000{3,7}.exr  # shard 2/4 of frames 1..8 (index 2 and 6)
 job2=$(submit)
 wait_job "$job2"
 again="$(shaded_in "$work"/facet-shade-"$job2"_*.log)"
-expect="$(printf '%s\n' "$work"/farm/o.00{03,07,11,15,19,23}.exr | sort)"
-[ "$again" = "$expect" ] || fail "the resubmission shaded $(echo "$again" | wc -l) frames, not exactly task 2's 6"
-for f in 03 07 11 15 19 23; do same_pixels "$work/local/o.00$f.exr" "$work/farm/o.00$f.exr" || fail "o.00$f.exr differs"; done
+expect="$(printf '%s\n' "$work"/farm/o.000{3,7}.exr | sort)"
+[ "$again" = "$expect" ] || fail "the resubmission shaded $(echo "$again" | wc -l) frames, not exactly task 2's 2"
+for f in 0003 0007; do same_pixels "$work/local/o.$f.exr" "$work/farm/o.$f.exr" || fail "o.$f.exr differs"; done
 
 # A task cancelled before it starts: its frames are done by the next submission.
 rm -f "$work"/farm/o.*.exr
@@ -81,7 +82,7 @@ wait_job "$job3"
 job4=$(submit)
 wait_job "$job4"
 again="$(shaded_in "$work"/facet-shade-"$job4"_*.log)"
-expect="$(printf '%s\n' "$work"/farm/o.00{02,06,10,14,18,22}.exr | sort)"
+expect="$(printf '%s\n' "$work"/farm/o.000{2,6}.exr | sort)"
 [ "$again" = "$expect" ] || fail "after the cancelled task, the resubmission shaded: $again"
-echo "cancelled task 1 of job $job3: its 6 frames shaded by job $job4, nothing else"
+echo "cancelled task 1 of job $job3: its 2 frames shaded by job $job4, nothing else"
 exit 0

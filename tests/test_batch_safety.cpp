@@ -60,15 +60,16 @@ TEST(BatchSafety, CollidingOutputsAreRefusedBeforeAnyWork) {
   EXPECT_NE(r.out.find("has #s for a frame number"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("x.exr"), std::string::npos) << r.out;
   // Two inputs with the same stem into one folder, and one input given twice.
-  r = facet("shade " + (d / "a/g.exr").string() + " " + (d / "b/g.exr").string() + sc + " -o " + (d / "out").string());
+  // The rest in this process (support/cli_run.h): the same code as the binary's, without its start.
+  r = facet_here("shade " + (d / "a/g.exr").string() + " " + (d / "b/g.exr").string() + sc + " -o " + (d / "out").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("a/g.exr and " + (d / "b/g.exr").string() + " both map to"), std::string::npos) << r.out;
-  r = facet("shade " + (d / "a/g.exr").string() + " " + (d / "a/g.exr").string() + sc + " -o " + (d / "out").string() +
-            " --jobs 1");
+  r = facet_here("shade " + (d / "a/g.exr").string() + " " + (d / "a/g.exr").string() + sc + " -o " +
+                 (d / "out").string() + " --jobs 1");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("both map to"), std::string::npos) << r.out;
   // The output is the input.
-  r = facet("shade " + (d / "a/g.exr").string() + sc + " -o " + (d / "a/g.exr").string());
+  r = facet_here("shade " + (d / "a/g.exr").string() + sc + " -o " + (d / "a/g.exr").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("is an input"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out")) << "nothing is written when the frames are refused";
@@ -337,10 +338,10 @@ TEST(BatchSafety, FramesBeyondTheMemoryBudgetAreRefusedFromTheirHeader) {
   EXPECT_NE(r.out.find("g.exr: declares 320x240 pixels"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(--max-memory)"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "o.exr"));
-  r = facet(base + " --max-memory 64M");
+  r = facet_here(base + " --max-memory 64M");
   EXPECT_EQ(r.status, 0) << r.out;
   for (const char* bad : {"0", "-5G", "8X", "lots"}) {
-    r = facet(base + " --force --max-memory " + bad);
+    r = facet_here(base + " --force --max-memory " + bad);
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_NE(r.out.find("--max-memory"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("expected a size"), std::string::npos) << r.out;
@@ -411,7 +412,7 @@ TEST(BatchSafety, ClearMessagesForCommonMistakes) {
        "u16.json: is UTF-16; save it as UTF-8"},
   };
   for (const auto& c : cases) {
-    const CliRun r = facet(c.args);
+    const CliRun r = &c == &cases[0] ? facet(c.args) : facet_here(c.args);
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << "\n" << r.out;
   }

@@ -27,10 +27,20 @@ fs::path temp_dir() {
   return d;
 }
 
-void expect_error(const std::string& args, const std::string& must_mention) {
-  const CliRun r = facet(args);
+// An error run: exit status 1 and each of the messages in its output. In this process
+// (facet_here): the binary's own error path is the same code, and the first error of each
+// subcommand below is also checked through the binary (expect_binary_error).
+void check_error(const CliRun& r, const std::string& args, std::initializer_list<std::string> must_mention) {
   EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
-  EXPECT_NE(r.out.find(must_mention), std::string::npos) << args << " should mention '" << must_mention << "':\n" << r.out;
+  for (const std::string& m : must_mention)
+    EXPECT_NE(r.out.find(m), std::string::npos) << args << " should mention '" << m << "':\n" << r.out;
+}
+void expect_error(const std::string& args, std::initializer_list<std::string> must_mention) {
+  check_error(facet_here(args), args, must_mention);
+}
+void expect_error(const std::string& args, const std::string& must_mention) { expect_error(args, {must_mention}); }
+void expect_binary_error(const std::string& args, const std::string& must_mention) {
+  check_error(facet(args), args, {must_mention});
 }
 
 TEST(Cli, PairJson) {
@@ -69,7 +79,7 @@ TEST(Cli, CsvRoundTrip) {
 }
 
 TEST(Cli, BadInput) {
-  expect_error("eval --ndf ggxx --wi 0,0,1 --wo 0,0,1", "--ndf 'ggxx' is unknown");
+  expect_binary_error("eval --ndf ggxx --wi 0,0,1 --wo 0,0,1", "--ndf 'ggxx' is unknown");
   expect_error("eval --masking smit --wi 0,0,1 --wo 0,0,1", "--masking 'smit'");
   expect_error("eval --fresnel schlik --wi 0,0,1 --wo 0,0,1", "--fresnel 'schlik'");
   expect_error("eval --alpha -0.1 --wi 0,0,1 --wo 0,0,1", "--alpha -0.1 is out of range: expected a value in [0, 10]");
@@ -239,7 +249,9 @@ TEST(Cli, IntegrateTableEndPointNodes) {
 
 TEST(Cli, IntegrateReportParses) {
   const fs::path dir = temp_dir() / "report";
-  const CliRun r = facet("integrate albedo --report " + dir.string());
+  // The generic program: the report's structure is what is checked here, and its 20 estimator
+  // variants specialized would be as many builds (Integrate.SpecializedMatchesGeneric checks those).
+  const CliRun r = facet("integrate albedo --generic --report " + dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream in(dir / "report.json");
   const auto j = nlohmann::json::parse(in);
@@ -267,7 +279,7 @@ TEST(Cli, EvalCompensateAddsEnergy) {
 }
 
 TEST(Cli, IntegrateBadInput) {
-  expect_error("integrate ndff", "quantity 'ndff' is unknown");
+  expect_binary_error("integrate ndff", "quantity 'ndff' is unknown");
   expect_error("integrate albedo --theta 95", "--theta 95 is invalid");
   expect_error("integrate albedo --theta 0:x:3", "--theta '0:x:3'");
   expect_error("integrate albedo --method mc-foo", "--method 'mc-foo' is unknown");
@@ -303,9 +315,9 @@ TEST(Cli, CheckWritesItsReports) {
   // The stiff integrals run on the models they have (GGX and Beckmann, F = 1): none match here.
   EXPECT_TRUE(j["integrals"].empty());
   EXPECT_TRUE(fs::exists(dir / "check.md"));
-  expect_error("check --precision half", "--precision 'half' is unknown");
-  expect_error("check --model nosuchmodel", "--model 'nosuchmodel' matches no model");
-  expect_error("check --model nosuchmodel", "ggx/smith-correlated/{none,schlick,dielectric,conductor}");
+  expect_binary_error("check --precision half", "--precision 'half' is unknown");
+  expect_error("check --model nosuchmodel",
+               {"--model 'nosuchmodel' matches no model", "ggx/smith-correlated/{none,schlick,dielectric,conductor}"});
   expect_error("check --model beckmann/smith-walter", "matches no model of the reduced sweep (--full has it)");
 }
 
@@ -328,14 +340,12 @@ TEST(Cli, DevicesAndHelp) {
     EXPECT_EQ(h.status, 0) << cmd;
     EXPECT_NE(h.out.find(mention), std::string::npos) << cmd << ":\n" << h.out;
   }
-  expect_error("eval --device 99 --wi 0,0,1 --wo 0,0,1", "--device 99");
+  expect_binary_error("eval --device 99 --wi 0,0,1 --wo 0,0,1", "--device 99");
   // A device index that overflows or is negative: the same message, with the devices listed.
   const std::string name = nlohmann::json::parse(d.out)[0]["name"];
   for (const char* bad : {"-1", "99999999999999999999", "no-such-device"}) {
     const std::string args = std::string("eval --device ") + bad + " --wi 0,0,1 --wo 0,0,1";
-    expect_error(args, std::string("--device ") + bad + ": expected a device index 0..");
-    expect_error(args, "or part of a device name");
-    expect_error(args, "0 " + name);
+    expect_error(args, {std::string("--device ") + bad + ": expected a device index 0..", "or part of a device name", "0 " + name});
   }
 }
 
@@ -373,13 +383,14 @@ TEST(Cli, ValidationNamesValueAndRange) {
   EXPECT_EQ(r.status, 0) << r.out;
 
   // facet demo --size: no trailing text.
-  expect_error("demo --size 64x64abc -o " + (dir / "demo").string(), "--size '64x64abc': expected WIDTHxHEIGHT, 16 to 8192");
+  expect_binary_error("demo --size 64x64abc -o " + (dir / "demo").string(), "--size '64x64abc': expected WIDTHxHEIGHT, 16 to 8192");
   EXPECT_FALSE(fs::exists(dir / "demo"));
 
   // facet shade.
   const std::string data = std::string(FACET_TEST_DATA) + "/blender/";
   const std::string shade = "shade " + data + "material_row.exr --scene " + data + "material_row.scene.json -o " +
                             (dir / "shaded.exr").string() + " --force";
+  expect_binary_error(shade + " --shard 2/2", "--shard '2/2': expected I/N, two integers with 0 <= I < N");
   for (const char* bad : {"/2", "1/", "1/2x", "-1/2", "2/2"})
     expect_error(shade + " --shard " + bad, fmt::format("--shard '{}': expected I/N, two integers with 0 <= I < N", bad));
   const std::string kinds = "expected one of none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa[:LEVEL], dwab[:LEVEL]";
@@ -401,8 +412,8 @@ TEST(Cli, ValidationNamesValueAndRange) {
                "role 'foo' is unknown; expected normal, position, material, roughness, diffuse, specular, depth, view, "
                "base, metallic, anisotropy, tangent");
   // A channel the user named must be in the file, even for an optional role.
-  expect_error(shade + " --channel roughness=nonexistent", "channel nonexistent (role roughness, from an override) is missing");
-  expect_error(shade + " --channel roughness=nonexistent", "found: ViewLayer.Combined.R");
+  expect_error(shade + " --channel roughness=nonexistent",
+               {"channel nonexistent (role roughness, from an override) is missing", "found: ViewLayer.Combined.R"});
   expect_error(shade + " --channel roughness=", "--channel 'roughness=': a channel name is empty");
   // The same mistake in a scene file names the scene's field, not a flag the user never typed.
   scene = nlohmann::json::parse(std::ifstream(data + "material_row.scene.json"));

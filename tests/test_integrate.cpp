@@ -48,7 +48,7 @@ TEST(Integrate, NdfIsOneWithQuadrature) {
     ms.push_back(m);
   }
   for (const auto& m : ms) {
-    const Estimate e = integrator().run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, kQuadrature, 65536);
+    const Estimate e = integrator().run({FACET_QUANTITY_NDF, m, {0, 0, 1}}, kQuadrature, 65536, generic());
     EXPECT_NEAR(e.value[0], 1.0, 1e-6) << model_label(m) << " alpha " << m.alpha_x << "x" << m.alpha_y << " e "
                                        << m.exponent_x;
   }
@@ -61,7 +61,7 @@ TEST(Integrate, FurnaceIsOneForMatchedSmithAndTheVCavity) {
     for (auto [ax, ay] : {std::pair{0.05, 0.05}, {0.5, 0.5}, {1.0, 0.1}})
       for (double t : {0.0, 30.0, 60.0, 80.0}) {
         const Material m = mat(n, g, ax, ay);
-        const Estimate e = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256);
+        const Estimate e = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256, generic());
         // The V-cavity's min() puts a kink inside the domain: quadrature converges as O(h²) there.
         EXPECT_NEAR(e.value[0], 1.0, 1e-4) << model_label(m) << " alpha " << ax << "x" << ay << " theta " << t;
       }
@@ -72,17 +72,17 @@ TEST(Integrate, FurnaceIsOneForMatchedSmithAndTheVCavity) {
 TEST(Integrate, FurnaceAndAlbedoAtTinyAngles) {
   const Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 1e-4, 1e-4);
   for (double t : {1e-33, 1e-20, 1e-10, 1e-5}) {
-    const Estimate f = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256);
+    const Estimate f = integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256, generic());
     EXPECT_NEAR(f.value[0], 1.0, 1e-5) << "theta " << t;
     const Material bare = mat(FACET_NDF_GGX, FACET_MASKING_NONE, 1e-4, 1e-4);
-    const Estimate a = integrator().run({FACET_QUANTITY_ALBEDO, bare, outgoing(t)}, kQuadrature, 256 * 256);
+    const Estimate a = integrator().run({FACET_QUANTITY_ALBEDO, bare, outgoing(t)}, kQuadrature, 256 * 256, generic());
     EXPECT_NEAR(a.value[0], 1 / (1 + 1e-8), 1e-5) << "theta " << t;  // E(1) = 1/(1 + α²) with G = F = 1
   }
 }
 
 TEST(Integrate, FurnaceDiffersForApproximationsAndMismatchedLambda) {
   const auto furnace = [](const Material& m, double t) {
-    return integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256).value[0];
+    return integrator().run({FACET_QUANTITY_FURNACE, m, outgoing(t)}, kQuadrature, 256 * 256, generic()).value[0];
   };
   // Schlick-Smith and Beckmann's Λ on GGX: off by far more than the quadrature's 1e-5.
   EXPECT_GT(std::abs(furnace(mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH, 0.5), 70) - 1), 1e-2);
@@ -103,7 +103,7 @@ TEST(Integrate, FurnaceDiffersForApproximationsAndMismatchedLambda) {
 TEST(Integrate, WardDuerAlbedoExceedsOneAtGrazing) {
   const Material m = mat(FACET_NDF_WARD_DUER, FACET_MASKING_NONE, 0.3);
   const auto albedo = [&](double t) {
-    const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, m, outgoing(t)}, kQuadrature, 256 * 256);
+    const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, m, outgoing(t)}, kQuadrature, 256 * 256, generic());
     EXPECT_NEAR(e.value[0], ref::integrate_albedo(m, outgoing(t)).value, 1e-5 * std::max(1.0, e.value[0]) + 4 * e.error_estimate[0])
         << "theta " << t;
     return e.value[0];
@@ -118,9 +118,9 @@ TEST(Integrate, WardDuerAlbedoExceedsOneAtGrazing) {
 TEST(Integrate, AlbedoAtNormalIncidenceClosedForms) {
   for (double a : {0.05, 0.3, 0.5, 1.0, 2.0}) {
     const double ggx = integrator().run({FACET_QUANTITY_ALBEDO, mat(FACET_NDF_GGX, FACET_MASKING_NONE, a), {0, 0, 1}},
-                                        kQuadrature, 65536).value[0];
+                                        kQuadrature, 65536, generic()).value[0];
     const double beck = integrator().run({FACET_QUANTITY_ALBEDO, mat(FACET_NDF_BECKMANN, FACET_MASKING_NONE, a), {0, 0, 1}},
-                                         kQuadrature, 65536).value[0];
+                                         kQuadrature, 65536, generic()).value[0];
     EXPECT_NEAR(ggx, 1 / (1 + a * a), 2e-6) << "alpha " << a;
     EXPECT_NEAR(beck, 1 - std::exp(-1 / (a * a)), 2e-6) << "alpha " << a;
   }
@@ -166,7 +166,7 @@ TEST(Integrate, QuadratureMatchesTheReference) {
     // Boost's estimate (the sum of |Gauss − Kronrod| over the finest intervals) is pessimistic;
     // it stays above 1e-10 only for the Ward and Ashikhmin-Shirley lobes.
     EXPECT_LE(ref.error_estimate, FACET_NDF_IS_LOBE(c.m.ndf) ? 1e-7 : 1e-10) << model_label(c.m);
-    const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, kQuadrature, 256 * 256);
+    const Estimate e = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, kQuadrature, 256 * 256, generic());
     EXPECT_NEAR(e.value[0], ref.value, 1e-5 + 4 * e.error_estimate[0]) << model_label(c.m) << " theta " << c.theta;
   }
 }
@@ -239,14 +239,25 @@ TEST(Integrate, CompensatedEvalMatchesReference) {
     }
 }
 
+// The tests above integrate with the generic program (one build for every model); the programs
+// specialized to a model and an estimator give its values: the albedo of every reference case, and
+// the ndf and furnace quantities of models with their own D, Λ and masking.
 TEST(Integrate, SpecializedMatchesGeneric) {
-  for (const auto& c : reference_cases())
+  std::vector<Integral> cases;
+  for (const auto& c : reference_cases()) cases.push_back({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)});
+  Material bp = mat(FACET_NDF_BLINN_PHONG, FACET_MASKING_NONE, 1);
+  bp.exponent_x = 100;
+  for (const Material& m : {mat(FACET_NDF_GAUSSIAN, FACET_MASKING_NONE, 0.3), bp, mat(FACET_NDF_GGX, FACET_MASKING_NONE, 0.3, 0.03)})
+    cases.push_back({FACET_QUANTITY_NDF, m, {0, 0, 1}});
+  for (const Material& m : {mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH, 0.5), mat(FACET_NDF_GGX, FACET_MASKING_COOK_TORRANCE, 1.0, 0.1),
+                            mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH_GGX, 0.5)})
+    cases.push_back({FACET_QUANTITY_FURNACE, m, outgoing(70)});
+  for (const Integral& in : cases)
     for (const Estimator& est : {kQuadrature, Estimator{FACET_POINTS_SOBOL, FACET_SAMPLER_NDF}}) {
-      IntegrateOptions gen;
-      gen.specialized = false;
-      const Estimate a = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 14);
-      const Estimate b = integrator().run({FACET_QUANTITY_ALBEDO, c.m, outgoing(c.theta)}, est, 1 << 14, gen);
-      EXPECT_NEAR(a.value[0], b.value[0], 1e-6 * std::max(1.0, std::abs(b.value[0]))) << model_label(c.m) << " " << est.name();
+      if (in.quantity == FACET_QUANTITY_NDF && est.sampler == FACET_SAMPLER_NDF) continue;  // weighs 1 exactly
+      const Estimate a = integrator().run(in, est, 1 << 14), b = integrator().run(in, est, 1 << 14, generic());
+      EXPECT_NEAR(a.value[0], b.value[0], 1e-6 * std::max(1.0, std::abs(b.value[0])))
+          << model_label(in.material) << " " << quantity_names()[in.quantity] << " " << est.name();
     }
 }
 

@@ -119,7 +119,7 @@ TEST(Parsers, EmptyFlagValuesNameTheFlag) {
            {"shade '' --scene s.json -o o.exr", "inputs"},
            {"integrate albedo --tol ''", "--tol"},
        }) {
-    const CliRun r = facet(args);
+    const CliRun r = facet_here(args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_NE(r.out.find(flag + ": an empty value"), std::string::npos) << args << "\n" << r.out;
   }

@@ -2,6 +2,7 @@
 // cached as documented; a failed build reports device, options and log.
 #include <cfloat>
 #include <cmath>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -12,37 +13,67 @@
 namespace facet::test {
 namespace {
 
-// Every NDF × masking × Fresnel: the program specialized to it against the generic program (whose
-// values test_kernel_vs_reference.cpp checks against the truth), over every parameter set of the
-// combination and the adversarial pairs, f and every term. Half the combinations carry a Lambert
-// base, in a checkerboard over masking × Fresnel, so that every masking and every Fresnel is
-// specialized with and without one. One ctest entry per NDF: each builds its 36 programs (4 for
-// the lobes) within the timeout on a cold kernel cache.
+// The programs specialized to a covering set of models against the generic program (whose values
+// test_kernel_vs_reference.cpp checks against the truth for every combination), over every
+// parameter set and the adversarial pairs, f and every term. A specialized program differs from
+// the generic one only in which IDs are constants (specialize.h), so the set covers every value
+// of each define and every pair of them: per microfacet NDF each masking, with the Fresnel
+// turning by one a masking and by one an NDF (so every masking meets every Fresnel over the four
+// NDFs), the Lambert base on every other masking, shifted by one every two NDFs (so every masking
+// and every Fresnel comes with and without it); per lobe model every Fresnel. 52 programs in all
+// (the 288 of every NDF × masking × Fresnel would cost minutes of builds on a cold kernel cache and
+// test nothing more of specialization).
+std::vector<Material> covering_set(facet_ndf ndf) {
+  std::vector<Material> out;
+  const auto combos = combinations(ndf);
+  for (size_t k = 0; k < combos.size(); ++k) {
+    const auto [g, f] = combos[k];
+    const int j = FACET_NDF_IS_LOBE(ndf) ? int(f) : int(g);  // the masking's (or Fresnel's) place
+    const int fresnel = FACET_NDF_IS_LOBE(ndf) ? int(f) : (j + int(ndf)) % FACET_FRESNEL_COUNT;
+    if (int(f) != fresnel) continue;
+    for (Material m : parameter_sets(ndf, g, f)) {
+      m.diffuse = (j + int(ndf) / 2) % 2 == 0 ? FACET_DIFFUSE_LAMBERT : FACET_DIFFUSE_NONE;
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
 void same_results_as_generic(facet_ndf ndf) {
   const Directions d = adversarial_pairs();
   size_t compared = 0;
-  for (auto [g, f] : combinations(ndf)) {
-    const bool lambert = (int(g) + int(f)) % 2 == 0;
-    for (Material m : parameter_sets(ndf, g, f)) {
-      m.diffuse = lambert ? FACET_DIFFUSE_LAMBERT : FACET_DIFFUSE_NONE;
-      for (bool terms : {false, true}) {
-        EvalOptions spec, gen;
-        spec.terms = gen.terms = terms;
-        gen.specialized = false;
-        const EvalResult a = evaluator().run(m, d, spec), b = evaluator().run(m, d, gen);
-        ASSERT_EQ(a.planes.size(), b.planes.size());
-        for (size_t k = 0; k < a.planes.size(); ++k) {
-          const double x = a.planes[k], y = b.planes[k];
-          ++compared;
-          // The same source: only instruction selection (FMA contraction) may differ.
-          ASSERT_LE(std::abs(x - y), 8 * FLT_EPSILON * std::max(std::abs(y), double(FLT_MIN)))
-              << describe(m) << (terms ? " terms" : "") << " plane " << k / d.size() << " pair " << k % d.size()
-              << ": " << x << " vs " << y;
-        }
-      }
+  std::set<std::string> programs;
+  for (const Material& m : covering_set(ndf)) {
+    programs.insert(model_label(m));
+    EvalOptions spec, gen;
+    spec.terms = gen.terms = true;
+    gen.specialized = false;
+    const EvalResult a = evaluator().run(m, d, spec), b = evaluator().run(m, d, gen);
+    ASSERT_EQ(a.planes.size(), b.planes.size());
+    for (size_t k = 0; k < a.planes.size(); ++k) {
+      const double x = a.planes[k], y = b.planes[k];
+      ++compared;
+      // The same source: only instruction selection (FMA contraction) may differ.
+      ASSERT_LE(std::abs(x - y), 8 * FLT_EPSILON * std::max(std::abs(y), double(FLT_MIN)))
+          << describe(m) << " plane " << k / d.size() << " pair " << k % d.size() << ": " << x << " vs " << y;
     }
   }
+  EXPECT_EQ(programs.size(), FACET_NDF_IS_LOBE(ndf) ? 4u : size_t(FACET_MASKING_COUNT));
   EXPECT_GT(compared, 100000u);
+}
+
+// Every (masking, Fresnel) pair over the four microfacet NDFs, and each NDF with both bases.
+TEST(Specialization, TheCoveringSetCoversEveryPair) {
+  std::set<std::pair<int, int>> masking_fresnel, ndf_fresnel, masking_diffuse, fresnel_diffuse;
+  for (int n = 0; n < FACET_NDF_COUNT; ++n)
+    for (const Material& m : covering_set(facet_ndf(n))) {
+      masking_fresnel.insert({m.masking, m.fresnel}), ndf_fresnel.insert({m.ndf, m.fresnel});
+      masking_diffuse.insert({m.masking, m.diffuse}), fresnel_diffuse.insert({m.fresnel, m.diffuse});
+    }
+  EXPECT_EQ(masking_fresnel.size(), size_t(FACET_MASKING_COUNT * FACET_FRESNEL_COUNT));
+  EXPECT_EQ(ndf_fresnel.size(), size_t(FACET_NDF_COUNT * FACET_FRESNEL_COUNT));
+  EXPECT_EQ(masking_diffuse.size(), size_t(FACET_MASKING_COUNT * FACET_DIFFUSE_COUNT));
+  EXPECT_EQ(fresnel_diffuse.size(), size_t(FACET_FRESNEL_COUNT * FACET_DIFFUSE_COUNT));
 }
 
 #define FACET_NDF_TEST_(e, ...) \

@@ -37,25 +37,31 @@ namespace fs = std::filesystem;
 namespace facet::test {
 namespace {
 
-// Before any OpenCL call: the guard's own PoCL cache, kept between runs (build/pocl-guard-cache),
-// in which PoCL leaves what its kernel compiler made of each kernel (parallel.bc: the work-group
-// function after it built the work-item loop). A warm run builds nothing and reads the IR kept
-// there; PoCL stamps a program's last_accessed file at each build and each cache hit, which tells
-// a probe the programs it used. The guard's tests take the cache one at a time (RESOURCE_LOCK in
-// tests/CMakeLists.txt), so no other process stamps it meanwhile.
-const fs::path kCache = [] {
-  const fs::path dir = FACET_GUARD_CACHE;
+// The guard's own PoCL caches, kept between runs (build/pocl-guard-cache/<test>), in which PoCL
+// leaves what its kernel compiler made of each kernel (parallel.bc: the work-group function after
+// it built the work-item loop). A warm run builds nothing and reads the IR kept there; PoCL stamps
+// a program's last_accessed file at each build and each cache hit, which tells a probe the
+// programs it used. One folder per test, taken before the process's first OpenCL call
+// (pocl_x86), so that the tests run side by side without stamping each other's programs.
+fs::path& cache_dir() {
+  static fs::path dir;
+  return dir;
+}
+
+void use_guard_cache() {
+  if (!cache_dir().empty()) return;  // later tests of one process share the first one's
+  const fs::path dir = fs::path(FACET_GUARD_CACHE) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   setenv("POCL_CACHE_DIR", dir.c_str(), 1);
   setenv("POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES", "1", 1);
+  cache_dir() = dir;
   // The compiler's scratch files that PoCL leaves beside the programs: not kept.
   std::atexit([] {
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(FACET_GUARD_CACHE, ec))
+    for (const auto& e : fs::directory_iterator(cache_dir(), ec))
       if (e.path().filename().string().rfind("tempfile_", 0) == 0) fs::remove(e.path(), ec);
   });
-  return dir;
-}();
+}
 
 // Variants that stay scalar today, with the reason; the list may only shrink (docs/pocl.md).
 const std::set<std::string> kKnownScalar = {
@@ -144,7 +150,7 @@ class Probe {
   // The programs in the cache: <2 letters>/<hash>/ with a last_accessed file.
   static std::vector<fs::path> programs() {
     std::vector<fs::path> out;
-    for (const auto& a : fs::directory_iterator(kCache))
+    for (const auto& a : fs::directory_iterator(cache_dir()))
       if (a.is_directory())
         for (const auto& b : fs::directory_iterator(a.path()))
           if (fs::exists(b.path() / "last_accessed")) out.push_back(b.path());
@@ -163,6 +169,7 @@ class Probe {
 bool full() { return std::getenv("FACET_VECTORIZATION_FULL") != nullptr; }
 
 bool pocl_x86() {
+  use_guard_cache();
   return runtime().info.platform_name.find("Portable Computing Language") != std::string::npos &&
          std::system("llvm-dis-15 --version >/dev/null 2>&1") == 0;
 }

@@ -32,6 +32,8 @@ void encode_frame(const ShadeResult& r, const fs::path& out, const std::map<std:
 size_t encode_bytes(const ShadeResult& r) { return 2 * (r.rgba.size() + r.aov.size()) * sizeof(float); }
 
 std::vector<EncodeQueue::Outcome> EncodeQueue::push(size_t frame, std::function<void()> encode) {
+  std::vector<Outcome> done;
+  while (running_.size() >= jobs_) done.push_back(finish_oldest());
   running_.emplace_back(frame, std::async(std::launch::async, [frame, encode = std::move(encode)] {
                           const auto t = std::chrono::steady_clock::now();
                           auto since = [&] {
@@ -46,8 +48,6 @@ std::vector<EncodeQueue::Outcome> EncodeQueue::push(size_t frame, std::function<
                             return Outcome{frame, e.what(), since(), false};
                           }
                         }));
-  std::vector<Outcome> done;
-  while (running_.size() > jobs_) done.push_back(finish_oldest());
   return done;
 }
 

@@ -23,8 +23,9 @@ void encode_frame(const ShadeResult& r, const std::filesystem::path& out,
 // The bytes an encode of r holds at its peak: the planar result and its interleaved copy.
 size_t encode_bytes(const ShadeResult& r);
 
-// Encodes in the background, `jobs` at most at once: push waits for the oldest encode when that
-// many are in flight. Each outcome names the frame it was pushed for.
+// Encodes in the background, `jobs` at most at once: push waits for the oldest encode while that
+// many are in flight (so a full device is met by one write at a time with --jobs 1). Each outcome
+// names the frame it was pushed for.
 class EncodeQueue {
  public:
   struct Outcome {

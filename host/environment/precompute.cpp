@@ -179,6 +179,7 @@ std::vector<float> Prefilter::albedo_tables(const Material& base, double* second
   Effort effort;
   effort.estimator = parse_estimator("quadrature");
   effort.samples = 48 * 48;
+  effort.options.comparison_rule = false;  // the tables keep values, not error estimates
   std::string what = fmt::format("tables|{}|{}|{}|{}|{}|{}|", int(m.ndf), int(m.masking), int(m.fresnel), code_key(),
                                  table_nodes_name(TableNodes::EndPoints), effort.samples);
   if (own)  // the parameters of its own Fresnel (the tables span the widths), as the kernels see them

@@ -228,7 +228,7 @@ Estimate Integrator::run(const Integral& in_raw, const ResolvedMaterial& rm, con
     // 65532 so that n² fits a launch.
     const unsigned n = std::clamp<unsigned>(unsigned(std::lround(std::sqrt(double(samples)))) & ~3u, 4, 65532);
     double q[2][3];
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = 0; pass < (o.comparison_rule ? 2 : 1); ++pass) {
       const unsigned qn = pass == 0 ? n : n / 2;
       const Sums s = launch(in, rm, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, 1, o, est)[0];
       for (int c = 0; c < 3; ++c) q[pass][c] = s.s[c];
@@ -236,7 +236,7 @@ Estimate Integrator::run(const Integral& in_raw, const ResolvedMaterial& rm, con
     }
     for (int c = 0; c < 3; ++c)
       est.value[c] = q[0][c],
-      est.set_error(c, std::abs(q[0][c] - q[1][c]), o.precision);
+      est.set_error(c, o.comparison_rule ? std::abs(q[0][c] - q[1][c]) : 0.0, o.precision);
     est.rule_n = n;
     return est;
   }

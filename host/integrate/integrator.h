@@ -66,6 +66,10 @@ struct IntegrateOptions {
   bool specialized = true;
   unsigned seed = 1;
   int replicates = 16;  // RQMC: independent digital shifts for the standard error
+  // Quadrature: run the rule of half the nodes too, for |Q_n − Q_{n/2}| (the error estimate).
+  // Without it the estimate is the rounding floor alone: for callers that use values only (the
+  // prefiltered estimator's tables), at half the launches.
+  bool comparison_rule = true;
   // Added to the program's defines: the tests inject faults with them (FACET_INJECT_D_SCALE).
   std::vector<std::pair<std::string, std::string>> defines;
 };

@@ -60,10 +60,10 @@ CONF
 export SLURM_CONF="$dir/slurm.conf"
 /usr/sbin/slurmctld -f "$SLURM_CONF" || { stop; skip "slurmctld did not start ($(tail -1 "$dir/log/slurmctld.log" 2>/dev/null))"; }
 /usr/sbin/slurmd -f "$SLURM_CONF" || { stop; skip "slurmd did not start ($(tail -1 "$dir/log/slurmd.log" 2>/dev/null))"; }
-for _ in $(seq 100); do
+for _ in $(seq 300); do  # 60 s: a loaded machine (a parallel test run) is slow to register the node
   sinfo -h -o %T 2>/dev/null | grep -q idle && { echo "SLURM_CONF=$SLURM_CONF"; exit 0; }
   sleep 0.2
 done
 reason="$(tail -2 "$dir/log/slurmd.log" 2>/dev/null | tr '\n' ' ')"
 stop
-skip "the node did not become idle within 20 s ($reason)"
+skip "the node did not become idle within 60 s ($reason)"
