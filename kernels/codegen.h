@@ -8,7 +8,7 @@
 
 /* Padding that makes a struct of three reals larger than 16 bytes, so that the x86-64 calling
  * convention passes it in memory: at 12 bytes it travels as {<2 x float>, float}, and a select of
- * two such values is a <2 x float> operation (docs/pocl.md, "Operand pairs"). Nothing stores the
+ * two such values is a <2 x float> operation (docs/pocl.md, "Structs"). Nothing stores the
  * structs once inlined: the pad costs nothing. */
 #define FACET_PAD3 real pad_[2]
 

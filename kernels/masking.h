@@ -6,7 +6,7 @@
 #include "lobe.h"
 
 /* Padded past 16 bytes, as v3 (real.h): returned in memory, never as a <2 x float> pair. */
-typedef struct { real g1v, g1l, g, pad_[2]; } facet_masking_terms;
+typedef struct { real g1v, g1l, g; FACET_PAD3; } facet_masking_terms;
 
 FACET_FN facet_masking_terms masking_make(real g1v, real g1l, real g) {
   facet_masking_terms m; m.g1v = g1v; m.g1l = g1l; m.g = g; return m;

@@ -3,19 +3,15 @@
  * layouts (planes, materials, lights, status, AOVs) are the lists of shared/model.h.
  * A specialized build (specialize.h) fixes the model of every material (FACET_NDF etc.), the
  * channels present (FACET_CHANNELS), the light count (FACET_LIGHT_COUNT) and the light types
- * (FACET_LIGHT_TYPES, bits 1 << FACET_LIGHT_*). */
+ * (FACET_LIGHT_TYPES, bits 1 << FACET_LIGHT_*; the lights themselves: lights.h). */
 #include "launch.h"
+#include "lights.h"
 #include "surface.h"
 
 #ifdef FACET_LIGHT_COUNT
 #define FACET_LIGHTS_N FACET_LIGHT_COUNT
 #else
 #define FACET_LIGHTS_N n_lights
-#endif
-#ifdef FACET_LIGHT_TYPES
-#define FACET_LIGHT_TYPES_USED FACET_LIGHT_TYPES
-#else
-#define FACET_LIGHT_TYPES_USED 3
 #endif
 
 FACET_FN void aov_put(__global float* aov, uint n, size_t i, int plane, real v, int lit) {
@@ -43,21 +39,17 @@ FACET_INLINE void shade_pixel(size_t gid, FACET_SHADE_ARGS) {
 #endif
   for (int k = 0; k < FACET_LIGHTS_N; ++k) {
     __constant real* L = lights + FACET_LIGHT_FIELD_COUNT * k;
-    const int point = (FACET_LIGHT_TYPES_USED == (1 << FACET_LIGHT_POINT)) |
-                      ((FACET_LIGHT_TYPES_USED != (1 << FACET_LIGHT_DIRECTIONAL)) &
-                       (L[FACET_LIGHT_F_TYPE] == (real)FACET_LIGHT_POINT));
-    const v3 at = v3_make(L[FACET_LIGHT_F_VX], L[FACET_LIGHT_F_VY], L[FACET_LIGHT_F_VZ]);
-    const v3 lw = point ? v3_make(at.x - s.P.x, at.y - s.P.y, at.z - s.P.z) : at;
-    /* I/d² as (I q) (q / |q lw|²), q = far_scale(lw): no overflow of d² for a light or a pixel
-     * far away. */
-    const real q = point ? far_scale(lw) : R(1.0);
+    const int type = facet_light_type(L);
+    const v3 lw = facet_light_toward(type, L, s.P);
+    const real q = facet_light_scale(type, lw);
     const v3 lq = v3_scale(lw, q);
     /* Tied to the view: the light's normalization and the view's were a pair in the Kulla-Conty
      * programs (s.v.z is NaN only for a rejected pixel, which fmax turns to FACET_TINY). */
     const real d2 = fmax(tie_to(v3_dot(lq, lq), s.v.z), (real)FACET_TINY);
     const v3 l = to_local(v3_scale(lq, rsqrt(d2)), s.T, s.B, s.N);
     const facet_terms t = facet_brdf(s.mat, l, s.v);
-    const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? (point ? q / d2 : R(1.0)) * l.z : R(0.0);
+    const real falloff = facet_light_falloff(type, q, d2);
+    const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? falloff * l.z : R(0.0);
     const rgb E = rgb_make(L[FACET_LIGHT_F_R] * q * e, L[FACET_LIGHT_F_G] * q * e, L[FACET_LIGHT_F_B] * q * e);
     Ls = rgb_add(Ls, rgb_make(t.spec.r * E.r, t.spec.g * E.g, t.spec.b * E.b));
     Ld = rgb_add(Ld, rgb_make(t.broad.r * E.r, t.broad.g * E.g, t.broad.b * E.b));

@@ -162,7 +162,7 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
   const real nx = AT(NORMAL, 0), ny = AT(NORMAL, 1), nz = AT(NORMAL, 2);
   const real nlen2 = nx * nx + ny * ny + nz * nz;
   const int normal_ok = nlen2 > R(1e-12) && isfinite(nlen2);
-  /* The position (or the depth or view direction it was made from, host/shade/shader.cpp). */
+  /* The position (or the depth or view direction it was made from, host/shade/inputs.cpp). */
   const real px_ = AT(POSITION, 0), py_ = AT(POSITION, 1), pz_ = AT(POSITION, 2);
   const int position_ok = !any_nonfinite3(pz_, py_, px_);
   /* Read before the choice, not in it: a read in one arm of ?: is conditional, and PoCL gathers a

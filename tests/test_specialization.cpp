@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "cl/kernel_sources.h"
+#include "cl/launch.h"
 #include "support/device.h"
 #include "support/grids.h"
 
@@ -101,6 +102,34 @@ TEST(Specialization, KeysAndCache) {
   programs().get(ks);
   EXPECT_EQ(programs().builds(), after_first);  // cached
   EXPECT_LE(after_first - before, 1u);
+}
+
+// The launcher checks the host's arguments against the kernel's own list (cl/launch.h): a count
+// or a name that drifts from the kernel's signature is an error naming the kernel, never a launch.
+TEST(Launch, ArgumentsAreCheckedAgainstTheKernel) {
+  const cl::Program& p = programs().get(ProgramKey{"reduce.cl", {}, Precision::Float});
+  cl::Buffer b(runtime().context, CL_MEM_READ_WRITE, 256);
+  KernelArgs ok, few, renamed;
+  ok.buffer("partials", b).u32("per_segment", 1).local("scratch", 6 * sizeof(float)).buffer("out", b);
+  few.buffer("partials", b);
+  renamed.buffer("partial", b).u32("per_segment", 1).local("scratch", 6 * sizeof(float)).buffer("out", b);
+  EXPECT_NO_THROW(launch(runtime(), p, "facet_reduce", 0, 1, 1, ok).wait());
+  auto message = [&](const KernelArgs& a, size_t global, size_t local) {
+    try {
+      launch(runtime(), p, "facet_reduce", 0, global, local, a);
+    } catch (const std::logic_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(few, 1, 1), "facet_reduce takes 4 arguments; the host gives 1");
+  EXPECT_EQ(message(renamed, 1, 1), "facet_reduce: argument 0 is partials, the host gives partial");
+  EXPECT_NE(message(ok, 3, 2).find("a launch of 3 work-items in groups of 2"), std::string::npos);
+  EXPECT_THROW(KernelArgs().i32("n", 1LL << 40), std::logic_error);
+  EXPECT_THROW(KernelArgs().u32("n", 1ULL << 40), std::logic_error);
+  // The rule: a power of two the device takes, at most what the caller prefers.
+  const size_t wg = work_group(runtime(), p, "facet_reduce", 256);
+  EXPECT_TRUE(wg >= 1 && wg <= 256 && (wg & (wg - 1)) == 0) << wg;
 }
 
 TEST(Specialization, DoubleFromTheSameSource) {

@@ -27,12 +27,15 @@ Material compensated(Material m) {
   return m;
 }
 
+// Every material at every 4th pair of the grid, and its compensated copy at every 16th: Kulla-Conty
+// adds only f_ms, a function of n·l and n·v, to f (the D, G and F of the copy are the same
+// evaluation again), so the copy's pairs sample that function and the sum.
 void check_ndf(facet_ndf ndf) {
   const Directions d = adversarial_pairs();
   size_t compared = 0;
   for (const Material& base : materials_for(ndf))
     for (const Material& m : {base, compensated(base)})
-      for (size_t i = 0; i < d.size(); i += 4) {
+      for (size_t i = 0; i < d.size(); i += m.compensate ? 16 : 4) {
         const glm::dvec3 l = d.l(i), v = d.v(i);
         const truth::Terms<double> got = truth::eval<double>(m, {l.x, l.y, l.z}, {v.x, v.y, v.z});
         const truth::Terms<truth::mp> want = truth::eval<truth::mp>(m, {l.x, l.y, l.z}, {v.x, v.y, v.z});

@@ -444,7 +444,7 @@ void write_probe_map(const fs::path& path, int w) {
   write_exr(path, img, {false, "zip"});
 }
 
-// The environment's reference estimator (kernels/shade_env.cl) for a one-model scene of every
+// The environment's reference estimator (kernels/environment/reference.cl) for a one-model scene of every
 // NDF: its sample and fold kernels, bulk and tail.
 TEST(Vectorization, EnvironmentShadeKernels) {
   if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
@@ -468,31 +468,32 @@ TEST(Vectorization, EnvironmentShadeKernels) {
 }
 
 // The prefiltered estimator for a one-model scene of every NDF: the precomputation's kernel
-// (kernels/prefilter.cl: the levels of that NDF, and the irradiance) and the shading kernel
-// (kernels/shade_prefiltered.cl), bulk and tail; with a disk cache of its own, so that all of it
-// is built (the albedo tables' integration kernels are checked with it). In two parts (even and
-// odd NDFs): cold, each NDF builds five programs.
+// (kernels/environment/prefilter.cl: the levels of that NDF, and the irradiance) and the shading
+// kernel (kernels/environment/prefiltered.cl). In two parts (even and odd NDFs): cold, each NDF
+// builds five programs.
 void check_prefiltered(int part) {
   if (!pocl_x86()) GTEST_SKIP() << "the guard reads PoCL's work-group functions with llvm-dis-15 (Debian's llvm-15)";
   Probe probe;
   Guard guard;
   Shader shader(runtime(), programs());
   const GBuffer g = small_gbuffer();
-  const fs::path dir = fs::temp_directory_path() / fmt::format("facet-vec-pf-{}-{}", ::getpid(), part);
-  fs::create_directories(dir);
-  setenv("FACET_CACHE_DIR", (dir / "cache").c_str(), 1);
-  write_probe_map(dir / "map.exr", 64);
+  // The precomputation's disk cache beside the guard's PoCL cache, and its map there, kept between
+  // runs as they are: the cache's files are keyed by the kernels' sources (a change builds and
+  // probes them again), and its albedo tables' integration programs are those that
+  // IntegrateKernelsAlbedoOfOtherNdfs checks.
+  setenv("FACET_CACHE_DIR", (cache_dir() / "facet-cache").c_str(), 1);
+  const fs::path map = cache_dir() / "probe-map-64.exr";
+  if (!fs::exists(map)) write_probe_map(map, 64);
   ShadeOptions o;
   o.env.method = EnvMethod::Prefiltered;
   for (int n = part; n < FACET_NDF_COUNT; n += 2) {
     const Scene s = parse_scene(fmt::format(R"({{"camera": {{"position": [0.3, -2, 3]}}, "environment": {{"map": "{}"}},
         "materials": {{"1": {}, "2": {}}}}})",
-                                            (dir / "map.exr").string(), material_json(n), material_json(n)),
+                                            map.string(), material_json(n), material_json(n)),
                                 "vectorization-prefiltered.json");
     guard.record(fmt::format("shade-prefiltered {}", ndf_name(facet_ndf(n))), probe.run([&] { shader.shade(s, g, o); }));
   }
   unsetenv("FACET_CACHE_DIR");
-  fs::remove_all(dir);
   guard.expect_clean();
 }
 

@@ -55,7 +55,7 @@ fs::path output_for(const std::string& output, const fs::path& first_input, cons
     if (number.empty())
       throw std::invalid_argument(fmt::format(
           "{}: the output pattern {} has #s for a frame number, but this input has none (give the inputs as a "
-          "#-pattern, or -o a folder)",
+          "#-pattern, or the output as a folder)",
           first_input.string(), output));
     return substitute(output, number);
   }
@@ -141,8 +141,8 @@ void check_outputs(const std::vector<Frame>& frames) {
       throw std::invalid_argument(fmt::format("{}: the output {} is an input (of {}): it would replace the G-buffer",
                                               f.name, f.output.string(), it->second->name));
     if (auto [it, fresh] = outputs.emplace(out, &f); !fresh)
-      throw std::invalid_argument(fmt::format("{} and {} both map to the output {}: give -o a #-pattern or a folder "
-                                              "that tells them apart",
+      throw std::invalid_argument(fmt::format("{} and {} both map to the output {}: give the output a #-pattern or a "
+                                              "folder that tells them apart",
                                               it->second->name, f.name, f.output.string()));
   }
 }

@@ -128,6 +128,7 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
       const size_t decoded = cur.g.bytes();
       ShadeResult r = shader.shade(scene, std::move(cur.g), o.shade);  // frees the planes as they upload
       fr.shade_seconds = since(shade_start);
+      cur.g = GBuffer{};  // the material ids the shader kept for its counts
       fr.shading = summarize(r);
       if (o.exr.half) fr.shading.clamped = clamp_to_half(r);
       fr.message = pixel_warning(fr.shading);

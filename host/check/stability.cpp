@@ -1,5 +1,7 @@
 #include "check/stability.h"
 
+#include "core/field_error.h"
+
 #include <algorithm>
 #include <cfloat>
 #include <chrono>
@@ -70,12 +72,13 @@ std::vector<Material> sweep_materials(bool full, const std::string& filter) {
   const Rgb f0s[] = {{0.0, 1.0, 0.04}, {1.0, 0.5, 0.0}};
   std::vector<Material> out;
   for (const auto& b : bases) {
-    const size_t nparams = b.ndf == FACET_NDF_BLINN_PHONG || b.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY ? exponents.size() : widths.size();
+    const facet_ndf_params params = ndf_params(b.ndf);
+    const size_t nparams = params == FACET_PARAMS_WIDTH ? widths.size() : exponents.size();
     for (size_t i = 0; i < nparams; ++i) {
       Material m = b;
-      if (b.ndf == FACET_NDF_BLINN_PHONG) m.exponent_x = exponents[i];
-      else if (b.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY) m.exponent_x = exponents[i], m.exponent_y = exponents[(i + 1) % nparams];
-      else m.alpha_x = widths[i].first, m.alpha_y = b.ndf == FACET_NDF_GAUSSIAN ? widths[i].first : widths[i].second;
+      if (params == FACET_PARAMS_EXPONENT) m.exponent_x = exponents[i];
+      else if (params == FACET_PARAMS_EXPONENTS) m.exponent_x = exponents[i], m.exponent_y = exponents[(i + 1) % nparams];
+      else m.alpha_x = widths[i].first, m.alpha_y = FACET_NDF_IS_ISOTROPIC(b.ndf) ? widths[i].first : widths[i].second;
       m.ior = iors[i % 8], m.eta = etas[i % 3], m.k = ks[(i / 3) % 3], m.f0 = f0s[i % 2];
       auto r = [](double& v) { v = round_to_float(v); };
       for (double* v : {&m.alpha_x, &m.alpha_y, &m.exponent_x, &m.exponent_y, &m.ior}) r(*v);
@@ -229,6 +232,13 @@ std::string check_table(const CheckReport& r) {
                      t.precision, t.count, t.nan, t.inf, t.negative, t.max_ulp, t.p99_ulp, t.max_rel, t.over_bound,
                      t.pass() ? "ok" : "FAIL");
   return s;
+}
+
+void CheckOptions::set_precisions(const std::string& which) {
+  if (which != "float" && which != "double" && which != "both")
+    throw FieldError("precision", fmt::format("'{}' is unknown; expected float, double or both", which));
+  float_kernel = which != "double";
+  double_kernel = which != "float";
 }
 
 }  // namespace facet

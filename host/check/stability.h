@@ -20,6 +20,8 @@ struct CheckOptions {
   bool full = false;           // every combination and the whole parameter grid
   std::string model_filter;    // keep models whose label contains this
   bool float_kernel = true, double_kernel = true;
+  // "float", "double" or "both" into the two flags; FieldError "precision" for another.
+  void set_precisions(const std::string& which);
 };
 
 struct TermStats {

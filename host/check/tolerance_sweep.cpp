@@ -33,7 +33,7 @@ std::vector<ToleranceCase> tolerance_cases(int n, unsigned seed, const std::stri
     m.ndf = facet_ndf(rng() % FACET_NDF_COUNT);
     m.masking = FACET_NDF_IS_LOBE(m.ndf) ? FACET_MASKING_NONE : facet_masking(rng() % FACET_MASKING_COUNT);
     m.fresnel = u(rng) < 0.5 ? FACET_FRESNEL_NONE : FACET_FRESNEL_SCHLICK;
-    const bool exponent_lobe = m.ndf == FACET_NDF_BLINN_PHONG || m.ndf == FACET_NDF_ASHIKHMIN_SHIRLEY;
+    const bool exponent_lobe = ndf_params(m.ndf) != FACET_PARAMS_WIDTH;
     const double lo = std::log(exponent_lobe ? 0.0015 : 1e-4);
     const double ax = std::exp(lo + (0 - lo) * u(rng));
     const double ay = FACET_NDF_IS_ISOTROPIC(m.ndf) ? ax : std::clamp(ax * std::exp(std::log(4.0) * (2 * u(rng) - 1)),

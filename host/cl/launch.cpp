@@ -39,7 +39,16 @@ size_t pow2_at_most(size_t v) {
 }
 
 size_t group_limit(const Runtime& rt, const cl::Kernel& k) {
-  return std::min(rt.info.max_work_group, k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt.info.device));
+  return std::min({rt.info.max_work_group, rt.info.max_work_item_x,
+                   k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt.info.device)});
+}
+
+// The one work-group rule: `preferred` (a power of two), lowered to the largest power of two that
+// the device and each of the kernels take.
+size_t group_size(const Runtime& rt, std::initializer_list<const cl::Kernel*> kernels, size_t preferred) {
+  size_t limit = preferred;
+  for (const cl::Kernel* k : kernels) limit = std::min(limit, group_limit(rt, *k));
+  return pow2_at_most(limit);
 }
 
 Launched enqueue(Runtime& rt, cl::Kernel& k, const KernelArgs& args, size_t offset, size_t global, size_t local) {
@@ -126,7 +135,7 @@ Launched& Launched::operator+=(const Launched& more) {
 
 size_t work_group(const Runtime& rt, const cl::Program& program, const std::string& name, size_t preferred) {
   const cl::Kernel k(program, name.c_str());
-  return std::min(preferred, pow2_at_most(group_limit(rt, k)));
+  return group_size(rt, {&k}, preferred);
 }
 
 Launched launch(Runtime& rt, const cl::Program& program, const std::string& name, size_t offset, size_t global,
@@ -139,17 +148,17 @@ Launched launch_rounded(Runtime& rt, const cl::Program& program, const std::stri
                         const KernelArgs& args, size_t preferred) {
   if (count == 0) return {};
   cl::Kernel k(program, name.c_str());
-  const size_t local = std::min(preferred, pow2_at_most(group_limit(rt, k)));
+  const size_t local = group_size(rt, {&k}, preferred);
   return enqueue(rt, k, args, 0, (count + local - 1) / local * local, local);
 }
 
 Launched launch_bulk_and_tail(Runtime& rt, const cl::Program& program, const std::string& name, size_t count,
-                              const KernelArgs& args, bool indexed) {
+                              const KernelArgs& args, bool indexed, size_t preferred) {
   Launched r;
   if (count == 0) return r;
   cl::Kernel bulk_kernel(program, (indexed ? name + "_indexed" : name).c_str());
   cl::Kernel tail_kernel(program, (name + "_tail").c_str());
-  const size_t local = std::min<size_t>(128, pow2_at_most(std::min(group_limit(rt, bulk_kernel), group_limit(rt, tail_kernel))));
+  const size_t local = group_size(rt, {&bulk_kernel, &tail_kernel}, preferred);
   const size_t bulk = count / local * local;
   if (bulk > 0) r += enqueue(rt, bulk_kernel, args, 0, bulk, local);
   if (bulk < count) r += enqueue(rt, tail_kernel, args, bulk, local, local);

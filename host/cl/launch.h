@@ -45,7 +45,8 @@ struct Launched {
 
 // The one work-group rule for 1-D launches: `preferred` (a power of two; 128 suits PoCL, which
 // vectorizes across the work-items of a group, docs/pocl.md), lowered to the largest power of two
-// that the device and kernel `name` of program both accept.
+// that the device (its work-group and first work-item dimension limits) and kernel `name` of
+// program both accept. Every launch below uses it.
 size_t work_group(const Runtime& rt, const cl::Program& program, const std::string& name, size_t preferred = 128);
 
 // One launch of `global` work-items from `offset` in groups of `local` (global a multiple of it),
@@ -60,8 +61,9 @@ Launched launch_rounded(Runtime& rt, const cl::Program& program, const std::stri
 
 // The entry points of kernels/launch.h over `count` work-items: `name` (`name`_indexed when
 // indexed) over the whole work-groups, without a bounds test, and `name`_tail with the test over
-// the rest, at the global offset of the bulk's size. Nothing is launched for count 0.
+// the rest, at the global offset of the bulk's size, in work-groups of work_group(preferred).
+// Nothing is launched for count 0.
 Launched launch_bulk_and_tail(Runtime& rt, const cl::Program& program, const std::string& name, size_t count,
-                              const KernelArgs& args, bool indexed = false);
+                              const KernelArgs& args, bool indexed = false, size_t preferred = 128);
 
 }  // namespace facet

@@ -10,7 +10,8 @@
 namespace facet {
 
 std::string build_options(const ProgramKey& key) {
-  std::string opts = "-cl-std=CL1.2";
+  // The kernels' argument names, which host/cl/launch.h checks the host's against.
+  std::string opts = "-cl-std=CL1.2 -cl-kernel-arg-info";
   opts += key.precision == Precision::Double ? " -DFACET_DOUBLE=1" : " -DFACET_DOUBLE=0";
   if (key.fast_math) opts += " -cl-fast-relaxed-math";
   for (const auto& [name, value] : key.defines) opts += fmt::format(" -D{}={}", name, value);

@@ -27,7 +27,7 @@ struct ProgramKey {
   bool operator<(const ProgramKey& o) const { return tie() < o.tie(); }
 };
 
-// The full build options of a key: -cl-std=CL1.2, the precision and the defines.
+// The full build options of a key: -cl-std=CL1.2, -cl-kernel-arg-info, the precision and the defines.
 std::string build_options(const ProgramKey& key);
 
 // One cache per Runtime, so per device: the device is the fourth part of every key.

@@ -62,6 +62,8 @@ std::vector<DeviceInfo> list_devices() {
       i.has_fp64 = d.getInfo<CL_DEVICE_EXTENSIONS>().find("cl_khr_fp64") != std::string::npos;
       i.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
       i.max_work_group = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+      const auto sizes = d.getInfo<CL_DEVICE_MAX_WORK_ITEM_SIZES>();
+      i.max_work_item_x = sizes.empty() ? i.max_work_group : sizes[0];
       out.push_back(std::move(i));
     }
   }

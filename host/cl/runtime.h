@@ -15,6 +15,7 @@ struct DeviceInfo {
   bool is_cpu = false, has_fp64 = false;
   cl_uint compute_units = 0;
   size_t max_work_group = 0;
+  size_t max_work_item_x = 0;  // CL_DEVICE_MAX_WORK_ITEM_SIZES[0]: the largest 1-D work-group
 };
 
 // Every device of every platform. Throws a clear error when no OpenCL platform is installed.

@@ -24,14 +24,11 @@ void register_check(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--report", a->report, "Folder for check.json and check.md (default facet-check; '' for none)");
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a, &global] {
-    if (a->precision != "float" && a->precision != "double" && a->precision != "both")
-      throw std::invalid_argument(fmt::format("--precision '{}' is unknown; expected float, double or both", a->precision));
-    check_model_filter(a->model, a->full, "--model", "--full");
     CheckOptions o;
+    o.set_precisions(a->precision);
+    check_model_filter(a->model, a->full, "--model", "--full");
     o.full = a->full;
     o.model_filter = a->model;
-    o.float_kernel = a->precision != "double";
-    o.double_kernel = a->precision != "float";
     Session session(global.device);
     const CheckOutcome c = run_full_check(session, o, !a->no_integrals);
     if (c.terms.rows.empty()) throw std::invalid_argument(fmt::format("--model '{}' matches no model", a->model));

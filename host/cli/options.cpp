@@ -23,21 +23,24 @@ void MaterialFlags::add_to(CLI::App& app) {
                  fmt::format("Fresnel: {} (default schlick)", fmt::join(fresnel_names(), " | ")))
       ->group("Model");
   o_alpha_ = app.add_option("--alpha", alpha_,
-                            fmt::format("Lobe width α (Beckmann, GGX, Ward; the Gaussian's m) in {} (default "
-                                        "0.25). Widths below 1e-4 evaluate as 1e-4",
-                                        range_text(limits::alpha)))
+                            fmt::format("Lobe width α of {} (the Gaussian's m) in {} (default 0.25); the others "
+                                        "derive their exponents from it. Widths below 1e-4 evaluate as 1e-4",
+                                        ndf_names_with(FACET_PARAMS_WIDTH), range_text(limits::alpha)))
                  ->group("Parameters");
   o_alpha_y_ = app.add_option("--alpha-y", alpha_y_, "Width along the bitangent (default: --alpha)")->group("Parameters");
   o_roughness_ = app.add_option("--roughness", roughness_, fmt::format("Perceptual roughness r in {}, α = r² (instead of --alpha)",
                                                                     range_text(limits::roughness)))
                      ->group("Parameters");
   o_exponent_ = app.add_option("--exponent", exponent_,
-                               fmt::format("Blinn-Phong exponent e in {} (default 100, or 2/α² − 2 from --alpha); "
-                                           "Ashikhmin-Shirley nu = nv",
-                                           range_text(limits::exponent)))
+                               fmt::format("Exponent e of {} in {} (default 100, or 2/α² − 2 from --alpha); nu = nv "
+                                           "of {}",
+                                           ndf_names_with(FACET_PARAMS_EXPONENT), range_text(limits::exponent),
+                                           ndf_names_with(FACET_PARAMS_EXPONENTS)))
                     ->group("Parameters");
-  o_nu_ = app.add_option("--nu", nu_, "Ashikhmin-Shirley exponent along the tangent")->group("Parameters");
-  o_nv_ = app.add_option("--nv", nv_, "Ashikhmin-Shirley exponent along the bitangent")->group("Parameters");
+  o_nu_ = app.add_option("--nu", nu_, fmt::format("Exponent along the tangent of {}", ndf_names_with(FACET_PARAMS_EXPONENTS)))
+              ->group("Parameters");
+  o_nv_ = app.add_option("--nv", nv_, fmt::format("Exponent along the bitangent of {}", ndf_names_with(FACET_PARAMS_EXPONENTS)))
+              ->group("Parameters");
   app.add_option("--f0", f0_, fmt::format("Schlick reflectance at normal incidence in {}: r,g,b or one value (default 0.04)",
                                              range_text(limits::f0)))
       ->group("Parameters");

@@ -19,9 +19,6 @@ namespace {
 
 constexpr char kMagic[8] = {'F', 'A', 'C', 'E', 'T', 'P', 'F', '1'};
 
-// The heights of a LevelImage's levels are half their widths, except a mip chain's last ones.
-size_t texels(int w) { return size_t(w) * size_t(std::max(1, w / 2)); }
-
 }  // namespace
 
 fs::path prefilter_cache_dir() {
@@ -53,7 +50,7 @@ bool read_cached(const fs::path& p, LevelImage& img) {
   in.read(reinterpret_cast<char*>(img.rgb.data()), std::streamsize(floats * sizeof(float)));
   if (!in) return false;
   size_t off = 0;
-  for (uint32_t k = 0; k < levels; ++k) img.offset[k] = off, off += texels(img.width[k]);
+  for (uint32_t k = 0; k < levels; ++k) img.offset[k] = off, off += level_texels(img.width[k]);
   return levels == 0 || off * 3 == floats;
 }
 

@@ -18,6 +18,9 @@ struct LevelImage {
   bool from_cache = false;
 };
 
+// The texels of a level w wide: its height is half its width (at least 1: a mip chain's last ones).
+inline size_t level_texels(int w) { return size_t(w) * size_t(w / 2 > 1 ? w / 2 : 1); }
+
 // Where the cache is: $FACET_CACHE_DIR, else $XDG_CACHE_HOME/facet, else ~/.cache/facet; empty
 // when none is set (then nothing is kept).
 std::filesystem::path prefilter_cache_dir();

@@ -51,9 +51,6 @@ LevelImage mip_chain(const EnvironmentMap& env) {
   return m;
 }
 
-// The heights of a LevelImage's levels are half their widths, except the mip chain's last ones.
-size_t texels(int w) { return size_t(w) * size_t(std::max(1, w / 2)); }
-
 // What decides the data besides the map or the model: this code's kernel and facet's version.
 std::string code_key() {
   return fmt::format("{}|{:016x}|{:016x}", FACET_VERSION, fnv1a(std::string(kernel_source("environment/prefilter.cl"))),
@@ -128,11 +125,11 @@ LevelImage Prefilter::build(const EnvironmentMap& env, int ndf, bool cosine) {
   rt_.queue.finish();
   out.seconds = events.seconds();
   size_t total = 0;
-  for (int w : out.width) out.offset.push_back(total), total += texels(w);
+  for (int w : out.width) out.offset.push_back(total), total += level_texels(w);
   out.rgb.resize(3 * total);
   if (!cosine) std::copy(env.rgb.begin(), env.rgb.end(), out.rgb.begin());  // level 0: the map
   for (size_t k = cosine ? 0 : 1; k < out.width.size(); ++k) {
-    const size_t n = texels(out.width[k]), stride = strides[k];
+    const size_t n = level_texels(out.width[k]), stride = strides[k];
     const size_t slices = acc[k].size() / (4 * stride);
     for (size_t i = 0; i < n; ++i) {
       double sum[4] = {0, 0, 0, 0};
@@ -182,7 +179,7 @@ std::vector<float> Prefilter::albedo_tables(const Material& base, double* second
   effort.options.comparison_rule = false;  // the tables keep values, not error estimates
   std::string what = fmt::format("tables|{}|{}|{}|{}|{}|{}|", int(m.ndf), int(m.masking), int(m.fresnel), code_key(),
                                  table_nodes_name(TableNodes::EndPoints), effort.samples);
-  if (own)  // the parameters of its own Fresnel (the tables span the widths), as the kernels see them
+  if (own)  // the parameters of its own Fresnel (the tables span the widths)
     for (double v : {m.ior, m.eta[0], m.eta[1], m.eta[2], m.k[0], m.k[1], m.k[2]}) what += fmt::format("{:.9g},", v);
   const fs::path file = cache_file(what);
   constexpr int N = FACET_PF_TABLE_SIZE;

@@ -79,21 +79,20 @@ EnvironmentEstimate PrefilteredEstimator::run(const EnvironmentMap& env, const s
   rt_.queue.enqueueFillBuffer(out, 0.0f, 0, 6 * n * sizeof(float));
   const double rot = env.rotation_deg * M_PI / 180;
   Launched events;
-  for (const SurfaceLaunch& l : launches) {
-    const PixelSet pixels = pixel_set(rt_, l.index, n);
-    KernelArgs args = surface_args(px, pixels);
-    args.buffer("levels", levels_buf_)
-        .buffer("level_off", level_off_)
-        .buffer("level_w", level_w_)
-        .buffer("irr", irr_buf_)
-        .i32("irr_w", irradiance_.width[0])
-        .f32("env_cr", std::cos(rot))
-        .f32("env_sr", std::sin(rot))
-        .buffer("mat_set", mat_set_)
-        .buffer("tables", tables_)
-        .buffer("out", out);
-    events += launch_bulk_and_tail(rt_, cache_.get(l.key.program("environment/prefiltered.cl")), "facet_env_prefiltered", pixels.count, args, pixels.indexed);
-  }
+  KernelArgs args;
+  args.buffer("levels", levels_buf_)
+      .buffer("level_off", level_off_)
+      .buffer("level_w", level_w_)
+      .buffer("irr", irr_buf_)
+      .i32("irr_w", irradiance_.width[0])
+      .f32("env_cr", std::cos(rot))
+      .f32("env_sr", std::sin(rot))
+      .buffer("mat_set", mat_set_)
+      .buffer("tables", tables_)
+      .buffer("out", out);
+  for (const SurfaceLaunch& l : launches)
+    events += launch_surface(rt_, cache_.get(l.key.program("environment/prefiltered.cl")), "facet_env_prefiltered", px,
+                             l.index, args);
   std::vector<float> h(6 * n);
   rt_.queue.enqueueReadBuffer(out, CL_TRUE, 0, h.size() * sizeof(float), h.data());
   std::copy(h.begin(), h.begin() + 3 * n, e.spec.begin());

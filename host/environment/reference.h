@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cl/launch.h"
 #include "cl/program_cache.h"
 #include "environment/map.h"
 #include "environment/types.h"
@@ -24,6 +25,12 @@ class ReferenceEstimator {
                           const std::vector<uint8_t>& lit, const EnvironmentOptions& o);
 
  private:
+  struct Running;  // the per-pixel state across randomizations (reference.cpp)
+  void upload_map(const EnvironmentMap& env);
+  // One randomization of `per` passes at the active pixels of one launch, folded into st.
+  Launched randomize(const EnvironmentMap& env, const SurfaceInputs& px, const SurfaceLaunch& launch,
+                     const std::vector<uint32_t>& active, cl_uint seed, int per, Running& st);
+
   Runtime& rt_;
   ProgramCache& cache_;
   std::string map_key_;  // of the map on the device

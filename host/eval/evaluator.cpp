@@ -46,6 +46,15 @@ std::string Evaluator::variant(const Material& m, const EvalOptions& o) {
                      precision_name(o.precision), o.fast_math ? " fast-math" : "");
 }
 
+void add_model_args(KernelArgs& args, Runtime& rt, const ResolvedMaterial& rm, Precision p) {
+  const Material& m = rm.material;
+  args.buffer("params", upload(rt, std::vector<double>(rm.params.begin(), rm.params.end()), p))
+      .i32("ndf", m.ndf)
+      .i32("masking", m.masking)
+      .i32("fresnel", m.fresnel)
+      .i32("diffuse", m.diffuse);
+}
+
 Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs, cl::Buffer& out,
                            const EvalOptions& o) {
   if (o.precision != pairs.precision) throw std::logic_error("Evaluator::launch: precision of the pairs differs");
@@ -59,13 +68,9 @@ Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs,
     const char* names[] = {"lx", "ly", "lz", "vx", "vy", "vz"};
     for (int k = 0; k < 6; ++k) args.buffer(names[k], k < 3 ? pairs.l[k] : pairs.v[k - 3]);
   }
-  args.buffer("out", out)
-      .buffer("params", upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision))
-      .i32("ndf", m.ndf)
-      .i32("masking", m.masking)
-      .i32("fresnel", m.fresnel)
-      .i32("diffuse", m.diffuse)
-      .u32("n", pairs.n);
+  args.buffer("out", out);
+  add_model_args(args, rt_, rm, o.precision);
+  args.u32("n", pairs.n);
   return launch_bulk_and_tail(rt_, program, name, pairs.n, args);
 }
 

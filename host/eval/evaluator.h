@@ -34,6 +34,10 @@ struct EvalResult {
   double term(facet_term t, size_t i) const { return planes[t * n + i]; }  // with terms
 };
 
+// The material's kernel arguments, params (its record in the precision) then ndf, masking, fresnel
+// and diffuse (the generic program's IDs), as eval.cl and integrate.cl take them.
+void add_model_args(KernelArgs& args, Runtime& rt, const ResolvedMaterial& m, Precision p);
+
 // The program key for a material: specialized keys fix the model IDs through defines.
 ProgramKey eval_program_key(const Material& m, const EvalOptions& o);
 

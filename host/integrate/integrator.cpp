@@ -10,6 +10,7 @@
 #include "cl/buffers.h"
 #include "cl/launch.h"
 #include "core/field_error.h"
+#include "eval/evaluator.h"
 #include "integrate/gauss_legendre.h"
 
 namespace facet {
@@ -81,14 +82,9 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
   cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * segments * real_size);
   cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * segments * real_size);
-  const Material& m = in.material;
   KernelArgs args;
-  args.buffer("params", upload(rt_, std::vector<double>(rm.params.begin(), rm.params.end()), o.precision))
-      .i32("ndf", m.ndf)
-      .i32("masking", m.masking)
-      .i32("fresnel", m.fresnel)
-      .i32("diffuse", m.diffuse)
-      .i32("quantity", in.quantity)
+  add_model_args(args, rt_, rm, o.precision);
+  args.i32("quantity", in.quantity)
       .i32("points", e.points)
       .i32("sampler", e.sampler)
       .real("ox", in.o.x, o.precision)

@@ -100,7 +100,7 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
     forget();
     if (full)
       throw NoSpaceError(fmt::format("{}: no space left on the device of folder {} ({} bytes free after the partial "
-                                     "file was removed); nothing was written. Free space or give -o another folder. "
+                                     "file was removed); nothing was written. Free space or write to another folder. "
                                      "(The writer said: {})",
                                      path.string(), dir.string(), free_bytes(dir), e.what()));
     throw;

@@ -53,6 +53,13 @@ facet_ndf_params ndf_params(facet_ndf v) {
   return table[v];
 }
 
+std::string ndf_names_with(facet_ndf_params params) {
+  std::vector<std::string> names;
+  for (int n = 0; n < FACET_NDF_COUNT; ++n)
+    if (ndf_params(facet_ndf(n)) == params) names.push_back(kNdfNames[n]);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
 std::string ndf_names_where(bool lobe) {
   std::vector<std::string> names;
   for (int n = 0; n < FACET_NDF_COUNT; ++n)

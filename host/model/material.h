@@ -48,6 +48,7 @@ std::vector<std::string> ndf_names();
 // models of one kind ("ward, ward-gmd, ashikhmin-shirley, ward-duer" for the lobes).
 facet_ndf_params ndf_params(facet_ndf v);
 std::string ndf_names_where(bool lobe);
+std::string ndf_names_with(facet_ndf_params params);  // "blinn-phong" for EXPONENT
 std::vector<std::string> masking_names();
 std::vector<std::string> fresnel_names();
 

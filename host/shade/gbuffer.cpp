@@ -20,6 +20,8 @@ const std::vector<RoleInfo>& roles() {
   return r;
 }
 
+const char* role_name(Role r) { return roles()[size_t(r)].name; }
+
 namespace {
 std::vector<std::string> xyz(const std::string& layer) { return {layer + ".X", layer + ".Y", layer + ".Z"}; }
 std::vector<std::string> rgb(const std::string& layer) { return {layer + ".R", layer + ".G", layer + ".B"}; }

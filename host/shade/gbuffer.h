@@ -28,6 +28,7 @@ struct RoleInfo {
   bool required;
 };
 const std::vector<RoleInfo>& roles();
+const char* role_name(Role r);  // as channel overrides and scene files spell it
 
 // Channel names per role component: a preset, with overrides.
 struct ChannelMap {

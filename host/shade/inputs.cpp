@@ -3,7 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "model/resolved.h"
+#include "shade/lights.h"
 
 namespace facet {
 
@@ -33,8 +36,9 @@ std::vector<std::vector<float>> stand_in_positions(const Scene& scene, const GBu
     return P;
   }
   for (const auto& l : scene.lights)
-    if (l.type == FACET_LIGHT_POINT)
-      throw std::runtime_error("point lights need positions (or depth and a camera matrix), not just view directions");
+    if (light_needs_position(l.type))
+      throw std::runtime_error(fmt::format("{} lights need positions (or depth and a camera matrix), not just view directions",
+                                           light_type_name(l.type)));
   const auto& V = g.planes.at(Role::View);
   for (size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) P[k][i] = float(scene.camera[k] - V[k][i]);

@@ -1,6 +1,7 @@
 #include "shade/lights.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -32,14 +33,45 @@ Defines light_defines(const std::vector<Light>& lights) {
   return {{"FACET_LIGHT_COUNT", std::to_string(lights.size())}, {"FACET_LIGHT_TYPES", std::to_string(type_bits(lights))}};
 }
 
+namespace {
+
+struct LightTrait {
+  const char* name;
+  bool positioned;
+  const char* power;
+};
+
+#define FACET_LIGHT_PLACE_IS_DIRECTION false
+#define FACET_LIGHT_PLACE_IS_POSITION true
+#define FACET_LIGHT_TRAIT_(e, s, place, power) {s, FACET_LIGHT_PLACE_IS_##place, power},
+const LightTrait kLightTraits[] = {FACET_LIGHT_TYPE_LIST(FACET_LIGHT_TRAIT_)};
+#undef FACET_LIGHT_TRAIT_
+#undef FACET_LIGHT_PLACE_IS_POSITION
+#undef FACET_LIGHT_PLACE_IS_DIRECTION
+
+}  // namespace
+
+bool light_needs_position(facet_light_type type) { return kLightTraits[type].positioned; }
+const char* light_type_name(facet_light_type type) { return kLightTraits[type].name; }
+const char* light_power_name(facet_light_type type) { return kLightTraits[type].power; }
+
+std::optional<facet_light_type> light_type_named(const std::string& name) {
+  for (int t = 0; t < FACET_LIGHT_TYPE_COUNT; ++t)
+    if (name == kLightTraits[t].name) return facet_light_type(t);
+  return std::nullopt;
+}
+
+std::vector<std::string> light_type_names() {
+  std::vector<std::string> names;
+  for (const LightTrait& t : kLightTraits) names.push_back(t.name);
+  return names;
+}
+
 std::string lights_text(const std::vector<Light>& lights) {
   if (lights.empty()) return "no lights";
-#define FACET_LIGHT_NAME_(e, s) s,
-  static const char* const names[] = {FACET_LIGHT_TYPE_LIST(FACET_LIGHT_NAME_)};
-#undef FACET_LIGHT_NAME_
   std::vector<std::string> used;
   for (int t = 0; t < FACET_LIGHT_TYPE_COUNT; ++t)
-    if ((type_bits(lights) >> t) & 1) used.push_back(names[t]);
+    if ((type_bits(lights) >> t) & 1) used.push_back(light_type_name(facet_light_type(t)));
   return fmt::format("{} light(s), {}", lights.size(), fmt::join(used, " and "));
 }
 

@@ -17,6 +17,7 @@
 #include "core/hash.h"
 #include "core/parse.h"
 #include "model/fields.h"
+#include "shade/lights.h"
 #include "io/exr_image.h"
 #include "io/text_file.h"
 
@@ -110,6 +111,25 @@ Material parse_material(const Ctx& c, const json& j, const std::string& path) {
   } catch (const FieldError& e) {
     c.fail(path + "." + e.field, e.detail);
   }
+}
+
+// A "lights" entry: its type's fields by FACET_LIGHT_TYPE_LIST (the place, then the power).
+Light parse_light(const Ctx& c, const json& j, const std::string& path) {
+  c.object(j, path);
+  const std::string name = c.string(c.need(j, "type", path), path + ".type");
+  const std::optional<facet_light_type> type = light_type_named(name);
+  if (!type) c.fail(path + ".type", fmt::format("'{}' is unknown; expected {}", name, fmt::join(light_type_names(), " or ")));
+  const bool positioned = light_needs_position(*type);
+  const char* place = positioned ? "position" : "direction";
+  const char* power = light_power_name(*type);
+  c.only(j, path, {"type", place, power});
+  Light l;
+  l.type = *type;
+  const json& v = c.need(j, place, path);
+  l.vec = positioned ? c.point(v, path + "." + place) : c.direction(v, path + "." + place);
+  l.rgb = c.triple(c.need(j, power, path), path + "." + power, true);
+  for (int k = 0; k < 3; ++k) c.in_range(l.rgb[k], 0, Ctx::kFar, fmt::format("{}.{}[{}]", path, power, k));
+  return l;
 }
 
 }  // namespace
@@ -220,28 +240,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   const json& lights = s.has_environment && !j.contains("lights") ? kNoLights : c.need(j, "lights", "");
   if (!lights.is_array() || (lights.empty() && !s.has_environment))
     c.fail("lights", s.has_environment ? "expected an array" : "expected a non-empty array (or give an environment)");
-  for (size_t i = 0; i < lights.size(); ++i) {
-    const std::string p = fmt::format("lights[{}]", i);
-    Light l;
-    c.object(lights[i], p);
-    const std::string type = c.string(c.need(lights[i], "type", p), p + ".type");
-    std::string power;
-    if (type == "directional") {
-      c.only(lights[i], p, {"type", "direction", "irradiance"});
-      l.vec = c.direction(c.need(lights[i], "direction", p), p + ".direction");
-      power = "irradiance";
-    } else if (type == "point") {
-      c.only(lights[i], p, {"type", "position", "intensity"});
-      l.type = FACET_LIGHT_POINT;
-      l.vec = c.point(c.need(lights[i], "position", p), p + ".position");
-      power = "intensity";
-    } else {
-      c.fail(p + ".type", fmt::format("'{}' is unknown; expected directional or point", type));
-    }
-    l.rgb = c.triple(c.need(lights[i], power, p), p + "." + power, true);
-    for (int k = 0; k < 3; ++k) c.in_range(l.rgb[k], 0, Ctx::kFar, fmt::format("{}.{}[{}]", p, power, k));
-    s.lights.push_back(l);
-  }
+  for (size_t i = 0; i < lights.size(); ++i) s.lights.push_back(parse_light(c, lights[i], fmt::format("lights[{}]", i)));
   const json& mats = c.need(j, "materials", "");
   if (!mats.is_object() || mats.empty()) c.fail("materials", "expected an object of material id → material");
   std::map<long, std::string> id_keys;

@@ -15,7 +15,7 @@
 // Blender); with fov_deg (horizontal) it lets a depth channel (distance along −Z) stand in for
 // positions.
 // environment: an equirectangular (lat-long, 2:1) EXR in Blender Cycles' convention (Z up; see
-// shade/environment.h), its path relative to the scene file; intensity scales it (Cycles'
+// environment/map.h), its path relative to the scene file; intensity scales it (Cycles'
 // strength), rotation_deg turns it about +Z. With an environment, lights may be left out.
 // Material fields: ndf, masking, fresnel, alpha | roughness, alpha_y, exponent, nu, nv, f0, ior,
 // eta, k, diffuse (adds Lambert), compensate (true: Kulla-Conty's multiple-scattering lobe, from

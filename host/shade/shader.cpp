@@ -32,16 +32,23 @@ std::map<int, Material> Shader::with_compensation(const std::map<int, Material>&
   std::map<int, Material> out = materials;
   for (auto& [id, m] : out) {
     if (!m.compensate) continue;
-    for (const RoleInfo& r : roles())
-      if ((r.role == Role::Roughness || r.role == Role::Anisotropy || r.role == Role::Metallic) && g.has(r.role))
+    for (const Role per_pixel : {Role::Roughness, Role::Anisotropy, Role::Metallic})
+      if (g.has(per_pixel))
         throw std::runtime_error(fmt::format(
             "materials.{}.compensate: Kulla-Conty's table is the material's own width and Fresnel, and the G-buffer "
             "has a {} channel that changes them per pixel; leave out compensate or that channel",
-            id, r.name));
+            id, role_name(per_pixel)));
     Integrator in(rt_, cache_);
     m = compensated_.with_table(m, in);
   }
   return out;
+}
+
+const MaterialRecords& Shader::records(const std::map<int, Material>& materials) {
+  std::string key;
+  for (const auto& [id, m] : materials) key += fmt::format("{}={};", id, material_key(m));
+  if (key != records_key_) records_ = material_records(materials), records_key_ = key;
+  return records_;
 }
 
 ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, const ShadeOptions& o) {
@@ -66,7 +73,7 @@ ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, 
       for (auto& plane : ps)
         if (role != Role::Material && plane.data() == in.sources[p]) std::vector<float>().swap(plane);
   }
-  const MaterialRecords records = material_records(materials);
+  const MaterialRecords& records = this->records(materials);
   SurfaceInputs surface;
   surface.planes = planes, surface.plane_at = upload(rt_, in.plane_at);
   surface.materials = upload(rt_, records.params), surface.models = upload(rt_, records.models);
@@ -80,19 +87,16 @@ ShadeResult Shader::run(const Scene& scene, const GBuffer& g, GBuffer* release, 
   cl::Buffer status(rt_.context, CL_MEM_WRITE_ONLY, n);
   cl::Buffer aov(rt_.context, CL_MEM_WRITE_ONLY, std::max(1, aov_planes) * n * sizeof(float));
   Launched events;
-  for (const SurfaceLaunch& l : launches) {
-    const PixelSet pixels = pixel_set(rt_, l.index, n);
-    KernelArgs args = surface_args(surface, pixels);
-    args.buffer("lights", lights)
-        .i32("n_lights", scene.lights.size())
-        .buffer("out", out)
-        .buffer("status", status)
-        .i32("aov_planes", aov_planes)
-        .buffer("aov", aov);
-    const Defines light_keys = o.specialized ? light_defines(scene.lights) : Defines{};
-    events += launch_bulk_and_tail(rt_, cache_.get(l.key.program("shade.cl", light_keys)), "facet_shade", pixels.count,
-                                   args, pixels.indexed);
-  }
+  KernelArgs args;
+  args.buffer("lights", lights)
+      .i32("n_lights", scene.lights.size())
+      .buffer("out", out)
+      .buffer("status", status)
+      .i32("aov_planes", aov_planes)
+      .buffer("aov", aov);
+  const Defines light_keys = o.specialized ? light_defines(scene.lights) : Defines{};
+  for (const SurfaceLaunch& l : launches)
+    events += launch_surface(rt_, cache_.get(l.key.program("shade.cl", light_keys)), "facet_shade", surface, l.index, args);
   r.rgba.resize(4 * n);
   r.status.resize(n);
   rt_.queue.enqueueReadBuffer(out, CL_FALSE, 0, 4 * n * sizeof(float), r.rgba.data());

@@ -12,6 +12,7 @@
 #include "environment/light.h"
 #include "integrate/compensation.h"
 #include "shade/gbuffer.h"
+#include "shade/inputs.h"
 #include "shade/scene.h"
 
 namespace facet {
@@ -57,10 +58,14 @@ class Shader {
   // once per material, kept); an error naming the material when a channel would change its width
   // or Fresnel per pixel.
   std::map<int, Material> with_compensation(const std::map<int, Material>& materials, const GBuffer& g);
+  // The material records of the last scene (resolved once for the frames that share it).
+  const MaterialRecords& records(const std::map<int, Material>& materials);
   Runtime& rt_;
   ProgramCache& cache_;
   CompensationCache compensated_;
   EnvironmentLight environment_;
+  std::string records_key_;
+  MaterialRecords records_;
 };
 
 }  // namespace facet

@@ -30,4 +30,12 @@ KernelArgs surface_args(const SurfaceInputs& s, const PixelSet& p) {
   return a;
 }
 
+Launched launch_surface(Runtime& rt, const cl::Program& program, const std::string& name, const SurfaceInputs& s,
+                        const std::vector<uint32_t>& index, const KernelArgs& rest) {
+  const PixelSet pixels = pixel_set(rt, index, s.n);
+  KernelArgs args = surface_args(s, pixels);
+  args.append(rest);
+  return launch_bulk_and_tail(rt, program, name, pixels.count, args, pixels.indexed);
+}
+
 }  // namespace facet

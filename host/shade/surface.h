@@ -30,4 +30,9 @@ PixelSet pixel_set(Runtime& rt, const std::vector<uint32_t>& index, size_t n);
 // FACET_SURFACE_ARGS of kernels/surface.h; the kernel's own arguments follow.
 KernelArgs surface_args(const SurfaceInputs& s, const PixelSet& p);
 
+// The entry points `name` of program (launch.h) over the pixels of index (empty: every pixel of
+// the frame), with FACET_SURFACE_ARGS and then `rest`.
+Launched launch_surface(Runtime& rt, const cl::Program& program, const std::string& name, const SurfaceInputs& s,
+                        const std::vector<uint32_t>& index, const KernelArgs& rest);
+
 }  // namespace facet

@@ -5,7 +5,9 @@
 
 namespace facet::truth {
 
-using mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<32>>;  // ~106 bits
+// Stack-allocated digits: the same precision and results, without a heap allocation per value.
+using mp = boost::multiprecision::number<
+    boost::multiprecision::mpfr_float_backend<32, boost::multiprecision::allocate_stack>>;  // ~106 bits
 
 template <typename T>
 struct Vec3 {

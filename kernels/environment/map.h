@@ -1,4 +1,4 @@
-/* The environment light of host/shade/environment.h: an equirectangular map in Cycles'
+/* The environment light of host/environment/map.h: an equirectangular map in Cycles'
  * convention (Z up), looked up bilinearly (periodic in u, clamped in v), and sampled by texel
  * from a Walker alias table, uniformly within the texel's (u, v) rectangle. The host's double
  * versions (environment_radiance, environment_pdf) are the tests' reference for these. */

@@ -1,4 +1,4 @@
-/* The prefiltered environment of the split-sum estimator (host/shade/prefilter.h), in map space
+/* The prefiltered environment of the split-sum estimator (host/environment/precompute.h), in map space
  * (before the rotation), one sample per work-item (a loop inside the work-item would keep PoCL's
  * work-item loop from vectorizing), `slices` samples per launch:
  * - a specular level: at each texel's direction r, with n = v = r (Karis 2013, "Real Shading in

@@ -1,9 +1,9 @@
 /* Environment lighting of G-buffer pixels, the prefiltered estimator (split sum: Karis 2013,
  * "Real Shading in Unreal Engine 4"): the specular part of L = ∫ f L_env (n·l) dω as
  *   E_spec(μ, α) · L_α(r),
- * L_α the environment prefiltered with the lobe at width α (kernels/prefilter.cl: levels at
+ * L_α the environment prefiltered with the lobe at width α (prefilter.cl: levels at
  * roughness r_k = k/(K − 1), α = r², level 0 the map itself) read in the direction r, and E_spec
- * the lobe's directional albedo from facet's E(μ, α) tables (host/shade/prefilter.h); the broad
+ * the lobe's directional albedo from facet's E(μ, α) tables (host/environment/precompute.h); the broad
  * part as the Lambert albedo (and Kulla-Conty's, where the material has it) times the
  * cosine-convolved map E(n)/π. Both are exact for a constant
  * environment (the white furnace). For the albedo, Schlick's F splits into a scale and a bias,

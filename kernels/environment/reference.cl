@@ -2,7 +2,7 @@
  * by randomized quasi-Monte Carlo with multiple importance sampling. Each pass (three launches of
  * facet_env_sample_indexed) adds one point of each of three strategies to every pixel: the specular lobe's sampler (GGX's
  * visible normals, the NDF sampler of the others), cosine-weighted (the broad lobes), and the
- * environment's texels (environment.h), combined by the power heuristic. Points are the 2D Sobol sequence, Owen-scrambled per pixel, randomization and
+ * environment's texels (map.h), combined by the power heuristic. Points are the 2D Sobol sequence, Owen-scrambled per pixel, randomization and
  * strategy (a digital shift left the alias table's texel choice the same for all of a pixel's points
  * below their strata: the error stalled at 2%).
  * facet_env_fold closes a randomization: its mean joins the running mean and the spread of the

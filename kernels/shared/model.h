@@ -169,9 +169,14 @@ enum facet_model_field { FACET_MODEL_FIELD_LIST(FACET_ENUM_MODEL_FIELD_) FACET_M
 
 /* A light record: FACET_LIGHT_FIELD_COUNT reals per light: its type, a direction towards the light
  * (directional) or a position (point) as V, and RGB irradiance (directional, on a surface facing it)
- * or intensity (point, 1/d² falloff). */
-#define FACET_LIGHT_TYPE_LIST(X) X(DIRECTIONAL, "directional") X(POINT, "point")
-#define FACET_ENUM_LIGHT_TYPE_(e, s) FACET_LIGHT_##e,
+ * or intensity (point, 1/d² falloff). The types, X(ENUM_SUFFIX, "scene name", PLACE, "power"):
+ * PLACE DIRECTION (V the same at every surface point, the scene's "direction") or POSITION (a
+ * place in the scene, its "position": shading needs the pixels' positions), and the scene's name
+ * for the RGB; kernels/lights.h holds one unit per type. */
+#define FACET_LIGHT_TYPE_LIST(X)                       \
+  X(DIRECTIONAL, "directional", DIRECTION, "irradiance") \
+  X(POINT, "point", POSITION, "intensity")
+#define FACET_ENUM_LIGHT_TYPE_(e, s, place, power) FACET_LIGHT_##e,
 enum facet_light_type { FACET_LIGHT_TYPE_LIST(FACET_ENUM_LIGHT_TYPE_) FACET_LIGHT_TYPE_COUNT };
 #define FACET_LIGHT_FIELD_LIST(X) X(TYPE) X(VX) X(VY) X(VZ) X(R) X(G) X(B)
 #define FACET_ENUM_LIGHT_FIELD_(e) FACET_LIGHT_F_##e,
@@ -193,7 +198,7 @@ enum facet_status { FACET_STATUS_LIST(FACET_ENUM_STATUS_) FACET_STATUS_COUNT };
 #define FACET_ENUM_AOV_(e, s) FACET_AOV_##e,
 enum facet_aov { FACET_AOV_LIST(FACET_ENUM_AOV_) FACET_AOV_COUNT };
 
-/* The prefiltered environment estimator (kernels/shade_prefiltered.cl, host/shade/prefilter.h):
+/* The prefiltered environment estimator (kernels/environment/prefiltered.cl, host/environment/precompute.h):
  * FACET_PF_LEVELS roughness levels r_k = k/(FACET_PF_LEVELS − 1) (α = r², level 0 the map), and per
  * material FACET_PF_TABLE_COUNT directional-albedo tables of FACET_PF_TABLE_SIZE² nodes over
  * (μ, r), at i/(N − 1) (μ from 1e-4), r (row) major: X(ENUM_SUFFIX, what F the lobe has). E1 and

@@ -136,8 +136,7 @@ def eval(material, wi, wo, terms=False, precision="float", out=None, context=Non
     are views of channel-major storage (np.ascontiguousarray gives C order). out: an earlier
     result of the same shape and dtype (without terms) to write into, which saves allocating
     and first touching new memory on repeated calls."""
-    if precision not in ("float", "double"):
-        raise ValueError(f"precision: '{precision}' is unknown; expected float or double")
+    _facet.check_precision(str(precision))
     li, lead_i = _directions("wi", wi, check_finite=False)
     vo, lead_o = _directions("wo", wo, check_finite=False)
     _same_shape(("wi", "wo"), (lead_i, lead_o))
@@ -310,8 +309,6 @@ def check(model="", precision="both", full=False, integrals=True, report=None, c
     term and precision the errors, NaN/Inf counts and the worst inputs). model: only labels
     containing it ("ggx/smith-correlated"); precision: float, double or both; full: the whole
     sweep (minutes) instead of the reduced one; report: a folder for check.json and check.md."""
-    if precision not in ("float", "double", "both"):
-        raise ValueError(f"precision: '{precision}' is unknown; expected float, double or both")
-    text = (context or default_context())._c.check(str(model), precision, bool(full), bool(integrals),
+    text = (context or default_context())._c.check(str(model), str(precision), bool(full), bool(integrals),
                                                    _os.fspath(report) if report is not None else "")
     return _json.loads(text)

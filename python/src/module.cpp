@@ -36,6 +36,7 @@ namespace {
 std::string keyword_of(const std::string& field) {
   if (field == "tolerance") return "tol";
   if (field == "estimator") return "method";
+  if (field == "channel override") return "channels";
   return field;
 }
 
@@ -67,8 +68,7 @@ struct Context {
   // row with a NaN or infinite component or -1).
   template <typename T>
   py::tuple eval(const Material& m_in, const Array<T>& wi, const Array<T>& wo, bool terms, py::object into) {
-    const Material m = ready(m_in);
-    validate(m);
+    const ResolvedMaterial rm = resolve(ready(m_in));  // once for the call (validates)
     const size_t n = size_t(wi.shape(0));
     const Precision p = std::is_same_v<T, double> ? Precision::Double : Precision::Float;
     const int planes = terms ? EvalResult::TERM_PLANES + 3 : 3;
@@ -90,7 +90,7 @@ struct Context {
       const DevicePairs pairs = DevicePairs::rows(session.rt, wi.data(), wo.data(), n, p, nonfinite.data());
       const size_t bytes = size_t(planes) * n * sizeof(T);
       cl::Buffer buf(session.rt.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, bytes, out.mutable_data());
-      const Launched ev = evaluator.launch(resolve(m), pairs, buf, o);
+      const Launched ev = evaluator.launch(rm, pairs, buf, o);
       // Mapping makes the device's writes visible in the host memory (a no-op on a CPU device).
       for (const cl::Buffer* b : {static_cast<const cl::Buffer*>(&buf), &pairs.nonfinite}) {
         void* mapped = session.rt.queue.enqueueMapBuffer(*b, CL_FALSE, CL_MAP_READ, 0, b == &buf ? bytes : n);
@@ -114,8 +114,9 @@ struct Context {
     py::gil_scoped_release nogil;
     const DevicePairs pairs(session.rt, d, Precision::Float);
     cl::Buffer buf(session.rt.context, CL_MEM_WRITE_ONLY, 3 * d.size() * sizeof(float));
-    evaluator.launch(resolve(ready(m)), pairs, buf, EvalOptions{}).wait();  // the output's first touch
-    const Launched ev = evaluator.launch(resolve(ready(m)), pairs, buf, EvalOptions{});
+    const ResolvedMaterial rm = resolve(ready(m));
+    evaluator.launch(rm, pairs, buf, EvalOptions{}).wait();  // the output's first touch
+    const Launched ev = evaluator.launch(rm, pairs, buf, EvalOptions{});
     ev.wait();
     return ev.seconds();
   }
@@ -254,12 +255,11 @@ py::tuple shade_frame(Shader& shader, const ShadeArgs& a, const py::dict& arrays
 // `facet check --json`'s report, as JSON text; written to report_dir too unless it is empty.
 std::string check(Session& session, const std::string& model, const std::string& precision, bool full,
                   bool integrals, const std::string& report_dir) {
-  check_model_filter(model, full, "model", "full=True");
   CheckOptions o;
+  o.set_precisions(precision);
+  check_model_filter(model, full, "model", "full=True");
   o.full = full;
   o.model_filter = model;
-  o.float_kernel = precision != "double";
-  o.double_kernel = precision != "float";
   py::gil_scoped_release nogil;
   const CheckOutcome c = run_full_check(session, o, integrals);
   if (!report_dir.empty()) write_check_report(report_dir, c);
@@ -343,6 +343,8 @@ PYBIND11_MODULE(_facet, mod) {
       .def_readwrite("max_spp", &ShadeArgs::max_spp)
       .def_readwrite("tol", &ShadeArgs::tol);
   mod.def("read_exr", &read_exr_channels);
+  // "float" or "double", checked as the CLI checks --precision (the caller picks the arrays' dtype).
+  mod.def("check_precision", [](const std::string& p) { parse_precision(p); });
   mod.attr("samplers") = py::tuple(py::cast(draw_sampler_names()));
   py::dict role_components;  // the G-buffer roles facet.shade takes, and their component counts
   for (const auto& r : roles()) role_components[r.name] = r.components;

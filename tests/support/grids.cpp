@@ -62,21 +62,22 @@ std::vector<Material> parameter_sets(facet_ndf ndf, facet_masking masking, facet
     setter(m);
     out.push_back(m);
   };
-  switch (ndf) {
-  case FACET_NDF_BLINN_PHONG:
+  // By the model's traits (shared/model.h): what sets its width, and whether it has one or two.
+  switch (ndf_params(ndf)) {
+  case FACET_PARAMS_EXPONENT:
     for (double e : {0.0, 1.0, 20.0, 1e3, 1e4}) add([&](Material& m) { m.exponent_x = e; });
     break;
-  case FACET_NDF_ASHIKHMIN_SHIRLEY:
+  case FACET_PARAMS_EXPONENTS:
     for (auto [nu, nv] : {std::pair{0.0, 0.0}, {10.0, 10.0}, {100.0, 1000.0}, {1e4, 10.0}})
       add([&](Material& m) { m.exponent_x = nu, m.exponent_y = nv; });
     break;
-  case FACET_NDF_GAUSSIAN:
-    for (double a : {1e-4, 1e-2, 0.3, 1.0, 3.0}) add([&](Material& m) { m.alpha_x = m.alpha_y = a; });
-    break;
-  default:
-    for (auto [ax, ay] : {std::pair{1e-4, 1e-4}, {1e-3, 1e-3}, {0.05, 0.05}, {0.3, 0.3}, {1.0, 1.0}, {10.0, 10.0},
-                          {0.05, 0.5}, {1e-3, 0.1}})
-      add([&](Material& m) { m.alpha_x = ax, m.alpha_y = ay; });
+  case FACET_PARAMS_WIDTH:
+    if (FACET_NDF_IS_ISOTROPIC(ndf))
+      for (double a : {1e-4, 1e-2, 0.3, 1.0, 3.0}) add([&](Material& m) { m.alpha_x = m.alpha_y = a; });
+    else
+      for (auto [ax, ay] : {std::pair{1e-4, 1e-4}, {1e-3, 1e-3}, {0.05, 0.05}, {0.3, 0.3}, {1.0, 1.0}, {10.0, 10.0},
+                            {0.05, 0.5}, {1e-3, 0.1}})
+        add([&](Material& m) { m.alpha_x = ax, m.alpha_y = ay; });
   }
   // Vary the Fresnel inputs across the sets: colored F0 and both extremes, low/high IOR, metals.
   const Rgb f0s[] = {{0.04, 0.5, 1.0}, {0.0, 0.0, 0.0}, {0.9, 0.6, 0.2}};
