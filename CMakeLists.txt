@@ -122,6 +122,20 @@ target_compile_options(facet_core PRIVATE -Wall -Wextra)
 if(FACET_BUILD_PYTHON)
   set_target_properties(facet_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into _facet.so
 endif()
+# A unity build (CMAKE_UNITY_BUILD, on in the default preset) compiles one file per host/ folder,
+# which halves the build: the headers of nlohmann-json, Boost and CL are read once per folder.
+# The three files that include OpenImageIO's headers stay apart, so that a test that does not
+# read or write images does not pull them from the archive, and with them OpenImageIO's few
+# hundred shared libraries (about 0.5 s to start each test process).
+set_target_properties(facet_core PROPERTIES UNITY_BUILD_MODE GROUP)
+get_target_property(facet_core_sources facet_core SOURCES)
+foreach(src IN LISTS facet_core_sources)
+  if(src MATCHES "^host/([a-z_]+)/[a-z_]+\\.cpp$")
+    set_source_files_properties(${src} PROPERTIES UNITY_GROUP ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+set_source_files_properties(host/environment/map.cpp host/io/exr_image.cpp host/shade/gbuffer.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # --- CLI: build/facet ------------------------------------------------------------------------------
 if(FACET_BUILD_CLI)

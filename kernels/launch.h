@@ -6,7 +6,10 @@
  *  - NAME_indexed likewise, where work-item gid shades element index[gid] (a launch per model of a
  *    scene that mixes models): gathers and scatters, where NAME reads and writes by vector loads
  *    and stores (one kernel doing both was 1.3x slower on the prefiltered estimator);
- *  - NAME_tail over the last partial work-group, with the test, at the global offset of the bulk.
+ *  - NAME_tail over the last partial work-group, with the test: work-item i is element
+ *    facet_first + i, the bulk's size passed as an argument, not as the launch's global offset
+ *    (PoCL compiles a kernel once per offset kind, zero or not: an offset tail was a second
+ *    compile of every tail kernel, a third of the programs PoCL built in a test run).
  * CALL(gid, indexed) is the body: a macro that takes the work-item's index and whether it goes
  * through an index (a constant in NAME and NAME_indexed, the kernel argument `indexed` in
  * NAME_tail); ARGS the kernel's parameter list; BOUND the parameter that counts the work-items. */
@@ -19,8 +22,8 @@
 /* NAME and NAME_tail: work-items that read and write element gid. */
 #define FACET_BULK_TAIL(NAME, ARGS, BOUND, CALL)          \
   __kernel void NAME(ARGS) { CALL(get_global_id(0), 0); } \
-  __kernel void NAME##_tail(ARGS) {                       \
-    const size_t gid_ = get_global_id(0);                 \
+  __kernel void NAME##_tail(ARGS, uint facet_first) {    \
+    const size_t gid_ = facet_first + get_global_id(0);   \
     if (gid_ < BOUND) CALL(gid_, 0);                      \
   }
 
@@ -28,16 +31,16 @@
 #define FACET_BULK_INDEXED_TAIL(NAME, ARGS, BOUND, CALL)            \
   __kernel void NAME(ARGS) { CALL(get_global_id(0), 0); }           \
   __kernel void NAME##_indexed(ARGS) { CALL(get_global_id(0), 1); } \
-  __kernel void NAME##_tail(ARGS) {                                 \
-    const size_t gid_ = get_global_id(0);                           \
+  __kernel void NAME##_tail(ARGS, uint facet_first) {              \
+    const size_t gid_ = facet_first + get_global_id(0);             \
     if (gid_ < BOUND) CALL(gid_, indexed);                          \
   }
 
 /* NAME_indexed and NAME_tail only: for passes over a shrinking set of elements. */
 #define FACET_INDEXED_TAIL(NAME, ARGS, BOUND, CALL)                 \
   __kernel void NAME##_indexed(ARGS) { CALL(get_global_id(0), 1); } \
-  __kernel void NAME##_tail(ARGS) {                                 \
-    const size_t gid_ = get_global_id(0);                           \
+  __kernel void NAME##_tail(ARGS, uint facet_first) {              \
+    const size_t gid_ = facet_first + get_global_id(0);             \
     if (gid_ < BOUND) CALL(gid_, indexed);                          \
   }
 

@@ -1,11 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests at -O1 in a release build: half the compile time of -O3; their own code compares and
+# loops, while the references they call (facet_core) keep the build's optimization.
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 add_library(facet_test_support STATIC support/device.cpp support/grids.cpp support/compare.cpp support/cli_run.cpp
   support/shade_reference.cpp support/temp_dir.cpp support/env_scenes.cpp)
 target_compile_definitions(facet_test_support PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
                                                   FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(facet_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# One object per helper, not one unity file: a test pulls only the helpers it calls (cli_run.cpp
+# pulls the whole CLI, and with it OpenImageIO; see below).
+set_target_properties(facet_test_support PROPERTIES UNITY_BUILD OFF)
 # fmt before facet's libraries: the objects that include OpenImageIO's headers carry weak copies
 # of fmt's exception vtables (its bundled header-only fmt), and a test that needs one would pull
 # such an object, and with it OpenImageIO's few hundred shared libraries (about 0.9 s to start a

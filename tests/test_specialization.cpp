@@ -113,10 +113,10 @@ TEST(Launch, ArgumentsAreCheckedAgainstTheKernel) {
   ok.buffer("partials", b).u32("per_segment", 1).local("scratch", 6 * sizeof(float)).buffer("out", b);
   few.buffer("partials", b);
   renamed.buffer("partial", b).u32("per_segment", 1).local("scratch", 6 * sizeof(float)).buffer("out", b);
-  EXPECT_NO_THROW(launch(runtime(), p, "facet_reduce", 0, 1, 1, ok).wait());
+  EXPECT_NO_THROW(launch(runtime(), p, "facet_reduce", 1, 1, ok).wait());
   auto message = [&](const KernelArgs& a, size_t global, size_t local) {
     try {
-      launch(runtime(), p, "facet_reduce", 0, global, local, a);
+      launch(runtime(), p, "facet_reduce", global, local, a);
     } catch (const std::logic_error& e) {
       return std::string(e.what());
     }

@@ -51,14 +51,14 @@ size_t group_size(const Runtime& rt, std::initializer_list<const cl::Kernel*> ke
   return pow2_at_most(limit);
 }
 
-Launched enqueue(Runtime& rt, cl::Kernel& k, const KernelArgs& args, size_t offset, size_t global, size_t local) {
+Launched enqueue(Runtime& rt, cl::Kernel& k, const KernelArgs& args, size_t global, size_t local) {
   if (local == 0 || global % local != 0 || local > group_limit(rt, k))
     throw std::logic_error(fmt::format("{}: a launch of {} work-items in groups of {} (the kernel takes at most {})",
                                        kernel_name(k), global, local, group_limit(rt, k)));
   args.set_on(k);
   Launched r;
   r.events.emplace_back();
-  rt.queue.enqueueNDRangeKernel(k, offset ? cl::NDRange(offset) : cl::NullRange, cl::NDRange(global),
+  rt.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global),
                                 cl::NDRange(local), nullptr, &r.events.back());
   return r;
 }
@@ -138,10 +138,10 @@ size_t work_group(const Runtime& rt, const cl::Program& program, const std::stri
   return group_size(rt, {&k}, preferred);
 }
 
-Launched launch(Runtime& rt, const cl::Program& program, const std::string& name, size_t offset, size_t global,
-                size_t local, const KernelArgs& args) {
+Launched launch(Runtime& rt, const cl::Program& program, const std::string& name, size_t global, size_t local,
+                const KernelArgs& args) {
   cl::Kernel k(program, name.c_str());
-  return enqueue(rt, k, args, offset, global, local);
+  return enqueue(rt, k, args, global, local);
 }
 
 Launched launch_rounded(Runtime& rt, const cl::Program& program, const std::string& name, size_t count,
@@ -149,7 +149,7 @@ Launched launch_rounded(Runtime& rt, const cl::Program& program, const std::stri
   if (count == 0) return {};
   cl::Kernel k(program, name.c_str());
   const size_t local = group_size(rt, {&k}, preferred);
-  return enqueue(rt, k, args, 0, (count + local - 1) / local * local, local);
+  return enqueue(rt, k, args, (count + local - 1) / local * local, local);
 }
 
 Launched launch_bulk_and_tail(Runtime& rt, const cl::Program& program, const std::string& name, size_t count,
@@ -160,8 +160,8 @@ Launched launch_bulk_and_tail(Runtime& rt, const cl::Program& program, const std
   cl::Kernel tail_kernel(program, (name + "_tail").c_str());
   const size_t local = group_size(rt, {&bulk_kernel, &tail_kernel}, preferred);
   const size_t bulk = count / local * local;
-  if (bulk > 0) r += enqueue(rt, bulk_kernel, args, 0, bulk, local);
-  if (bulk < count) r += enqueue(rt, tail_kernel, args, bulk, local, local);
+  if (bulk > 0) r += enqueue(rt, bulk_kernel, args, bulk, local);
+  if (bulk < count) r += enqueue(rt, tail_kernel, KernelArgs(args).u32("facet_first", bulk), local, local);
   return r;
 }
 

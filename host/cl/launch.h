@@ -49,10 +49,11 @@ struct Launched {
 // program both accept. Every launch below uses it.
 size_t work_group(const Runtime& rt, const cl::Program& program, const std::string& name, size_t preferred = 128);
 
-// One launch of `global` work-items from `offset` in groups of `local` (global a multiple of it),
-// for kernels whose callers lay out their own index space (segments, slices).
-Launched launch(Runtime& rt, const cl::Program& program, const std::string& name, size_t offset, size_t global,
-                size_t local, const KernelArgs& args);
+// One launch of `global` work-items in groups of `local` (global a multiple of it), for kernels
+// whose callers lay out their own index space (segments, slices). No launch has a global offset:
+// PoCL compiles a kernel again for one (kernels/launch.h).
+Launched launch(Runtime& rt, const cl::Program& program, const std::string& name, size_t global, size_t local,
+                const KernelArgs& args);
 
 // count work-items rounded up to whole work-groups of work_group(preferred): for kernels with a
 // bounds test of their own (reductions, folds, the χ² samples).
@@ -61,7 +62,7 @@ Launched launch_rounded(Runtime& rt, const cl::Program& program, const std::stri
 
 // The entry points of kernels/launch.h over `count` work-items: `name` (`name`_indexed when
 // indexed) over the whole work-groups, without a bounds test, and `name`_tail with the test over
-// the rest, at the global offset of the bulk's size, in work-groups of work_group(preferred).
+// the rest (its first element the argument facet_first), in work-groups of work_group(preferred).
 // Nothing is launched for count 0.
 Launched launch_bulk_and_tail(Runtime& rt, const cl::Program& program, const std::string& name, size_t count,
                               const KernelArgs& args, bool indexed = false, size_t preferred = 128);

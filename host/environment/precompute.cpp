@@ -117,7 +117,7 @@ LevelImage Prefilter::build(const EnvironmentMap& env, int ndf, bool cosine) {
           .u32("samples", samples)
           .u32("stride", stride)
           .buffer("acc", bufs[k]);
-      events += launch(rt_, program, "facet_prefilter_sample", 0, slices * stride, local, args);
+      events += launch(rt_, program, "facet_prefilter_sample", slices * stride, local, args);
     }
     acc[k].resize(size_t(slices) * 4 * stride);
     rt_.queue.enqueueReadBuffer(bufs[k], CL_FALSE, 0, acc[k].size() * sizeof(float), acc[k].data());

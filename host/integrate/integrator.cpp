@@ -102,8 +102,8 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
   const size_t rlocal = work_group(rt_, reducer, "facet_reduce", 256);
   KernelArgs rargs;
   rargs.buffer("partials", partials).u32("per_segment", groups).local("scratch", 6 * rlocal * real_size).buffer("out", out);
-  Launched ev = facet::launch(rt_, program, "facet_integrate", 0, stride * segments, local, args);
-  ev += facet::launch(rt_, reducer, "facet_reduce", 0, rlocal * segments, rlocal, rargs);
+  Launched ev = facet::launch(rt_, program, "facet_integrate", stride * segments, local, args);
+  ev += facet::launch(rt_, reducer, "facet_reduce", rlocal * segments, rlocal, rargs);
   std::vector<double> flat(6 * size_t(segments));
   dbl ? read_as<double>(rt_, out, flat.size(), flat.data()) : read_as<float>(rt_, out, flat.size(), flat.data());
   est.seconds += ev.seconds();
