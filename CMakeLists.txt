@@ -12,6 +12,7 @@ option(FACET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FACET_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FACET_BUILD_CLI "Build the command-line program build/facet" ON)
 option(FACET_BUILD_PYTHON "Build the Python extension facet._facet (pybind11)" ON)
+option(FACET_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, the fuzz preset)" OFF)
 # The Python package's wheel from a module the main build made (python/CMakeLists.txt): nothing
 # else is configured or built.
 set(FACET_PREBUILT_MODULE "" CACHE FILEPATH "A built facet._facet module for the wheel to take")
@@ -156,6 +157,10 @@ target_compile_options(facet_cli PRIVATE -Wall -Wextra)
 add_executable(facet host/cli/main.cpp)
 target_link_libraries(facet PRIVATE facet_cli)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+
+if(FACET_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(FACET_BUILD_TESTS)

@@ -49,19 +49,36 @@ FACET_INLINE void eval_store(size_t i, v3 l, v3 v, int terms, FACET_EVAL_MODEL_A
 FACET_BULK_TAIL(facet_eval, FACET_EVAL_ARGS, n, FACET_EVAL_F)
 FACET_BULK_TAIL(facet_eval_terms, FACET_EVAL_ARGS, n, FACET_EVAL_TERMS)
 
-/* nonfinite[i] says whether pair i has a NaN or infinite component (the caller's input check,
- * made here where the pairs are read anyway). */
+/* status[i] is 0, or FACET_ROW_NONFINITE when pair i has a NaN or infinite component, or
+ * FACET_ROW_ZERO when one of its directions has no length (the caller's input check, made here
+ * where the pairs are read anyway). The rows are normalized here, as the CLI normalizes its
+ * directions on the host: first scaled by a power of two (row_scale) so that the square of
+ * neither a huge nor a tiny vector leaves float's range. */
+#define FACET_ROW_NONFINITE 1
+#define FACET_ROW_ZERO 2
 #define FACET_EVAL_ROWS_ARGS \
-  __global const real *l, __global const real *v, __global uchar *nonfinite, FACET_EVAL_MODEL_ARGS
+  __global const real *l, __global const real *v, __global uchar *status, FACET_EVAL_MODEL_ARGS
+
+FACET_FN real row_scale(real d2) {
+  return d2 > (real)0x1p100 ? (real)0x1p-64 : d2 < (real)0x1p-100 ? (real)0x1p64 : R(1.0);
+}
 
 FACET_INLINE void eval_rows(size_t i, int terms, FACET_EVAL_ROWS_ARGS) {
   FACET_ROW_OFFSETS;
-  const v3 a = FACET_ROW3(l, i), b = FACET_ROW3(v, i);
-  nonfinite[i] = any_nonfinite6(a.x, a.y, a.z, b.x, b.y, b.z);
-  eval_store(i, a, b, terms, FACET_EVAL_MODEL_PASS);
+  const v3 a0 = FACET_ROW3(l, i), b0 = FACET_ROW3(v, i);
+  /* b's normalization tied to a's: two alike chains are a pair for the SLP pass (codegen.h). */
+  const real sa = row_scale(v3_dot(a0, a0)), sb = row_scale(tie_to(v3_dot(b0, b0), sa));
+  const v3 a = v3_make(a0.x * sa, a0.y * sa, a0.z * sa), b = v3_make(b0.x * sb, b0.y * sb, b0.z * sb);
+  const real da = v3_dot(a, a), db = tie_to(v3_dot(b, b), sa);
+  status[i] = any_nonfinite6(a0.x, a0.y, a0.z, b0.x, b0.y, b0.z) ? FACET_ROW_NONFINITE
+              : ((da == R(0.0)) | (db == R(0.0)))                 ? FACET_ROW_ZERO
+                                                                   : 0;
+  const real ia = rsqrt(da), ib = rsqrt(tie_to(db, sa));
+  eval_store(i, v3_make(a.x * ia, a.y * ia, a.z * ia),
+             v3_make(mul_unpaired(b.x, ib), mul_unpaired(b.y, ib), mul_unpaired(b.z, ib)), terms, FACET_EVAL_MODEL_PASS);
 }
-#define FACET_EVAL_ROWS_F(gid, indexed) eval_rows(gid, 0, l, v, nonfinite, FACET_EVAL_MODEL_PASS)
-#define FACET_EVAL_ROWS_TERMS(gid, indexed) eval_rows(gid, 1, l, v, nonfinite, FACET_EVAL_MODEL_PASS)
+#define FACET_EVAL_ROWS_F(gid, indexed) eval_rows(gid, 0, l, v, status, FACET_EVAL_MODEL_PASS)
+#define FACET_EVAL_ROWS_TERMS(gid, indexed) eval_rows(gid, 1, l, v, status, FACET_EVAL_MODEL_PASS)
 
 FACET_BULK_TAIL(facet_eval_rows, FACET_EVAL_ROWS_ARGS, n, FACET_EVAL_ROWS_F)
 FACET_BULK_TAIL(facet_eval_rows_terms, FACET_EVAL_ROWS_ARGS, n, FACET_EVAL_ROWS_TERMS)

@@ -49,10 +49,10 @@ FACET_FN v3 v3_pick(int c, v3 a, v3 b) { return v3_make(c ? a.x : b.x, c ? a.y :
   w = v3_pick(first | (type == FACET_LIGHT_##e), facet_light_toward_##e(L, P), w); \
   first = 0;
 #define FACET_LIGHT_SCALE_(e, s, place, power) \
-  q = first | (type == FACET_LIGHT_##e) ? facet_light_scale_##e(w) : q; \
+  q = (first | (type == FACET_LIGHT_##e)) ? facet_light_scale_##e(w) : q; \
   first = 0;
 #define FACET_LIGHT_FALLOFF_(e, s, place, power) \
-  f = first | (type == FACET_LIGHT_##e) ? facet_light_falloff_##e(q, d2) : f; \
+  f = (first | (type == FACET_LIGHT_##e)) ? facet_light_falloff_##e(q, d2) : f; \
   first = 0;
 FACET_FN v3 facet_light_toward(int type, __constant const real* L, v3 P) {
   v3 w = P; /* never read: the first type's pick is unconditional */

@@ -156,8 +156,12 @@ FACET_INLINE facet_material pixel_material(facet_pixel px, int mid, int lit, __c
 FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const real* materials,
                                             __constant const int* models, int n_materials, v3 camera) {
   facet_surface s;
-  const int id = (int)AT(MATERIAL, 0);
-  const int in_table = id > 0 && id < n_materials;
+  /* An id that is not a whole number (1.5, 0.99999, NaN) is no material's: unknown, never
+   * truncated to a neighbour's or to the background. */
+  const real id_value = AT(MATERIAL, 0);
+  const int id = id_value >= R(0.0) && id_value < (real)n_materials ? (int)id_value : -1;
+  const int whole = (real)id == id_value;
+  const int in_table = whole && id > 0;
   const int known = in_table && models[(in_table ? id : 0) * FACET_MODEL_FIELD_COUNT + FACET_MODEL_NDF] >= 0;
   const real nx = AT(NORMAL, 0), ny = AT(NORMAL, 1), nz = AT(NORMAL, 2);
   const real nlen2 = nx * nx + ny * ny + nz * nz;
@@ -168,12 +172,12 @@ FACET_INLINE facet_surface facet_surface_at(facet_pixel px, __constant const rea
   /* Read before the choice, not in it: a read in one arm of ?: is conditional, and PoCL gathers a
    * conditional read of a plane where it loads an unconditional one as a vector. */
   const int values_ok = pixel_values_ok(px);
-  s.status = id == 0        ? FACET_STATUS_BACKGROUND
-             : !known       ? FACET_STATUS_UNKNOWN_MATERIAL
-             : !normal_ok   ? FACET_STATUS_BAD_NORMAL
-             : !position_ok ? FACET_STATUS_BAD_POSITION
-             : !values_ok   ? FACET_STATUS_BAD_VALUE
-                            : FACET_STATUS_OK;
+  s.status = whole && id == 0 ? FACET_STATUS_BACKGROUND
+             : !known            ? FACET_STATUS_UNKNOWN_MATERIAL
+             : !normal_ok        ? FACET_STATUS_BAD_NORMAL
+             : !position_ok      ? FACET_STATUS_BAD_POSITION
+             : !values_ok        ? FACET_STATUS_BAD_VALUE
+                                 : FACET_STATUS_OK;
   const int lit = s.status == FACET_STATUS_OK;
   const real inv_n = pixel_frame(px, lit ? nlen2 : R(1.0), &s);
   s.P = v3_make(px_, py_, pz_); /* a rejected lane's NaN never reaches the output (shade.cl selects) */

@@ -56,6 +56,7 @@ add_dependencies(test_batch_safety facet)
 facet_test(test_stability)
 facet_test(test_cli)
 facet_test(test_parsers)
+facet_test(test_outputs)
 add_dependencies(test_parsers facet)
 add_dependencies(test_cli facet)
 

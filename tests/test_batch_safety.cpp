@@ -456,5 +456,23 @@ TEST(BatchSafety, IntegerChannelsAreReadAsTheirValues) {
 TEST(BatchSafety, SigtermStopsAtAFrameBoundaryAndTheResumeFinishes) { kill_and_resume(SIGTERM, "term"); }
 TEST(BatchSafety, SigkillAtARandomMomentLosesNoFrame) { kill_and_resume(SIGKILL, "kill"); }
 
+// An output that is one of the job's inputs other than the G-buffer (the scene, its environment
+// map; eval's CSV of pairs) is refused before any work, and the input is left as it was.
+TEST(BatchSafety, AnOutputThatIsAnotherInputIsRefused) {
+  const fs::path d = fresh_dir("safety", "inputs");
+  const std::string env = std::string(FACET_TEST_DATA) + "/blender_env/";
+  for (const char* f : {"env_spheres.exr", "env_spheres.scene.json", "environment.exr"}) fs::copy_file(env + f, d / f);
+  const auto map_size = fs::file_size(d / "environment.exr");
+  const std::string run = "shade " + (d / "env_spheres.exr").string() + " --scene " + (d / "env_spheres.scene.json").string();
+  CliRun r = facet_here(run + " -o " + (d / "environment.exr").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("environment.exr: is the environment map of this job"), std::string::npos) << r.out;
+  EXPECT_EQ(fs::file_size(d / "environment.exr"), map_size);
+  std::ofstream(d / "pairs.csv") << "wi_x,wi_y,wi_z,wo_x,wo_y,wo_z\n0,0,1,0,0,1\n";
+  r = facet_here("eval --csv " + (d / "pairs.csv").string() + " -o " + (d / "pairs.csv").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("pairs.csv: is the CSV of pairs of this job"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace facet::test

@@ -2,7 +2,10 @@
 // tests/data/blender/material_row.exr (data/blender/README.md says what Cycles computes there).
 // On lit pixels away from silhouettes, facet's Combined, specular (GlossDir·GlossCol) and diffuse
 // (DiffDir·DiffCol) must match to a median relative error below 1e-3.
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -432,6 +435,86 @@ TEST(ShadeGBuffer, MissingChannelListsWhatWasFound) {
     EXPECT_NE(what.find("ViewLayer.Normal.X"), std::string::npos) << "lists the channels found: " << what;
   }
   EXPECT_THROW(apply_channel_override(map, "albedo=A.R"), std::invalid_argument);
+}
+
+// A small generic-preset G-buffer file with the given channels (each pixel a fixed value per
+// channel), over a data window at (x, y) in a display window of display_w x display_h.
+std::filesystem::path write_small_gbuffer(const std::string& name, const std::vector<std::string>& channels,
+                                          PixelWindow window = {}) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("facet-shade-gbuffer-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  Image img;
+  img.width = 4, img.height = 2, img.channels = channels, img.window = window;
+  for (int i = 0; i < img.width * img.height; ++i)
+    for (const auto& c : channels)
+      img.pixels.push_back(c == "N.Z" || c == "material.X" ? 1.0f : c.rfind("specular", 0) == 0 ? 0.5f : 0.0f);
+  write_exr(d / name, img);
+  return d / name;
+}
+
+TEST(ShadeGBuffer, ARoleWithOnlySomeOfItsChannelsIsAnError) {
+  const auto p = write_small_gbuffer("no-red.exr", {"N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "material.X",
+                                                    "specular.G", "specular.B"});
+  try {
+    read_gbuffer(p, channel_preset("generic"));
+    FAIL() << "specular.R is missing while specular.G and .B are there";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("channel specular.R (role specular"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ShadeGBuffer, NoMaterialChannelIsSaid) {
+  const auto p = write_small_gbuffer("no-material.exr", {"N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z"});
+  const GBuffer g = read_gbuffer(p, channel_preset("generic"));
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_NE(g.warnings[0].find("no material channel (material.X): every pixel is shaded as material 1"),
+            std::string::npos)
+      << g.warnings[0];
+}
+
+TEST(ShadeGBuffer, TheDataWindowIsKeptAndPassFilesMustShareIt) {
+  const PixelWindow w{5, 7, 0, 0, 16, 9};
+  const auto a = write_small_gbuffer("win-a.exr", {"N.X", "N.Y", "N.Z", "material.X"}, w);
+  const auto b = write_small_gbuffer("win-b.exr", {"P.X", "P.Y", "P.Z"}, w);
+  const auto c = write_small_gbuffer("win-c.exr", {"P.X", "P.Y", "P.Z"}, PixelWindow{6, 7, 0, 0, 16, 9});
+  const GBuffer g = read_gbuffer(std::vector<std::filesystem::path>{a, b}, channel_preset("generic"));
+  EXPECT_TRUE(g.window == w);
+  try {
+    read_gbuffer(std::vector<std::filesystem::path>{a, c}, channel_preset("generic"));
+    FAIL() << "pass files over other pixels are not joined by index";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("must cover the same data window"), std::string::npos) << e.what();
+  }
+}
+
+// A material id that is not a whole number belongs to no material: counted under its value as
+// unknown, never truncated to its neighbour (1.5 to 1) or to the background (0.99999 to 0).
+TEST(ShadePixels, FractionalMaterialIdsAreUnknown) {
+  const std::vector<float> ids = {1, 1.5f, 0.99999f, 0, 1.9999f, 2};
+  const int n = int(ids.size());
+  GBuffer g;
+  g.width = n, g.height = 1;
+  std::vector<std::vector<float>> N(3, std::vector<float>(n, 0)), P(3, std::vector<float>(n, 0));
+  N[2].assign(n, 1);
+  g.planes = {{Role::Normal, N}, {Role::Position, P}, {Role::Material, {ids}}};
+  const Scene scene = parse_scene(R"({"camera": {"position": [0.3, -2, 3]},
+      "lights": [{"type": "directional", "direction": [0, 0, 1], "irradiance": 1}],
+      "materials": {"1": {"ndf": "ggx", "alpha": 0.3}, "2": {"ndf": "beckmann", "alpha": 0.3}}})",
+                                  "ids.json");
+  Shader shader(runtime(), programs());
+  for (bool specialized : {true, false}) {
+    ShadeOptions o;
+    o.specialized = specialized;
+    const ShadeResult r = shader.shade(scene, g, o);
+    EXPECT_EQ(r.status[0], FACET_STATUS_OK);
+    EXPECT_EQ(r.status[1], FACET_STATUS_UNKNOWN_MATERIAL);
+    EXPECT_EQ(r.status[2], FACET_STATUS_UNKNOWN_MATERIAL);
+    EXPECT_EQ(r.status[3], FACET_STATUS_BACKGROUND);
+    EXPECT_EQ(r.status[4], FACET_STATUS_UNKNOWN_MATERIAL);
+    EXPECT_EQ(r.status[5], FACET_STATUS_OK);
+    const std::map<std::string, size_t> want = {{"0.99999", 1}, {"1.5", 1}, {"1.9999", 1}};
+    EXPECT_EQ(r.unknown_ids, want) << (specialized ? "specialized" : "generic");
+  }
 }
 
 }  // namespace

@@ -9,9 +9,10 @@ namespace facet {
 namespace fs = std::filesystem;
 
 void encode_frame(const ShadeResult& r, const fs::path& out, const std::map<std::string, std::string>& meta,
-                  const ExrOptions& o) {
+                  const ExrOptions& o, const PixelWindow& window) {
   Image img;
   img.width = r.width, img.height = r.height;
+  img.window = window;
   const size_t n = size_t(r.width) * r.height;
   img.channels = {"R", "G", "B", "A"};
 #define FACET_AOV_NAME_(e, s) s,

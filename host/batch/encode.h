@@ -16,9 +16,10 @@
 namespace facet {
 
 // Writes R, G, B, A (and the AOVs, FACET_AOV_LIST, when r has them) with `meta`, whole or not at all
-// (io/atomic_file.h); creates the output's folder. Throws NoSpaceError on a full device.
+// (io/atomic_file.h) over `window` (the G-buffer's data and display windows); creates the
+// output's folder. Throws NoSpaceError on a full device.
 void encode_frame(const ShadeResult& r, const std::filesystem::path& out,
-                  const std::map<std::string, std::string>& meta, const ExrOptions& o);
+                  const std::map<std::string, std::string>& meta, const ExrOptions& o, const PixelWindow& window = {});
 
 // The bytes an encode of r holds at its peak: the planar result and its interleaved copy.
 size_t encode_bytes(const ShadeResult& r);

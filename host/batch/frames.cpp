@@ -11,6 +11,7 @@
 
 #include "core/field_error.h"
 #include "core/parse.h"
+#include "io/exr_image.h"
 
 namespace facet {
 
@@ -136,6 +137,7 @@ void check_outputs(const std::vector<Frame>& frames) {
   for (const auto& f : frames)
     for (const auto& in : f.inputs) inputs.emplace(canonical(in), &f);
   for (const auto& f : frames) {
+    check_exr_output_name(f.output);
     const fs::path out = canonical(f.output);
     if (auto it = inputs.find(out); it != inputs.end())
       throw std::invalid_argument(fmt::format("{}: the output {} is an input (of {}): it would replace the G-buffer",

@@ -81,11 +81,28 @@ struct Ledger {
   }
 };
 
+std::vector<fs::path> outputs_of(const std::vector<Frame>& frames) {
+  std::vector<fs::path> out;
+  for (const auto& f : frames) out.push_back(f.output);
+  return out;
+}
+
+// Every file the batch reads: no output may be one of them.
+std::vector<JobInput> inputs_of(const Scene& scene, const std::vector<Frame>& frames) {
+  std::vector<JobInput> in;
+  if (!scene.source.empty()) in.emplace_back(scene.source, "the scene");
+  if (scene.has_environment) in.emplace_back(scene.environment.map, "the environment map");
+  for (const auto& f : frames)
+    for (const auto& g : f.inputs) in.emplace_back(g, f.inputs.size() > 1 ? "a pass file" : "a G-buffer");
+  return in;
+}
+
 }  // namespace
 
 BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Frame>& frames, const BatchOptions& o) {
   const auto t0 = Clock::now();
   Ledger ledger;
+  refuse_inputs_as_outputs(outputs_of(frames), inputs_of(scene, frames));  // before any work
   std::set<fs::path> folders;
   for (const auto& f : frames) folders.insert(f.output.has_parent_path() ? f.output.parent_path() : fs::path("."));
   for (const auto& dir : folders) {
@@ -101,10 +118,12 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
       todo.emplace_back(&f, key);
   }
   const size_t budget = o.max_memory ? o.max_memory : std::max<size_t>(physical_memory_bytes() / 2, size_t(1) << 30);
+  ShadeOptions shading = o.shade;
+  shading.env.max_map_bytes = budget / 2;  // the map is held beside the frame being decoded
   EncodeQueue encodes(size_t(std::max(1, o.jobs)));
   // The next frame decodes while this one shades; finished encodes are collected at each frame
   // boundary, so that a full disk stops the batch there.
-  auto decode = [&](size_t k) { return std::async(std::launch::async, load, *todo[k].first, scene.channels, budget / 2); };
+  auto decode = [&](size_t k) { return std::async(std::launch::async, load, *todo[k].first, scene.channels, std::max<size_t>(1, budget / 2)); };
   std::future<Loaded> next;
   if (!todo.empty()) next = decode(0);
   for (size_t k = 0; k < todo.size(); ++k) {
@@ -126,12 +145,15 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
       if (!cur.error.empty()) throw std::runtime_error(cur.error);
       const auto shade_start = Clock::now();
       const size_t decoded = cur.g.bytes();
-      ShadeResult r = shader.shade(scene, std::move(cur.g), o.shade);  // frees the planes as they upload
+      const PixelWindow window = cur.g.window;
+      const std::vector<std::string> filled_in = cur.g.warnings;
+      ShadeResult r = shader.shade(scene, std::move(cur.g), shading);  // frees the planes as they upload
       fr.shade_seconds = since(shade_start);
       cur.g = GBuffer{};  // the material ids the shader kept for its counts
       fr.shading = summarize(r);
       if (o.exr.half) fr.shading.clamped = clamp_to_half(r);
       fr.message = pixel_warning(fr.shading);
+      for (const std::string& w : filled_in) fr.message = fr.message.empty() ? w : w + "; " + fr.message;
       if (o.strict && !fr.message.empty()) {
         fr.status = "failed", fr.strict = true;
       } else {
@@ -143,8 +165,8 @@ BatchReport run_batch(Shader& shader, const Scene& scene, const std::vector<Fram
                                                          {"facet:output_key", key}};
         ledger.add(fr);
         ledger.finished(encodes.push(ledger.report.frames.size() - 1,
-                                     [r = std::move(r), out = frame->output, meta, exr = o.exr] {
-                                       encode_frame(r, out, meta, exr);
+                                     [r = std::move(r), out = frame->output, meta, exr = o.exr, window] {
+                                       encode_frame(r, out, meta, exr, window);
                                      }));
         if (o.progress) draw_progress(k + 1, todo.size(), since(t0));
         continue;

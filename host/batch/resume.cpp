@@ -36,7 +36,8 @@ bool up_to_date(const Frame& f, const std::string& key) {
   try {
     const auto meta = read_exr_attributes(f.output);
     const auto it = meta.find("facet:output_key");
-    return it != meta.end() && it->second == key;
+    // The key says what made it; only a full decode says that all of it is there.
+    return it != meta.end() && it->second == key && exr_pixels_intact(f.output);
   } catch (const std::exception&) {
     return false;
   }

@@ -14,7 +14,8 @@ namespace facet {
 // shading and output options and the facet version.
 std::string output_key(const Frame& f, const Scene& scene, const ShadeOptions& shade, const ExrOptions& exr);
 
-// Whether f's output exists and holds `key`; an unreadable output is not (it is shaded again).
+// Whether f's output exists, holds `key`, and decodes whole to the pixels written there
+// (exr_pixels_intact: a truncated or overwritten output is shaded again).
 bool up_to_date(const Frame& f, const std::string& key);
 
 }  // namespace facet

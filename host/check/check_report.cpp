@@ -122,8 +122,8 @@ std::string check_summary(const CheckOutcome& c) {
 void write_check_report(const std::filesystem::path& dir, const CheckOutcome& c) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
-  write_atomically(dir / "check.json", [&](const fs::path& t) { std::ofstream(t) << check_outcome_json(c).dump(2); });
-  write_atomically(dir / "check.md", [&](const fs::path& t) { std::ofstream(t) << check_markdown(c); });
+  write_text_atomically(dir / "check.json", check_outcome_json(c).dump(2));
+  write_text_atomically(dir / "check.md", check_markdown(c));
 }
 
 }  // namespace facet

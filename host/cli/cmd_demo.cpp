@@ -15,6 +15,13 @@
 
 namespace facet::cli {
 
+namespace {
+// The previews are 8-bit sRGB for a display: what is brighter than white is clipped, and said.
+std::string clipped_note(size_t clipped) {
+  return clipped ? fmt::format(" (8-bit sRGB: {} pixels above 1 clipped to white; the EXR keeps them)", clipped) : "";
+}
+}  // namespace
+
 void register_demo(CLI::App& app, GlobalOptions& global) {
   auto dir = std::make_shared<std::string>("facet-demo");
   auto size = std::make_shared<std::string>("960x540");
@@ -41,7 +48,7 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     Image g;
     g.width = d.width, g.height = d.height, g.channels = d.channels, g.pixels = d.pixels;
     write_exr(gpath, g);
-    write_atomically(spath, [&](const fs::path& tmp) { std::ofstream(tmp) << demo_scene_json(); });
+    write_text_atomically(spath, demo_scene_json());
 
     const Scene scene = read_scene(spath);
     Session session(global.device);
@@ -51,29 +58,29 @@ void register_demo(CLI::App& app, GlobalOptions& global) {
     const BatchReport r = run_batch(shader, scene, {Frame{{gpath}, opath, gpath.string()}}, o);
     if (r.failed) throw std::runtime_error(r.frames.front().message);
     Image shaded = read_exr(opath);
-    write_preview(ppath, shaded);
+    const size_t clipped = write_preview(ppath, shaded);
     const std::string variant = shade_variant(scene, o.shade);
     fmt::print("G-buffer {} ({}x{}, {} channels)\nscene    {} (6 materials: GGX, Beckmann, Ward-GMD; sun + point light)\n",
                gpath.string(), w, h, g.channels.size(), spath.string());
-    fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}\n", opath.string(), r.frames.front().shading.seconds * 1e3,
-               session.rt.info.name, variant, ppath.string());
+    fmt::print("shaded   {} in {:.3f} ms on {} ({})\npreview  {}{}\n", opath.string(), r.frames.front().shading.seconds * 1e3,
+               session.rt.info.name, variant, ppath.string(), clipped_note(clipped));
     if (!*env) return;
     const fs::path sky = fs::path(*dir) / "demo_sky.exr", espath = fs::path(*dir) / "demo_env_scene.json";
     const fs::path eopath = fs::path(*dir) / "demo_env_shaded.exr", eppath = fs::path(*dir) / "demo_env_shaded.png";
     write_exr(sky, procedural_sky(2048), {false, "zip"});
-    write_atomically(espath, [&](const fs::path& tmp) { std::ofstream(tmp) << demo_env_scene_json("demo_sky.exr"); });
+    write_text_atomically(espath, demo_env_scene_json("demo_sky.exr"));
     const Scene env_scene = read_scene(espath);
     o.shade.env.method = parse_env_method(*env_method);
     const BatchReport er = run_batch(shader, env_scene, {Frame{{gpath}, eopath, gpath.string()}}, o);
     if (er.failed) throw std::runtime_error(er.frames.front().message);
-    write_preview(eppath, read_exr(eopath));
+    const size_t env_clipped = write_preview(eppath, read_exr(eopath));
     const EnvironmentSummary& e = *er.frames.front().shading.environment;
     fmt::print("sky      {} (procedural, 2048x1024) and {}\nenv-lit  {} in {:.3f} s on the device ({}{}), preview {}\n",
                sky.string(), espath.string(), eopath.string(), e.seconds, env_method_name(o.shade.env.method),
                o.shade.env.method == EnvMethod::Prefiltered
                    ? fmt::format("; precomputation {:.2f} s{}", e.precompute_seconds, e.from_cache ? ", from the disk cache" : "")
                    : std::string(),
-               eppath.string());
+               eppath.string() + clipped_note(env_clipped));
   });
 }
 

@@ -12,6 +12,7 @@
 #include "eval/evaluator.h"
 #include "integrate/compensation.h"
 #include "eval/slice.h"
+#include "io/atomic_file.h"
 #include "io/csv_pairs.h"
 #include "io/exr_image.h"
 #include "report/material_output.h"
@@ -129,6 +130,7 @@ void run_slice(const EvalArgs& a, const ResolvedMaterial& m, const EvalOptions& 
 
 void run_csv(const EvalArgs& a, const ResolvedMaterial& m, const EvalOptions& o, Evaluator& ev) {
   if (a.output.empty()) throw std::invalid_argument("--csv needs --output FILE.csv for the results");
+  refuse_inputs_as_outputs({a.output}, {{a.csv, "the CSV of pairs"}});
   const Directions d = read_pairs_csv(a.csv);
   const EvalResult r = ev.run(m, d, o);
   write_pairs_csv(a.output, d, &r.planes[(r.terms ? EvalResult::TERM_PLANES : 0) * r.n]);

@@ -31,6 +31,8 @@ size_t parse_memory_size(const std::string& text, const std::string& what) {
   const double bytes = v * scale;
   if (end == s || !std::isfinite(bytes) || bytes < 1 || bytes > 1e18 || std::isspace(static_cast<unsigned char>(text[0])))
     throw FieldError(what, fmt::format("'{}': expected a size such as 512M, 8G or a number of bytes", text));
+  if (bytes != std::floor(bytes))
+    throw FieldError(what, fmt::format("'{}' is {} bytes: expected a whole number of bytes", text, bytes));
   return size_t(bytes);
 }
 

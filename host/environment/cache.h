@@ -1,7 +1,10 @@
 #pragma once
 // The prefiltered estimator's disk cache: what precompute.h builds, kept between runs in files
 // named by a hash of what decides them. A file is written whole or not at all
-// (io/atomic_file.h); a file that does not read back as it was written is built again.
+// (io/atomic_file.h) with a checksum of its data; one whose sizes do not match its length (checked
+// before any allocation) or whose data fails the checksum is named on stderr, removed and built
+// again. The folder is kept within $FACET_CACHE_MAX (default 2 GiB) by removing the records
+// used least recently.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,7 +32,8 @@ std::filesystem::path prefilter_cache_dir();
 // or empty when there is no cache folder.
 std::filesystem::path cache_file(const std::string& what);
 
-// Reads the record at p into img; false when there is none or it is not whole.
+// Reads the record at p into img and marks it used; false when there is none, or it was damaged
+// (then it is removed, with a warning naming it).
 bool read_cached(const std::filesystem::path& p, LevelImage& img);
 
 // Writes img to p, beside it first and renamed over it. A cache that cannot be written is left

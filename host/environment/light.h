@@ -19,7 +19,7 @@ class EnvironmentLight {
  public:
   EnvironmentLight(Runtime& rt, ProgramCache& cache) : reference_(rt, cache), prefiltered_(rt, cache) {}
   // The map of spec, read and checked once (again when the spec or the file changes).
-  const EnvironmentMap& map(const EnvironmentSpec& spec);
+  const EnvironmentMap& map(const EnvironmentSpec& spec, size_t max_bytes);
   // The light of spec's map at the lit pixels (lit[i]: pixel i has status OK) of the launches.
   EnvironmentEstimate shade(const EnvironmentSpec& spec, const std::map<int, Material>& materials,
                             const SurfaceInputs& px, const std::vector<SurfaceLaunch>& launches,

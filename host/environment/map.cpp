@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
+// fmt before OpenImageIO: its headers bundle fmt header-only with exceptions off, and the weak
+// copies of fmt::vformat that they would leave in this object replace libfmt's in every binary.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <OpenImageIO/color.h>
+#include <OpenImageIO/imageio.h>
 
 #include "core/hash.h"
 #include "core/luminance.h"
+#include "core/memory.h"
 
 namespace facet {
 
@@ -79,7 +83,30 @@ std::string environment_key(const EnvironmentSpec& spec) {
                      (long long)mtime, spec.intensity, spec.rotation_deg);
 }
 
-EnvironmentMap load_environment(const EnvironmentSpec& spec) {
+namespace {
+
+// An 8-bit or sRGB-tagged map (PNG, JPEG) holds display values: converted to linear through
+// OpenImageIO's colour management (OpenColorIO where it is configured), or refused naming its
+// colour space. A file without a tag is linear when it holds floats, sRGB when it holds integers.
+void linearize(const OIIO::ImageSpec& sp, const std::string& path, std::vector<float>& pixels) {
+  std::string space = sp.get_string_attribute("oiio:ColorSpace");
+  if (space.empty()) space = sp.format.is_floating_point() ? "linear" : "sRGB";
+  static const OIIO::ColorConfig config;
+  if (config.isColorSpaceLinear(space) || space == "linear" || space == "Linear" || space == "scene_linear") return;
+  const OIIO::ColorProcessorHandle to_linear = config.createColorProcessor(space, "linear");
+  if (!to_linear)
+    throw std::runtime_error(fmt::format("environment.map: {}: is in colour space '{}', which OpenImageIO cannot "
+                                         "convert to linear here; give a linear map (EXR or HDR)",
+                                         path, space));
+  if (to_linear->isNoOp()) return;
+  const int nc = sp.nchannels;
+  to_linear->apply(pixels.data(), sp.width, sp.height, std::min(nc, 3), sizeof(float), OIIO::stride_t(nc * sizeof(float)),
+                   OIIO::stride_t(size_t(sp.width) * nc * sizeof(float)));
+}
+
+}  // namespace
+
+EnvironmentMap load_environment(const EnvironmentSpec& spec, size_t max_bytes) {
   EnvironmentMap env;
   env.path = spec.map.string();
   env.rotation_deg = spec.rotation_deg;
@@ -95,11 +122,19 @@ EnvironmentMap load_environment(const EnvironmentSpec& spec) {
   if (ch[0] < 0 || ch[1] < 0 || ch[2] < 0)
     throw std::runtime_error(fmt::format("environment.map: {}: has no R, G, B channels (it has {})", env.path,
                                          fmt::join(sp.channelnames, ", ")));
+  // The file's floats, the map, the luminance and its 3x3 maxima (double), the sampling tables.
+  const double need = double(sp.width) * sp.height * (4.0 * sp.nchannels + 12 + 16 + 12);
+  const size_t budget = max_bytes ? max_bytes : std::max<size_t>(physical_memory_bytes() / 2, size_t(1) << 30);
+  if (need > double(budget))
+    throw std::runtime_error(fmt::format("environment.map: {}: is {}x{}; loading it needs {}, over the memory budget "
+                                         "of {}",
+                                         env.path, sp.width, sp.height, format_bytes(need), format_bytes(double(budget))));
   env.width = sp.width, env.height = sp.height;
   const size_t n = size_t(env.width) * env.height, nc = size_t(sp.nchannels);
   std::vector<float> all(n * nc);
   if (!in->read_image(0, 0, 0, sp.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
     throw std::runtime_error(fmt::format("environment.map: {}: reading failed: {}", env.path, in->geterror()));
+  linearize(sp, env.path, all);
   env.rgb.resize(n * 3);
   for (size_t i = 0; i < n; ++i) {
     bool bad_finite = false, bad_sign = false;

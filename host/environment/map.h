@@ -41,7 +41,9 @@ std::string environment_key(const EnvironmentSpec& spec);
 // Reads and checks spec's map: an error naming the file (and the field environment.map) when it is
 // missing or unreadable, not twice as wide as high, or has no R, G, B channels; non-finite and
 // negative texels are set to 0 and counted (the report states them).
-EnvironmentMap load_environment(const EnvironmentSpec& spec);
+// max_bytes bounds what loading takes (the file's pixels, the map and its sampling tables),
+// checked against the header before any allocation (0: half the physical memory).
+EnvironmentMap load_environment(const EnvironmentSpec& spec, size_t max_bytes = 0);
 
 // The radiance the kernel's lookup gives for a world direction, in double: for tests and the
 // host's reference quadrature.

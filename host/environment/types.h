@@ -23,6 +23,7 @@ struct EnvironmentOptions {
   int max_spp = 4096;      // the cap with tol
   unsigned seed = 0;       // another seed gives independent randomizations (the reports' ground truth)
   bool progress = false;   // a progress line on stderr (a terminal)
+  size_t max_map_bytes = 0;  // what loading the map may take (0: half the physical memory)
 };
 
 // The options of a front end's fields, checked: the method by name (parse_env_method), spp in

@@ -29,7 +29,7 @@ DevicePairs::DevicePairs(Runtime& rt, const Directions& d, Precision p) : n(d.si
 }
 
 DevicePairs DevicePairs::rows(Runtime& rt, const void* l, const void* v, size_t n, Precision p,
-                              unsigned char* nonfinite) {
+                              unsigned char* status) {
   DevicePairs d(n, p);
   d.rows_layout = true;
   if (n == 0) return d;
@@ -37,7 +37,7 @@ DevicePairs DevicePairs::rows(Runtime& rt, const void* l, const void* v, size_t 
   const cl_mem_flags flags = CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR;
   d.l[0] = cl::Buffer(rt.context, flags, bytes, const_cast<void*>(l));
   d.v[0] = cl::Buffer(rt.context, flags, bytes, const_cast<void*>(v));
-  d.nonfinite = cl::Buffer(rt.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, n, nonfinite);
+  d.status = cl::Buffer(rt.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, n, status);
   return d;
 }
 
@@ -63,7 +63,7 @@ Launched Evaluator::launch(const ResolvedMaterial& rm, const DevicePairs& pairs,
   const std::string name = std::string(pairs.rows_layout ? "facet_eval_rows" : "facet_eval") + (o.terms ? "_terms" : "");
   KernelArgs args;
   if (pairs.rows_layout) {
-    args.buffer("l", pairs.l[0]).buffer("v", pairs.v[0]).buffer("nonfinite", pairs.nonfinite);
+    args.buffer("l", pairs.l[0]).buffer("v", pairs.v[0]).buffer("status", pairs.status);
   } else {
     const char* names[] = {"lx", "ly", "lz", "vx", "vy", "vz"};
     for (int k = 0; k < 6; ++k) args.buffer(names[k], k < 3 ? pairs.l[k] : pairs.v[k - 3]);

@@ -45,15 +45,16 @@ ProgramKey eval_program_key(const Material& m, const EvalOptions& o);
 // one of the eval kernels' two layouts (kernels/eval.cl): planes, uploaded from Directions, or
 // rows, n rows of x y z each for l and v, used in place (CL_MEM_USE_HOST_PTR: the caller keeps
 // them alive and unchanged until the launch has finished); a launch over rows also sets
-// nonfinite[i] (n bytes, in place too) to 1 where pair i has a NaN or infinite component.
+// status[i] (n bytes, in place too) to 1 where pair i has a NaN or infinite component, 2 where one
+// of its directions has no length (kernels/eval.cl; the rows are normalized there).
 struct DevicePairs {
   DevicePairs(Runtime& rt, const Directions& d, Precision p);
-  static DevicePairs rows(Runtime& rt, const void* l, const void* v, size_t n, Precision p, unsigned char* nonfinite);
+  static DevicePairs rows(Runtime& rt, const void* l, const void* v, size_t n, Precision p, unsigned char* status);
   size_t n = 0;
   Precision precision;
   bool rows_layout = false;
   cl::Buffer l[3], v[3];  // rows: l[0] and v[0]
-  cl::Buffer nonfinite;   // rows
+  cl::Buffer status;      // rows
 
  private:
   DevicePairs(size_t n_, Precision p) : n(n_), precision(p) {}

@@ -9,6 +9,9 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
 #include <mutex>
 #include <regex>
 #include <set>
@@ -73,42 +76,204 @@ bool looks_full(const fs::path& dir, int err) {
 
 bool process_is_gone(long pid) { return pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH; }
 
-}  // namespace
-
-void write_atomically(const fs::path& path, const std::function<void(const fs::path& tmp)>& write) {
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir))
-    throw std::runtime_error(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
-  const fs::path tmp = create_temporary(dir, path);
-  {
+// A reserved temporary, known to remove_live_temporaries while it exists; removed on
+// destruction unless it was put in place (keep()).
+class Temporary {
+ public:
+  Temporary(const fs::path& dir, const fs::path& target) : path_(create_temporary(dir, target)) {
     std::lock_guard<std::mutex> lock(g_mutex);
-    g_live.insert(tmp);
+    g_live.insert(path_);
   }
-  auto forget = [&] {
+  ~Temporary() {
+    if (!kept_) {
+      std::error_code ec;
+      fs::remove(path_, ec);
+    }
     std::lock_guard<std::mutex> lock(g_mutex);
-    g_live.erase(tmp);
-  };
+    g_live.erase(path_);
+  }
+  Temporary(const Temporary&) = delete;
+  Temporary& operator=(const Temporary&) = delete;
+  const fs::path& path() const { return path_; }
+  void keep() { kept_ = true; }
+
+ private:
+  fs::path path_;
+  bool kept_ = false;
+};
+
+fs::path folder_of(const fs::path& file) { return file.has_parent_path() ? file.parent_path() : fs::path("."); }
+
+// Runs write(); a failure on a full device becomes NoSpaceError naming `path` and `dir`.
+void on_device(const fs::path& path, const fs::path& dir, const std::function<void()>& write) {
   errno = 0;
   try {
-    write(tmp);
-    fs::rename(tmp, path);
-    forget();
+    write();
+  } catch (const NoSpaceError&) {
+    throw;
   } catch (const std::exception& e) {
-    const bool full = looks_full(dir, errno);
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    forget();
-    if (full)
+    if (looks_full(dir, errno))
       throw NoSpaceError(fmt::format("{}: no space left on the device of folder {} ({} bytes free after the partial "
                                      "file was removed); nothing was written. Free space or write to another folder. "
                                      "(The writer said: {})",
                                      path.string(), dir.string(), free_bytes(dir), e.what()));
     throw;
-  } catch (...) {
+  }
+}
+
+// The finished temporary `from`, written through to a character device, a FIFO or standard output.
+void copy_to_stream(const fs::path& from, const OutputTarget& t) {
+  const bool stdout_ = t.path == "-";
+  if (stdout_) std::cout.flush();
+  const int fd = stdout_ ? STDOUT_FILENO : ::open(t.file.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw std::runtime_error(fmt::format("{}: cannot open for writing: {}", t.path.string(), std::strerror(errno)));
+  std::ifstream in(from, std::ios::binary);
+  std::vector<char> buf(1 << 16);
+  std::string failed;
+  while (failed.empty() && in) {
+    in.read(buf.data(), std::streamsize(buf.size()));
+    for (std::streamsize done = 0, n = in.gcount(); done < n;) {
+      const ssize_t w = ::write(fd, buf.data() + done, size_t(n - done));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        failed = std::strerror(errno);
+        break;
+      }
+      done += w;
+    }
+  }
+  if (!stdout_) ::close(fd);
+  if (failed.empty() && in.bad()) failed = "the temporary could not be read back";
+  if (!failed.empty()) throw std::runtime_error(fmt::format("{}: writing failed: {}", t.path.string(), failed));
+}
+
+const char* kind_of(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory: return "a folder; name a file in it";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+}  // namespace
+
+OutputTarget resolve_output(const fs::path& path) {
+  OutputTarget t{path, path, false};
+  if (path == "-") {
+    t.stream = true;
+    return t;
+  }
+  for (int hop = 0;; ++hop) {
     std::error_code ec;
-    fs::remove(tmp, ec);
-    forget();
+    const fs::file_status st = fs::symlink_status(t.file, ec);
+    if (st.type() == fs::file_type::symlink) {
+      if (hop == 40) throw std::runtime_error(fmt::format("{}: too many levels of symbolic links", path.string()));
+      const fs::path to = fs::read_symlink(t.file, ec);
+      if (ec) throw std::runtime_error(fmt::format("{}: cannot read the link: {}", path.string(), ec.message()));
+      t.file = to.is_absolute() ? to : folder_of(t.file) / to;
+      continue;
+    }
+    if (st.type() == fs::file_type::character || st.type() == fs::file_type::fifo) {
+      t.stream = true;
+      return t;
+    }
+    if (st.type() != fs::file_type::not_found && st.type() != fs::file_type::regular)
+      throw std::runtime_error(fmt::format("{}: is {}; facet writes files, character devices, FIFOs and standard "
+                                           "output (-)",
+                                           path.string(), kind_of(st.type())));
+    break;
+  }
+  const fs::path dir = folder_of(t.file);
+  if (!fs::is_directory(dir))
+    throw std::runtime_error(fmt::format("{}: folder {} does not exist", path.string(), dir.string()));
+  return t;
+}
+
+void write_atomically(const fs::path& path, const std::function<void(const fs::path& tmp)>& write) {
+  const OutputTarget t = resolve_output(path);
+  if (t.stream) {
+    const fs::path dir = fs::temp_directory_path();
+    Temporary tmp(dir, t.file);
+    on_device(path, dir, [&] { write(tmp.path()); });
+    copy_to_stream(tmp.path(), t);
+    return;
+  }
+  const fs::path dir = folder_of(t.file);
+  Temporary tmp(dir, t.file);
+  on_device(path, dir, [&] { write(tmp.path()); });
+  std::error_code ec;
+  const fs::file_status old = fs::status(t.file, ec);
+  if (!ec && fs::is_regular_file(old)) fs::permissions(tmp.path(), old.permissions(), ec);  // keep its mode
+  fs::rename(tmp.path(), t.file);
+  tmp.keep();
+}
+
+void write_text_to(const fs::path& file, const std::string& text, const fs::path& named) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(fmt::format("{}: writing failed", named.string()));
+}
+
+void write_text_atomically(const fs::path& path, const std::string& text) {
+  write_atomically(path, [&](const fs::path& tmp) { write_text_to(tmp, text, path); });
+}
+
+void write_together(const std::vector<fs::path>& paths,
+                    const std::function<void(const std::vector<fs::path>& tmps)>& write) {
+  std::vector<OutputTarget> targets;
+  for (const fs::path& p : paths) {
+    targets.push_back(resolve_output(p));
+    if (targets.back().stream)
+      throw std::runtime_error(fmt::format("{}: is one of {} outputs that are written together; name a file",
+                                           p.string(), paths.size()));
+  }
+  std::vector<std::unique_ptr<Temporary>> tmps;
+  std::vector<fs::path> names;
+  for (const OutputTarget& t : targets) {
+    tmps.push_back(std::make_unique<Temporary>(folder_of(t.file), t.file));
+    names.push_back(tmps.back()->path());
+  }
+  on_device(paths.front(), folder_of(targets.front().file), [&] { write(names); });
+  // Put in place: each replaced file is kept under a second name (a hard link) until all are in.
+  std::vector<std::unique_ptr<Temporary>> olds(targets.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    std::error_code ec;
+    if (!fs::is_regular_file(targets[i].file, ec)) continue;
+    olds[i] = std::make_unique<Temporary>(folder_of(targets[i].file), targets[i].file);
+    fs::remove(olds[i]->path(), ec);
+    fs::create_hard_link(targets[i].file, olds[i]->path(), ec);
+    if (ec) fs::copy_file(targets[i].file, olds[i]->path(), fs::copy_options::overwrite_existing);
+  }
+  size_t placed = 0;
+  try {
+    for (; placed < targets.size(); ++placed) fs::rename(tmps[placed]->path(), targets[placed].file);
+  } catch (...) {
+    for (size_t j = 0; j < placed; ++j) {
+      std::error_code ec;
+      if (olds[j]) {
+        fs::rename(olds[j]->path(), targets[j].file, ec);
+        if (!ec) olds[j]->keep();
+      } else {
+        fs::remove(targets[j].file, ec);
+      }
+    }
     throw;
+  }
+  for (auto& t : tmps) t->keep();
+}
+
+void refuse_inputs_as_outputs(const std::vector<fs::path>& outputs, const std::vector<JobInput>& inputs) {
+  for (const fs::path& out : outputs) {
+    if (out == "-") continue;
+    for (const auto& [in, what] : inputs) {
+      std::error_code ec;
+      if (fs::equivalent(out, in, ec) && !ec)
+        throw std::runtime_error(fmt::format("{}: is {} of this job ({}); name another output", out.string(), what,
+                                             in.string()));
+    }
   }
 }
 

@@ -244,8 +244,8 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
                         title, base64_file((d / file).string()));
   html += "</body></html>\n";
 
-  write_atomically(d / "report.json", [&](const fs::path& tmp) { std::ofstream(tmp) << rep.dump(2); });
-  write_atomically(d / "report.html", [&](const fs::path& tmp) { std::ofstream(tmp) << html; });
+  write_text_atomically(d / "report.json", rep.dump(2));
+  write_text_atomically(d / "report.html", html);
   if (json) return fmt::format("{}\n", (d / "report.json").string());
   return fmt::format("wrote {}, {} and the heat maps\nprefiltered: median relative error {} in {:.4f} s; reference: {}\n",
                      (d / "report.json").string(), (d / "report.html").string(), cell(pq.median), pf.environment->seconds,

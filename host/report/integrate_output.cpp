@@ -105,26 +105,27 @@ std::string integrate_text(const IntegrateOutcome& o, const std::string& output)
 }
 
 void write_albedo_table(const std::string& prefix, const AlbedoTable& t) {
-  write_atomically(prefix + ".csv", [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << "# nodes: " << table_nodes_formula(t.nodes) << "\n";
-    out << "mu,roughness,alpha,E,error_estimate,samples,seconds\n";
-    for (const auto& c : t.cells)
-      out << fmt::format("{:.9g},{:.9g},{:.9g},{:.12g},{:.3g},{},{:.6g}\n", c.mu, c.roughness, c.alpha, c.e.value[0],
-                         c.e.error_estimate[0], c.e.samples, c.e.seconds);
-    out << "# E_avg per roughness\nmu,roughness,alpha,E_avg,error_estimate,samples,seconds\n";
-    for (const auto& a : t.averages)
-      out << fmt::format(",{:.9g},{:.9g},{:.12g},{:.3g},{},{:.6g}\n", a.roughness, a.alpha, a.e.value[0],
-                         a.e.error_estimate[0], a.e.samples, a.e.seconds);
-    if (!out) throw std::runtime_error(prefix + ".csv: write failed");
-  });
+  std::string csv = "# nodes: " + table_nodes_formula(t.nodes) + "\n";
+  csv += "mu,roughness,alpha,E,error_estimate,samples,seconds\n";
+  for (const auto& c : t.cells)
+    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.12g},{:.3g},{},{:.6g}\n", c.mu, c.roughness, c.alpha, c.e.value[0],
+                       c.e.error_estimate[0], c.e.samples, c.e.seconds);
+  csv += "# E_avg per roughness\nmu,roughness,alpha,E_avg,error_estimate,samples,seconds\n";
+  for (const auto& a : t.averages)
+    csv += fmt::format(",{:.9g},{:.9g},{:.12g},{:.3g},{},{:.6g}\n", a.roughness, a.alpha, a.e.value[0],
+                       a.e.error_estimate[0], a.e.samples, a.e.seconds);
   Image img;  // x: μ, y: roughness (row 0 = smallest); channels E and its error estimate
   img.width = t.n_mu, img.height = t.n_alpha;
   img.channels = {"E", "E_error"};
   for (const auto& c : t.cells) img.pixels.push_back(float(c.e.value[0])), img.pixels.push_back(float(c.e.error_estimate[0]));
   img.meta = {{"facet:table", "E(mu, alpha): x = mu_i, y = roughness r_j; " + table_nodes_formula(t.nodes)},
               {"facet:table_nodes", table_nodes_name(t.nodes)}};
-  write_exr(prefix + ".exr", img);
+  // The two files of one table are replaced together or not at all.
+  const std::filesystem::path csv_path = prefix + ".csv", exr_path = prefix + ".exr";
+  write_together({csv_path, exr_path}, [&](const std::vector<std::filesystem::path>& tmps) {
+    write_text_to(tmps[0], csv, csv_path);
+    write_exr_to(tmps[1], img, {}, exr_path);
+  });
 }
 
 }  // namespace facet

@@ -249,8 +249,8 @@ std::string write_integration_report(const std::string& dir, const Material& m, 
   html += "<h2>Energy</h2>\n" + en.html + "<h2>Where estimators break down</h2>\n" + st.html + "</body></html>\n";
 
   const std::filesystem::path d(dir);
-  write_atomically(d / "report.json", [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << rep.dump(2); });
-  write_atomically(d / "report.html", [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << html; });
+  write_text_atomically(d / "report.json", rep.dump(2));
+  write_text_atomically(d / "report.html", html);
   std::string summary = fmt::format("wrote {} and {}\n", (d / "report.json").string(), (d / "report.html").string());
   for (const auto& s : evt) {
     summary += fmt::format("{}: fastest to", s.json["integral"].get<std::string>());

@@ -1,11 +1,14 @@
 #include "shade/gbuffer.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
+// fmt before OpenImageIO: its headers bundle fmt header-only with exceptions off, and the weak
+// copies of fmt::vformat that they would leave in this object replace libfmt's in every binary.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <OpenImageIO/imageio.h>
 
 #include "core/field_error.h"
 #include "core/memory.h"
@@ -78,10 +81,16 @@ void apply_channel_override(ChannelMap& map, const std::string& spec) {
 
 namespace {
 
+// "[x0, x1) x [y0, y1)" of a data window, for messages.
+std::string window_text(int width, int height, const PixelWindow& w) {
+  return fmt::format("[{}, {}) x [{}, {})", w.x, w.x + width, w.y, w.y + height);
+}
+
 // One file's channels of interest, read by name from whichever part holds them.
 struct FileChannels {
   std::string path;
   int width = 0, height = 0;
+  PixelWindow window;
   std::vector<std::string> names;                     // every channel of the file
   std::map<std::string, std::vector<float>> planes;   // the wanted ones it has
 };
@@ -116,7 +125,8 @@ void read_part(OIIO::ImageInput& in, int sub, const std::string& path, const std
   }
 }
 
-// `budget` (0: none) is what the planes of this file may take; it shrinks by what they take.
+// `budget` is what the planes of this file may take (SIZE_MAX: no bound); it shrinks by what they
+// take, down to 0, which admits nothing more.
 FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted, size_t& budget) {
   FileChannels f;
   f.path = path.string();
@@ -128,10 +138,17 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
       throw std::runtime_error(fmt::format("{}: part {} is a deep image; facet shades flat G-buffers (flatten it "
                                            "first, e.g. oiiotool {} --flatten -o flat.exr)",
                                            f.path, sub, f.path));
-    if (sub == 0) f.width = spec.width, f.height = spec.height;
+    const PixelWindow w{spec.x, spec.y, spec.full_x, spec.full_y, spec.full_width, spec.full_height};
+    if (sub == 0) f.width = spec.width, f.height = spec.height, f.window = w;
     if (spec.width != f.width || spec.height != f.height)
       throw std::runtime_error(fmt::format("{}: part {} is {}x{}, part 0 is {}x{}", f.path, sub, spec.width,
                                            spec.height, f.width, f.height));
+    // Parts are joined pixel by pixel: only parts over the same pixels can be.
+    if (!(w == f.window))
+      throw std::runtime_error(fmt::format("{}: part {} covers pixels {} and part 0 {}: facet joins parts over the "
+                                           "same data window only",
+                                           f.path, sub, window_text(spec.width, spec.height, w),
+                                           window_text(f.width, f.height, f.window)));
     std::vector<int> chans;
     for (int c = 0; c < spec.nchannels; ++c) {
       const std::string& name = spec.channelnames[c];
@@ -143,12 +160,12 @@ FileChannels read_channels(const std::filesystem::path& path, const std::vector<
     if (chans.empty()) continue;
     // Checked against the header before any allocation (a small file may declare a huge image).
     const double need = double(spec.width) * double(spec.height) * double(chans.size()) * sizeof(float);
-    if (budget && need > double(budget))
+    if (need > double(budget))
       throw OverBudget(fmt::format("{}: declares {}x{} pixels; its {} wanted channels need {} decoded, over "
                                    "the memory budget of {} left for this frame",
                                            f.path, spec.width, spec.height, chans.size(), format_bytes(need),
                                            format_bytes(double(budget))));
-    if (budget) budget -= size_t(need);
+    budget -= size_t(need);
     std::vector<std::vector<float>*> planes;
     for (int c : chans)
       planes.push_back(&f.planes.emplace(spec.channelnames[c], std::vector<float>(size_t(f.width) * f.height)).first->second);
@@ -173,15 +190,22 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
   std::vector<std::string> wanted;
   for (const auto& [role, names] : map.names) wanted.insert(wanted.end(), names.begin(), names.end());
   std::vector<FileChannels> files;
+  size_t budget = max_bytes ? max_bytes : SIZE_MAX;
   for (const auto& p : paths) {
-    files.push_back(read_channels(p, wanted, max_bytes));
+    files.push_back(read_channels(p, wanted, budget));
     if (files.back().width != files.front().width || files.back().height != files.front().height)
       throw std::runtime_error(fmt::format("{} is {}x{} but {} is {}x{}: per-pass files must match in size",
                                            files.back().path, files.back().width, files.back().height,
                                            files.front().path, files.front().width, files.front().height));
+    if (!(files.back().window == files.front().window))
+      throw std::runtime_error(fmt::format("{} covers pixels {} but {} covers {}: per-pass files must cover the same "
+                                           "data window",
+                                           files.back().path, window_text(files.back().width, files.back().height, files.back().window),
+                                           files.front().path, window_text(files.front().width, files.front().height, files.front().window)));
   }
   GBuffer g;
   g.width = files.front().width, g.height = files.front().height;
+  g.window = files.front().window;
   std::vector<std::string> found;
   for (const auto& f : files) found.insert(found.end(), f.names.begin(), f.names.end());
   const std::string where = paths.size() == 1 ? paths[0].string() : fmt::format("{} (+{} files)", paths[0].string(), paths.size() - 1);
@@ -194,17 +218,25 @@ GBuffer read_gbuffer(const std::vector<std::filesystem::path>& paths, const Chan
       if (r.required) throw std::runtime_error(fmt::format("{}: the channel map has no {} channels", where, r.name));
       continue;
     }
+    auto find_plane = [&](const std::string& name) -> std::vector<float>* {
+      for (auto& f : files)
+        if (auto p = f.planes.find(name); p != f.planes.end()) return &p->second;
+      return nullptr;
+    };
+    const bool overridden = map.overridden.count(r.role) > 0;
+    // A preset's optional role is absent as a whole or present as a whole: one with only some of
+    // its channels is an error naming the missing one (never dropped without a word).
+    if (!r.required && !overridden &&
+        std::none_of(it->second.begin(), it->second.end(), [&](const std::string& n) { return find_plane(n); })) {
+      if (r.role == Role::Material)
+        g.warnings.push_back(fmt::format("{}: no material channel ({}): every pixel is shaded as material 1", where,
+                                         fmt::join(it->second, ", ")));
+      continue;
+    }
     std::vector<std::vector<float>> planes;
     for (const auto& name : it->second) {
-      std::vector<float>* plane = nullptr;
-      for (auto& f : files)
-        if (auto p = f.planes.find(name); p != f.planes.end()) {
-          plane = &p->second;
-          break;
-        }
+      std::vector<float>* plane = find_plane(name);
       if (!plane) {
-        const bool overridden = map.overridden.count(r.role) > 0;
-        if (!r.required && !overridden && planes.empty()) break;  // a preset's optional role that is absent: fine
         throw std::runtime_error(fmt::format("{}: channel {} (role {}{}) is missing; the map expects {}; found: {}",
                                              where, name, r.name, overridden ? ", from an override" : "",
                                              fmt::join(it->second, ", "), fmt::join(found, ", ")));

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "io/exr_image.h"
+
 extern "C" {
 #include "shared/model.h"
 }
@@ -50,7 +52,9 @@ void apply_channel_override(ChannelMap& map, const std::string& spec);
 // The planes of one frame, in float, one vector per role component; absent optional roles are empty.
 struct GBuffer {
   int width = 0, height = 0;
+  PixelWindow window;  // of every part and pass file (they must agree), kept in the output
   std::map<Role, std::vector<std::vector<float>>> planes;
+  std::vector<std::string> warnings;  // what the reader filled in (no material channel: id 1)
   bool has(Role r) const { return planes.count(r) > 0; }
   size_t pixels() const { return size_t(width) * height; }
   size_t bytes() const {  // of the decoded planes

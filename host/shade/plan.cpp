@@ -17,7 +17,9 @@ ProgramKey SurfaceKey::program(const std::string& source, const Defines& more) c
 
 std::vector<ModelGroup> model_groups(const std::map<int, Material>& materials) {
   std::vector<ModelGroup> out;
-  for (const auto& [id, m] : materials) {
+  for (const auto& entry : materials) {
+    const int id = entry.first;
+    const Material& m = entry.second;  // not a structured binding: clang 15 cannot capture one
     auto same = [&](const ModelGroup& grp) {
       const Material& f = materials.at(grp.ids.front());
       return f.ndf == m.ndf && f.masking == m.masking && f.fresnel == m.fresnel;

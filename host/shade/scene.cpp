@@ -60,9 +60,11 @@ struct Ctx {
   }
   // Rejects keys outside `known`, listing them: a misspelt field must not pass silently.
   void only(const json& j, const std::string& path, std::initializer_list<const char*> known) const {
-    for (const auto& [k, v] : j.items())
+    for (const auto& item : j.items()) {
+      const std::string& k = item.key();  // not a structured binding: clang 15 cannot capture one
       if (std::find_if(known.begin(), known.end(), [&](const char* s) { return k == s; }) == known.end())
         fail(path.empty() ? k : path + "." + k, fmt::format("unknown field; expected {}", fmt::join(known, ", ")));
+    }
   }
   // Coordinates and light powers stay finite in the float kernels.
   void in_range(double v, double lo, double hi, const std::string& path) const {
@@ -132,47 +134,60 @@ Light parse_light(const Ctx& c, const json& j, const std::string& path) {
   return l;
 }
 
-}  // namespace
-
-// JSON that means one thing: UTF-8 only (utf8_text), and no key twice in one object (nlohmann
-// would keep the last one silently).
-json parse_json_once(const std::string& raw, const std::string& name) {
-  const std::string text = utf8_text(raw, name);
+// Finds a key given twice in one object (nlohmann's DOM keeps the last silently). A SAX pass of
+// its own, not a parser callback: the callback parser scans an object's members for a discarded
+// one each time a member object ends, which made 65,535 materials a quadratic 76 s.
+struct DuplicateKeys : nlohmann::json_sax<json> {
   struct Open {
     bool array;
     std::string name;  // the key it is the value of ("" for an array's elements)
     std::set<std::string> keys;
   };
+  const std::string& file;
   std::vector<Open> open;
   std::string last_key;
-  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+  explicit DuplicateKeys(const std::string& f) : file(f) {}
+  bool start(bool array) {
     const bool in_array = !open.empty() && open.back().array;
-    switch (event) {
-    case json::parse_event_t::object_start:
-    case json::parse_event_t::array_start:
-      open.push_back({event == json::parse_event_t::array_start, in_array ? "" : last_key, {}});
-      break;
-    case json::parse_event_t::object_end:
-    case json::parse_event_t::array_end:
-      open.pop_back();
-      break;
-    case json::parse_event_t::key:
-      last_key = parsed.get<std::string>();
-      if (!open.back().keys.insert(last_key).second) {
-        std::string where;
-        for (size_t i = 1; i < open.size(); ++i)
-          if (!open[i].name.empty()) where += open[i].name + ".";
-        throw std::runtime_error(fmt::format("{}: {}{} appears twice; each key may be given once", name, where, last_key));
-      }
-      break;
-    default:
-      break;
+    open.push_back({array, in_array ? "" : last_key, {}});
+    return true;
+  }
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return start(false); }
+  bool start_array(std::size_t) override { return start(true); }
+  bool end_object() override { return open.pop_back(), true; }
+  bool end_array() override { return open.pop_back(), true; }
+  bool key(string_t& k) override {
+    last_key = k;
+    if (!open.back().keys.insert(k).second) {
+      std::string where;
+      for (size_t i = 1; i < open.size(); ++i)
+        if (!open[i].name.empty()) where += open[i].name + ".";
+      throw std::runtime_error(fmt::format("{}: {}{} appears twice; each key may be given once", file, where, k));
     }
     return true;
-  };
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file, e.what()));
+  }
+};
+
+}  // namespace
+
+// JSON that means one thing: UTF-8 only (utf8_text), and no key twice in one object.
+json parse_json_once(const std::string& raw, const std::string& name) {
+  const std::string text = utf8_text(raw, name);
+  DuplicateKeys check(name);
+  json::sax_parse(text, &check);
   try {
-    return json::parse(text, check);
-  } catch (const json::exception& e) {  // parse errors, and numbers beyond double (1e400)
+    return json::parse(text);
+  } catch (const json::exception& e) {  // numbers beyond double (1e400)
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", name, e.what()));
   }
 }
@@ -298,6 +313,10 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   return s;
 }
 
-Scene read_scene(const std::filesystem::path& path) { return parse_scene(read_text_file(path), path.string()); }
+Scene read_scene(const std::filesystem::path& path) {
+  Scene s = parse_scene(read_text_file(path), path.string());
+  s.source = path;
+  return s;
+}
 
 }  // namespace facet

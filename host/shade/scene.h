@@ -57,6 +57,7 @@ struct Scene {
   std::map<int, Material> materials;  // id >= 1
   ChannelMap channels = channel_preset("generic");
   std::string source_hash;            // FNV-1a of the file, for output metadata
+  std::filesystem::path source;       // the scene file (empty for a scene given as text)
   struct {                            // output defaults; command-line flags override them
     bool as_float = false, aov = false;
     std::string compression = "zip";

@@ -135,7 +135,9 @@ def eval(material, wi, wo, terms=False, precision="float", out=None, context=Non
     they differ). C-contiguous inputs of the kernels' precision are read in place; the results
     are views of channel-major storage (np.ascontiguousarray gives C order). out: an earlier
     result of the same shape and dtype (without terms) to write into, which saves allocating
-    and first touching new memory on repeated calls."""
+    and first touching new memory on repeated calls. The directions need not be unit vectors
+    (they are normalized, as the CLI normalizes its own); a zero or non-finite one raises
+    ValueError naming its element."""
     _facet.check_precision(str(precision))
     li, lead_i = _directions("wi", wi, check_finite=False)
     vo, lead_o = _directions("wo", wo, check_finite=False)
@@ -156,9 +158,16 @@ def eval(material, wi, wo, terms=False, precision="float", out=None, context=Non
     run = ctx.eval_f64 if kernel == _np.float64 else ctx.eval_f32
     planes, _, bad = run(_material(material), _np.ascontiguousarray(li, kernel), _np.ascontiguousarray(vo, kernel),
                          bool(terms), into)
-    if bad >= 0:  # the kernel flags rows with a NaN or an infinity
-        name, arr = ("wi", li) if not _np.all(_np.isfinite(li[bad])) else ("wo", vo)
-        raise _nonfinite(name, arr.reshape(lead_i + (3,)))
+    if bad >= 0:  # the kernel flags rows with a NaN or an infinity, or a direction of no length
+        for name, arr in (("wi", li), ("wo", vo)):
+            if not _np.all(_np.isfinite(arr[bad])):
+                raise _nonfinite(name, arr.reshape(lead_i + (3,)))
+        index = ", ".join(map(str, _np.unravel_index(bad, lead_i))) if lead_i else ""
+        for name, arr in (("wi", li), ("wo", vo)):
+            if not _np.any(arr[bad]):
+                raise ValueError(f"{name}: expected directions of nonzero length; {name}[{index}] is {arr[bad]}")
+        raise ValueError(f"wi, wo: wi[{index}] = {li[bad]} or wo[{index}] = {vo[bad]} is too short to normalize "
+                         "in the kernels' precision")
     if out is not None:
         return out
     planes = planes.astype(dtype, copy=False)

@@ -80,27 +80,28 @@ struct Context {
         size_t(out.shape(1)) != n || !(out.flags() & py::array::c_style))
       throw std::invalid_argument("out: expected channel-major storage of the result's shape and the kernels' dtype");
     if (n == 0) return py::make_tuple(out, 0.0, -1);
-    std::vector<unsigned char> nonfinite(n);
+    std::vector<unsigned char> status(n);
     EvalOptions o;
     o.precision = p;
     o.terms = terms;
     double seconds = 0;
     {
       py::gil_scoped_release nogil;
-      const DevicePairs pairs = DevicePairs::rows(session.rt, wi.data(), wo.data(), n, p, nonfinite.data());
+      const DevicePairs pairs = DevicePairs::rows(session.rt, wi.data(), wo.data(), n, p, status.data());
       const size_t bytes = size_t(planes) * n * sizeof(T);
       cl::Buffer buf(session.rt.context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, bytes, out.mutable_data());
       const Launched ev = evaluator.launch(rm, pairs, buf, o);
       // Mapping makes the device's writes visible in the host memory (a no-op on a CPU device).
-      for (const cl::Buffer* b : {static_cast<const cl::Buffer*>(&buf), &pairs.nonfinite}) {
+      for (const cl::Buffer* b : {static_cast<const cl::Buffer*>(&buf), &pairs.status}) {
         void* mapped = session.rt.queue.enqueueMapBuffer(*b, CL_FALSE, CL_MAP_READ, 0, b == &buf ? bytes : n);
         session.rt.queue.enqueueUnmapMemObject(*b, mapped);
       }
       session.rt.queue.finish();
       seconds = ev.seconds();
     }
-    const auto bad = std::find(nonfinite.begin(), nonfinite.end(), 1);
-    return py::make_tuple(out, seconds, bad == nonfinite.end() ? -1 : bad - nonfinite.begin());
+    // The first row the kernel flagged (kernels/eval.cl: a NaN or infinity, or a zero direction).
+    const auto bad = std::find_if(status.begin(), status.end(), [](unsigned char c) { return c != 0; });
+    return py::make_tuple(out, seconds, bad == status.end() ? -1 : bad - status.begin());
   }
 
   // bench/bench_python.py's baseline: the device time of the planes kernel (bench_eval's

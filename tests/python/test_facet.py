@@ -396,3 +396,24 @@ def test_check_returns_the_report(tmp_path):
         facet.check(model="nosuchmodel")
     with pytest.raises(ValueError, match=r"precision: 'half' is unknown"):
         facet.check(precision="half")
+
+
+def test_eval_normalizes_its_directions_as_the_cli():
+    """Directions need not be unit vectors: any positive scale gives the unit vector's value (as
+    the CLI normalizes), even where a float square would overflow or underflow; a zero direction
+    raises naming its element."""
+    m = facet.Material(ndf="ggx", alpha=0.4, fresnel="schlick")
+    rng = np.random.default_rng(5)
+    wi = rng.normal(size=(300, 3)).astype(np.float32)
+    wo = rng.normal(size=(300, 3)).astype(np.float32)
+    wi[:, 2], wo[:, 2] = np.abs(wi[:, 2]) + 0.1, np.abs(wo[:, 2]) + 0.1
+    ui = wi / np.linalg.norm(wi, axis=1, keepdims=True)
+    uo = wo / np.linalg.norm(wo, axis=1, keepdims=True)
+    unit = facet.eval(m, ui, uo)
+    for scale in (2.0, 1e30, 1e-30):
+        scaled = facet.eval(m, (wi * np.float32(scale)).astype(np.float32), wo)
+        assert np.all(np.isfinite(scaled)), scale
+        np.testing.assert_allclose(scaled, unit, rtol=2e-5, atol=0, err_msg=f"scale {scale}")
+    wi[7] = 0
+    with pytest.raises(ValueError, match=r"wi: expected directions of nonzero length; wi\[7\] is \[0\. 0\. 0\.\]"):
+        facet.eval(m, wi, wo)
