@@ -12,5 +12,6 @@ build/venv/bin/python -m pip install -q --upgrade pip
 build/venv/bin/python -m pip install -q ".[test,examples]" \
   --config-settings=cmake.define.FACET_PREBUILT_MODULE="$PWD/$module" \
   --config-settings=build-dir=build/python-wheel
-build/venv/bin/python -m pytest -q tests/python
+# The tests' PoCL cache (the default test preset's): the programs ctest built are not built again.
+POCL_CACHE_DIR="$PWD/build/pocl-test-cache" build/venv/bin/python -m pytest -q tests/python
 build/venv/bin/python examples/fit_ggx_to_beckmann.py --out build/fit_ggx_to_beckmann.png

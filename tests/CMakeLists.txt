@@ -26,7 +26,8 @@ function(facet_test name)
   target_link_libraries(${name} PRIVATE facet_test_support)
   target_compile_definitions(${name} PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
                                              FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                             FACET_GUARD_CACHE="${CMAKE_BINARY_DIR}/pocl-guard-cache")
+                                             FACET_GUARD_CACHE="${CMAKE_BINARY_DIR}/guard-cache"
+                                             FACET_TEST_POCL_CACHE="${CMAKE_BINARY_DIR}/pocl-test-cache")
   # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds. The timeout
   # is for a hung test, not a time limit. Extra arguments are more test properties.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ARGN})

@@ -17,6 +17,7 @@
 
 #include "io/exr_image.h"
 #include "support/cli_run.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -31,12 +32,7 @@ std::string fmt_frame(int f) {
   return buf;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("facet-batch-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return facet::test::fresh_dir("batch", name); }
 
 // A copy of the Blender G-buffer with some channel values replaced.
 void write_modified(const fs::path& path, const std::function<void(Image&)>& edit) {

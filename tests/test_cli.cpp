@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,19 +15,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "integrate/integrator.h"
 #include "io/exr_image.h"
 #include "support/cli_run.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace facet::test {
 namespace {
 
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("facet-cli-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return group_dir("cli-test"); }
 
 // An error run: exit status 1 and each of the messages in its output. In this process
 // (facet_here): the binary's own error path is the same code, and the first error of each
@@ -251,13 +251,21 @@ TEST(Cli, IntegrateReportParses) {
   const fs::path dir = temp_dir() / "report";
   // The generic program: the report's structure is what is checked here, and its 20 estimator
   // variants specialized would be as many builds (Integrate.SpecializedMatchesGeneric checks those).
-  const CliRun r = facet("integrate albedo --generic --report " + dir.string());
+  // --samples caps the sweep (the default 2^22 takes ~30 s of CPU here): 256 … 65536 samples for
+  // each Monte Carlo and RQMC estimator, rules of 4² … 256² nodes for the quadrature.
+  const CliRun r = facet("integrate albedo --generic --samples 65536 --report " + dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream in(dir / "report.json");
   const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["max_samples"], 65536);
   ASSERT_FALSE(j["error_vs_time"].empty());
   const auto& evt = j["error_vs_time"][0];
-  EXPECT_GT(evt["runs"].size(), 50u);
+  std::map<std::string, std::set<size_t>> counts;
+  for (const auto& run : evt["runs"]) counts[run["estimator"].get<std::string>()].insert(run["samples"].get<size_t>());
+  EXPECT_EQ(counts.size(), all_estimators().size());
+  std::set<size_t> rule, points = {256, 1024, 4096, 16384, 65536};
+  for (size_t q = 4; q <= 256; q *= 2) rule.insert(q * q + (q / 2) * (q / 2));  // the rule and its half, for |Q_n − Q_n/2|
+  for (const auto& [name, n] : counts) EXPECT_EQ(n, name == "quadrature" ? rule : points) << name;
   for (const char* t : {"1e-02", "1e-04", "1e-06"}) EXPECT_TRUE(evt["winner"].contains(t));
   for (const auto& n : j["energy"]["normalization"]) EXPECT_TRUE(n["pass"].get<bool>()) << n.dump();
   for (const auto& f : j["energy"]["furnace"]) EXPECT_TRUE(f["pass"].get<bool>()) << f.dump();
@@ -266,6 +274,12 @@ TEST(Cli, IntegrateReportParses) {
   const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   EXPECT_NE(page.find("<svg"), std::string::npos);
   EXPECT_NE(page.find("</html>"), std::string::npos);
+}
+
+TEST(Cli, IntegrateReportRefusesFlagsItWouldIgnore) {
+  for (const char* f : {"--method mc-ndf", "--theta 30", "--tol 1e-4", "--output x"})
+    expect_error(fmt::format("integrate albedo --report {} {}", (temp_dir() / "refused").string(), f),
+                 std::string(f).substr(0, std::string(f).find(' ')) + " is not used with --report");
 }
 
 TEST(Cli, EvalCompensateAddsEnergy) {

@@ -21,6 +21,7 @@
 #include "shade/shader.h"
 #include "support/device.h"
 #include "support/shade_reference.h"
+#include "support/temp_dir.h"
 
 namespace facet::test {
 namespace {
@@ -441,8 +442,7 @@ TEST(ShadeGBuffer, MissingChannelListsWhatWasFound) {
 // channel), over a data window at (x, y) in a display window of display_w x display_h.
 std::filesystem::path write_small_gbuffer(const std::string& name, const std::vector<std::string>& channels,
                                           PixelWindow window = {}) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("facet-shade-gbuffer-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
+  const std::filesystem::path d = group_dir("shade-gbuffer");
   Image img;
   img.width = 4, img.height = 2, img.channels = channels, img.window = window;
   for (int i = 0; i < img.width * img.height; ++i)

@@ -8,10 +8,10 @@
 // for a one-model scene of every NDF and a scene that mixes them; eval's rows layout (the Python
 // package's) without terms (FACET_VECTORIZATION_FULL: with terms too). Only PoCL is checked.
 // FACET_VECTORIZATION_LIST=FILE appends the scalar variants to FILE in the list's format.
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,36 +31,37 @@
 #include "io/exr_image.h"
 #include "shade/shader.h"
 #include "support/device.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace facet::test {
 namespace {
 
-// The guard's own PoCL caches, kept between runs (build/pocl-guard-cache/<test>), in which PoCL
-// leaves what its kernel compiler made of each kernel (parallel.bc: the work-group function after
-// it built the work-item loop). A warm run builds nothing and reads the IR kept there; PoCL stamps
-// a program's last_accessed file at each build and each cache hit, which tells a probe the
-// programs it used. One folder per test, taken before the process's first OpenCL call
-// (pocl_x86), so that the tests run side by side without stamping each other's programs.
-fs::path& cache_dir() {
-  static fs::path dir;
+// The tests' PoCL cache, build/pocl-test-cache, which `ctest --preset default` gives every test
+// with POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: PoCL leaves there what its kernel compiler made of
+// each kernel (parallel.bc: the work-group function after it built the work-item loop). A program
+// that a functional test built is not built again here, and a warm run builds nothing and reads
+// the IR kept there. Run on its own, the guard takes the same cache, before its first OpenCL call.
+const fs::path& cache_dir() {
+  static const fs::path dir = [] {
+    if (!std::getenv("POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES") || !std::getenv("POCL_CACHE_DIR")) {
+      setenv("POCL_CACHE_DIR", FACET_TEST_POCL_CACHE, 1);
+      setenv("POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES", "1", 1);
+    }
+    fs::create_directories(std::getenv("POCL_CACHE_DIR"));
+    return fs::canonical(std::getenv("POCL_CACHE_DIR"));
+  }();
   return dir;
 }
 
-void use_guard_cache() {
-  if (!cache_dir().empty()) return;  // later tests of one process share the first one's
-  const fs::path dir = fs::path(FACET_GUARD_CACHE) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  setenv("POCL_CACHE_DIR", dir.c_str(), 1);
-  setenv("POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES", "1", 1);
-  cache_dir() = dir;
-  // The compiler's scratch files that PoCL leaves beside the programs: not kept.
-  std::atexit([] {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(cache_dir(), ec))
-      if (e.path().filename().string().rfind("tempfile_", 0) == 0) fs::remove(e.path(), ec);
-  });
+// The compiler's scratch files that PoCL leaves in the cache's top folder when told to keep its
+// files: removed once they are an hour old, when no build of this run can be using them.
+void remove_old_scratch_files() {
+  std::error_code ec;
+  const auto hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  for (const auto& e : fs::directory_iterator(cache_dir(), ec))
+    if (e.path().filename().string().rfind("tempfile_", 0) == 0 && e.last_write_time(ec) < hour_ago) fs::remove(e.path(), ec);
 }
 
 // Variants that stay scalar today, with the reason; the list may only shrink (docs/pocl.md).
@@ -118,58 +119,53 @@ Outcome read_ir(const fs::path& bc) {
   return o;
 }
 
-// Runs `build`, then reads the work-group functions of every program it used (built or taken
-// from the cache): each kernel's, at every local size PoCL compiled it for.
+// The kernel builds this process has run, read from /proc/self/maps: PoCL loads each kernel's
+// work-group function from <cache>/<program>/<kernel>/<local size>/<kernel>.so, built or found in
+// the cache, and keeps it loaded, so the map names exactly the builds a probe used, whatever
+// other processes do in the same cache at the same time.
+std::set<fs::path> loaded_kernel_builds() {
+  std::ifstream maps("/proc/self/maps");
+  std::set<fs::path> out;
+  const std::string root = cache_dir().string() + "/";
+  for (std::string line; std::getline(maps, line);) {
+    const size_t at = line.find(root);
+    if (at == std::string::npos) continue;
+    const fs::path so = line.substr(at);
+    if (so.extension() == ".so") out.insert(so.parent_path());
+  }
+  return out;
+}
+
+// Runs `build`, then reads the work-group functions it loaded: each kernel's, at every local size
+// PoCL compiled it for.
 class Probe {
  public:
   template <typename F>
   std::map<std::string, Outcome> run(F build) {
-    stamps();  // before the first build of the process: what the cache held
+    const std::set<fs::path> before = loaded_kernel_builds();
     build();
     std::map<std::string, Outcome> out;
-    for (const fs::path& program : programs()) {
-      const auto stamp = fs::last_write_time(program / "last_accessed");
-      auto [it, fresh] = stamps().emplace(program, stamp);
-      if (!fresh && it->second == stamp) continue;  // not used by this probe
-      it->second = stamp;
-      for (const auto& kernel : fs::directory_iterator(program)) {
-        const std::string name = kernel.path().filename().string();
-        if (!kernel.is_directory() || name == "facet_reduce" || name == "facet_sample") continue;  // reductions, the χ² helper
-        for (const auto& size : fs::directory_iterator(kernel.path())) {
-          const fs::path bc = size.path() / "parallel.bc";
-          Outcome o = fs::exists(bc) ? read_ir(bc)
-                                     : Outcome{false, fmt::format("no parallel.bc in {} (remove the guard's cache)", size.path().string())};
-          if (!out.count(name) || !o.vectorized) out[name] = o;  // the worst of its local sizes
-        }
-      }
+    for (const fs::path& dir : loaded_kernel_builds()) {
+      if (before.count(dir)) continue;  // an earlier probe's
+      const std::string name = dir.parent_path().filename().string();
+      if (name == "facet_reduce" || name == "facet_sample") continue;  // reductions, the χ² helper
+      const fs::path bc = dir / "parallel.bc";
+      Outcome o = fs::exists(bc) ? read_ir(bc)
+                                 : Outcome{false, fmt::format("no parallel.bc in {} (built without "
+                                                              "POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: remove it)",
+                                                              dir.string())};
+      if (!out.count(name) || !o.vectorized) out[name] = o;  // the worst of its local sizes
     }
+    EXPECT_FALSE(out.empty()) << "no kernel build of this probe was found in /proc/self/maps under " << cache_dir();
     return out;
-  }
-
- private:
-  // The programs in the cache: <2 letters>/<hash>/ with a last_accessed file.
-  static std::vector<fs::path> programs() {
-    std::vector<fs::path> out;
-    for (const auto& a : fs::directory_iterator(cache_dir()))
-      if (a.is_directory())
-        for (const auto& b : fs::directory_iterator(a.path()))
-          if (fs::exists(b.path() / "last_accessed")) out.push_back(b.path());
-    return out;
-  }
-  static std::map<fs::path, fs::file_time_type>& stamps() {
-    static std::map<fs::path, fs::file_time_type> s = [] {
-      std::map<fs::path, fs::file_time_type> m;
-      for (const fs::path& p : programs()) m[p] = fs::last_write_time(p / "last_accessed");
-      return m;
-    }();
-    return s;
   }
 };
 
 bool full() { return std::getenv("FACET_VECTORIZATION_FULL") != nullptr; }
 
 bool pocl_x86() {
-  use_guard_cache();
+  static const bool once = (cache_dir(), std::atexit(remove_old_scratch_files), true);
+  (void)once;
   return runtime().info.platform_name.find("Portable Computing Language") != std::string::npos &&
          std::system("llvm-dis-15 --version >/dev/null 2>&1") == 0;
 }
@@ -452,7 +448,7 @@ TEST(Vectorization, EnvironmentShadeKernels) {
   Guard guard;
   Shader shader(runtime(), programs());
   const GBuffer g = small_gbuffer();
-  const fs::path map = fs::temp_directory_path() / ("facet-vec-env-" + std::to_string(::getpid()) + ".exr");
+  const fs::path map = group_dir("vectorization") / "env.exr";
   write_probe_map(map, 16);
   ShadeOptions o;
   o.env.spp = 2;
@@ -477,12 +473,14 @@ void check_prefiltered(int part) {
   Guard guard;
   Shader shader(runtime(), programs());
   const GBuffer g = small_gbuffer();
-  // The precomputation's disk cache beside the guard's PoCL cache, and its map there, kept between
-  // runs as they are: the cache's files are keyed by the kernels' sources (a change builds and
+  // The precomputation's disk cache and its map in build/guard-cache, kept between runs as they
+  // are: the cache's files are keyed by the kernels' sources (a change builds and
   // probes them again), and its albedo tables' integration programs are those that
   // IntegrateKernelsAlbedoOfOtherNdfs checks.
-  setenv("FACET_CACHE_DIR", (cache_dir() / "facet-cache").c_str(), 1);
-  const fs::path map = cache_dir() / "probe-map-64.exr";
+  const fs::path dir = FACET_GUARD_CACHE;
+  fs::create_directories(dir);
+  setenv("FACET_CACHE_DIR", (dir / "facet-cache").c_str(), 1);
+  const fs::path map = dir / "probe-map-64.exr";
   if (!fs::exists(map)) write_probe_map(map, 64);
   ShadeOptions o;
   o.env.method = EnvMethod::Prefiltered;
@@ -505,7 +503,7 @@ void check_compensated(int part) {
   Guard guard;
   Shader shader(runtime(), programs());
   const GBuffer g = small_gbuffer();
-  const fs::path map = fs::temp_directory_path() / fmt::format("facet-vec-kc-{}-{}.exr", ::getpid(), part);
+  const fs::path map = group_dir("vectorization") / fmt::format("kc-{}.exr", part);
   write_probe_map(map, 16);
   ShadeOptions o;
   o.env.spp = 2;

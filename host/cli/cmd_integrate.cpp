@@ -68,7 +68,9 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
                   "table: centers (μ, r at cell centres, default) or end-points (i/(n − 1), clamped to 1e-4, "
                   "the layout of Cycles' table_ggx_E)");
   cmd->add_option("--output,-o", a->output, "table: write PREFIX.exr and PREFIX.csv");
-  cmd->add_option("--report", a->report, "Write an integration report (report.json, report.html) to this folder");
+  cmd->add_option("--report", a->report,
+                  "Write an integration report (report.json, report.html) to this folder; --samples caps its "
+                  "error-against-time sweep (default 4194304)");
   cmd->add_option("--precision", a->precision, "float (default) or double");
   cmd->add_flag("--generic", a->generic, "Use the generic kernel instead of a specialized one");
   cmd->add_flag("--compensate", a->compensate, "Add the Kulla-Conty multiple-scattering lobe, from facet's own table");
@@ -101,7 +103,13 @@ void register_integrate(CLI::App& app, GlobalOptions& global) {
     r.mu_size = int(a->mu_size), r.alpha_size = int(a->alpha_size), r.table_nodes = nodes;
     if (a->compensate) add_compensation(r.material, in, r.effort.options);
     if (!a->report.empty()) {
-      fmt::print("{}", write_integration_report(a->report, r.material, in, r.effort.options, a->json));
+      // The report runs every estimator on its own integrals: these flags would be ignored.
+      for (const char* f : {"--method", "--theta", "--tol", "--output", "--mu-size", "--alpha-size", "--nodes"})
+        if (cmd->count(f))
+          throw std::invalid_argument(fmt::format("{} is not used with --report, which runs every estimator on "
+                                                  "its own integrals (--samples caps its sweep)", f));
+      const size_t cap = cmd->count("--samples") ? r.effort.samples : kReportMaxSamples;
+      fmt::print("{}", write_integration_report(a->report, r.material, in, r.effort.options, cap, a->json));
       return;
     }
     if (!a->output.empty()) check_output_prefix(a->output);  // before the work, not after

@@ -20,12 +20,15 @@ namespace {
 
 const double kTargets[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
 
-std::vector<size_t> sample_counts(const Estimator& e) {
+// The sweep's sample counts, up to max: quadrature rules of 4² to 512² nodes, Monte Carlo and RQMC
+// from 256 by factors of 4; a cap below an estimator's first count gives that cap alone.
+std::vector<size_t> sample_counts(const Estimator& e, size_t max) {
   std::vector<size_t> n;
   if (e.points == FACET_POINTS_GAUSS_LEGENDRE)
-    for (size_t q = 4; q <= 512; q *= 2) n.push_back(q * q);
+    for (size_t q = 4; q <= 512 && q * q <= max; q *= 2) n.push_back(q * q);
   else
-    for (size_t s = 256; s <= (size_t(1) << 22); s *= 4) n.push_back(s);
+    for (size_t s = 256; s <= max; s *= 4) n.push_back(s);
+  if (n.empty()) n.push_back(max);
   return n;
 }
 
@@ -36,7 +39,7 @@ struct Section {
 
 // Error against run time for one integral: every estimator over its sample counts.
 Section error_vs_time(Integrator& in, const Integral& what, const std::string& label, double reference,
-                      const IntegrateOptions& o) {
+                      const IntegrateOptions& o, size_t max_samples) {
   Section s;
   std::vector<Series> err_series, est_series;
   nlohmann::json runs = nlohmann::json::array(), time_to = nlohmann::json::object();
@@ -44,7 +47,7 @@ Section error_vs_time(Integrator& in, const Integral& what, const std::string& l
   for (const Estimator& e : all_estimators()) {
     Series se{e.name(), {}, {}}, ee{e.name(), {}, {}};
     std::map<double, double> first_time;
-    for (size_t n : sample_counts(e)) {
+    for (size_t n : sample_counts(e, max_samples)) {
       const Estimate r = in.run(what, e, n, o);
       const double err = std::abs(r.value[0] - reference);
       runs.push_back({{"estimator", e.name()}, {"samples", r.samples}, {"seconds", r.seconds}, {"value", r.value[0]},
@@ -224,22 +227,22 @@ Section stiff(Integrator& in, const IntegrateOptions& o, size_t budget) {
 }  // namespace
 
 std::string write_integration_report(const std::string& dir, const Material& m, Integrator& in,
-                                     const IntegrateOptions& o, bool json) {
+                                     const IntegrateOptions& o, size_t max_samples, bool json) {
   std::filesystem::create_directories(dir);
   const Material base = m;
   std::vector<Section> evt;
   const glm::dvec3 o60 = outgoing(60);
   evt.push_back(error_vs_time(in, {FACET_QUANTITY_ALBEDO, base, o60}, "albedo E(60°) of " + model_label(base),
-                              ref::integrate_albedo(base, o60).value, o));
+                              ref::integrate_albedo(base, o60).value, o, max_samples));
   if (!FACET_NDF_IS_LOBE(base.ndf))
     evt.push_back(error_vs_time(in, {FACET_QUANTITY_NDF, base, {0, 0, 1}}, "∫D(n·m)dω of " + model_label(base),
-                                ref::integrate_ndf(base).value, o));
+                                ref::integrate_ndf(base).value, o, max_samples));
   IntegrateOptions generic = o;
   generic.specialized = false;  // many models, one program
   const Section en = energy(in, generic), st = stiff(in, generic, 1 << 16);
 
-  nlohmann::json rep{{"model", model_label(base)}, {"error_vs_time", nlohmann::json::array()}, {"energy", en.json},
-                     {"stiff", st.json}};
+  nlohmann::json rep{{"model", model_label(base)}, {"max_samples", max_samples},
+                     {"error_vs_time", nlohmann::json::array()}, {"energy", en.json}, {"stiff", st.json}};
   std::string html =
       html_head("facet integration report") +
       "<h1>facet integration report</h1><p>Model: " + html_escape(model_label(base)) +
