@@ -112,7 +112,9 @@ add_library(facet_core STATIC
   host/core/parse.cpp
   host/io/atomic_file.cpp
   host/io/csv_pairs.cpp
+  host/io/exr_header.cpp
   host/io/exr_image.cpp
+  host/io/image_input.cpp
   host/io/text_file.cpp
   ${FACET_EMBEDDED})
 target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
@@ -125,7 +127,7 @@ if(FACET_BUILD_PYTHON)
 endif()
 # A unity build (CMAKE_UNITY_BUILD, on in the default preset) compiles one file per host/ folder,
 # which halves the build: the headers of nlohmann-json, Boost and CL are read once per folder.
-# The three files that include OpenImageIO's headers stay apart, so that a test that does not
+# The four files that include OpenImageIO's headers stay apart, so that a test that does not
 # read or write images does not pull them from the archive, and with them OpenImageIO's few
 # hundred shared libraries (about 0.5 s to start each test process).
 set_target_properties(facet_core PROPERTIES UNITY_BUILD_MODE GROUP)
@@ -135,8 +137,8 @@ foreach(src IN LISTS facet_core_sources)
     set_source_files_properties(${src} PROPERTIES UNITY_GROUP ${CMAKE_MATCH_1})
   endif()
 endforeach()
-set_source_files_properties(host/environment/map.cpp host/io/exr_image.cpp host/shade/gbuffer.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(host/environment/map.cpp host/io/exr_image.cpp host/io/image_input.cpp
+                            host/shade/gbuffer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # --- CLI: build/facet ------------------------------------------------------------------------------
 if(FACET_BUILD_CLI)
@@ -153,7 +155,9 @@ add_library(facet_cli STATIC
   host/cli/cmd_demo.cpp
   host/cli/cmd_check.cpp)
 target_link_libraries(facet_cli PUBLIC facet_core CLI11::CLI11)
-target_compile_options(facet_cli PRIVATE -Wall -Wextra)
+# The front end at -O1 in a release build: it parses flags and hands them to facet_core (which
+# keeps -O3); CLI11's templates at -O3 took 70 s of the build's CPU, at -O1 50.
+target_compile_options(facet_cli PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O1>)
 add_executable(facet host/cli/main.cpp)
 target_link_libraries(facet PRIVATE facet_cli)
 set_target_properties(facet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

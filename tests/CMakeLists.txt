@@ -21,40 +21,55 @@ set_target_properties(facet_test_support PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(facet_test_support PUBLIC "-Wl,$<TARGET_LINKER_FILE:fmt::fmt>" facet_cli facet_core GTest::gtest
                       GTest::gtest_main)
 
+# One precompiled header for every test file: GoogleTest, the OpenCL C++ bindings, nlohmann-json,
+# fmt and the standard library are most of what each of them parses.
+set(FACET_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <fmt/format.h> [["cl/opencl.h"]] <algorithm> <cmath>
+    <filesystem> <fstream> <map> <string> <vector>)
 function(facet_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE facet_test_support)
+  if(NOT TARGET facet_test_pch_owner)
+    add_custom_target(facet_test_pch_owner)  # marks the first test as the header's owner
+    set_property(GLOBAL PROPERTY FACET_TEST_PCH_FROM ${name})
+    target_precompile_headers(${name} PRIVATE ${FACET_TEST_PCH})
+  else()
+    get_property(from GLOBAL PROPERTY FACET_TEST_PCH_FROM)
+    target_precompile_headers(${name} REUSE_FROM ${from})
+  endif()
   target_compile_definitions(${name} PRIVATE FACET_BINARY="$<TARGET_FILE:facet>"
                                              FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FACET_GUARD_CACHE="${CMAKE_BINARY_DIR}/guard-cache"
                                              FACET_TEST_POCL_CACHE="${CMAKE_BINARY_DIR}/pocl-test-cache")
   # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds. The timeout
-  # is for a hung test, not a time limit. Extra arguments are more test properties.
+  # is for a hung test, not a time limit. Extra arguments are more test properties: COST for the
+  # suites whose tests take a minute on a cold PoCL cache, which ctest then starts first (it orders
+  # by its own timings once it has them; a fresh clone has none, and its slowest tests would
+  # otherwise start last and run alone).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ARGN})
 endfunction()
 
 facet_test(test_kernel_vs_reference)
-facet_test(test_truth)
+facet_test(test_truth COST 15)
 facet_test(test_closed_forms)
 facet_test(test_properties)
-facet_test(test_specialization)
+facet_test(test_specialization COST 15)
 facet_test(test_gaussian_c)
 facet_test(test_slice)
-facet_test(test_integrate)
-facet_test(test_tolerance)
-facet_test(test_vectorization)
+facet_test(test_integrate COST 40)
+facet_test(test_tolerance COST 30)
+facet_test(test_vectorization COST 50)
 facet_test(test_callfree)
 facet_test(test_samplers)
 facet_test(test_shade)
-facet_test(test_shade_models)
-facet_test(test_shade_env)
-facet_test(test_shade_prefiltered)
+facet_test(test_shade_models COST 20)
+facet_test(test_shade_env COST 40)
+facet_test(test_shade_prefiltered COST 50)
 add_dependencies(test_shade_prefiltered facet)
 facet_test(test_batch)
 add_dependencies(test_batch facet)
 facet_test(test_batch_safety)
 add_dependencies(test_batch_safety facet)
-facet_test(test_stability)
+facet_test(test_stability COST 40)
 facet_test(test_cli)
 facet_test(test_parsers)
 facet_test(test_outputs)
@@ -65,7 +80,7 @@ add_dependencies(test_cli facet)
 # with the reason, where Slurm cannot run).
 add_test(NAME Slurm.ArrayJob COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:facet>
                                      ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set_tests_properties(Slurm.ArrayJob PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(Slurm.ArrayJob PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 COST 60)  # waits, mostly: start it early
 
 # facet shade onto a full tmpfs (exit 77 = skipped, with the reason, where none can be mounted).
 add_test(NAME Batch.NoSpaceLeft COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_space.sh $<TARGET_FILE:facet>

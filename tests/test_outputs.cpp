@@ -25,6 +25,7 @@
 #include "environment/cache.h"
 #include "environment/map.h"
 #include "io/atomic_file.h"
+#include "io/exr_header.h"
 #include "io/exr_image.h"
 #include "shade/scene.h"
 #include "support/temp_dir.h"
@@ -179,6 +180,68 @@ TEST(Outputs, TheDataAndDisplayWindowsAreWrittenBack) {
   const Image back = read_exr(d / "w.exr");
   EXPECT_TRUE(back.window == img.window);
   EXPECT_EQ(back.width, 3);
+}
+
+// The fuzzer's find: a 90-byte file whose string attribute declares 1.85 GB took 2.2 GB inside
+// OpenEXR before it failed. Refused by the header walk, naming the attribute, before OpenEXR.
+TEST(Inputs, AnExrHeaderThatDeclaresMoreThanTheFileHoldsIsRefused) {
+  const fs::path hostile = fs::path(FACET_TEST_DATA) / "hostile/attribute_of_1.8GB.exr";
+  EXPECT_NE(exr_header_problem(hostile).find("declares 1853383982 bytes where 53 remain"), std::string::npos)
+      << exr_header_problem(hostile);
+  try {
+    read_exr(hostile);
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("attribute_of_1.8GB.exr: cannot read: header attribute"), std::string::npos)
+        << e.what();
+  }
+  // A data window of 2^30 scanlines in a 400-byte file: an offset table of 8 GB.
+  const fs::path d = fresh_dir("outputs", "header");
+  Image img;
+  img.width = 4, img.height = 2, img.channels = {"R"}, img.pixels.assign(8, 1.0f);
+  write_exr(d / "small.exr", img, {false, "none"});
+  std::string bytes = slurp(d / "small.exr");
+  const std::string key("dataWindow\0box2i\0", 17);
+  const size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const int32_t y_max = 1 << 30;
+  std::memcpy(&bytes[at + key.size() + 4 + 12], &y_max, 4);  // after the size: xMin, yMin, xMax, yMax
+  std::ofstream(d / "tall.exr", std::ios::binary) << bytes;
+  EXPECT_NE(exr_header_problem(d / "tall.exr").find("declare at least 1073741825 chunks"), std::string::npos)
+      << exr_header_problem(d / "tall.exr");
+}
+
+// Every EXR the tests read, facet's own outputs in each compression, a tiled and a multi-part
+// file: none is refused.
+TEST(Inputs, TheHeaderWalkPassesWholeFiles) {
+  for (const auto& e : fs::recursive_directory_iterator(FACET_TEST_DATA))
+    if (e.path().extension() == ".exr" && e.path().parent_path().filename() != "hostile")
+      EXPECT_EQ(exr_header_problem(e.path()), "") << e.path();
+  const fs::path d = fresh_dir("outputs", "whole");
+  Image img;
+  img.width = 37, img.height = 29, img.channels = {"R", "G", "B"};
+  for (int i = 0; i < 37 * 29 * 3; ++i) img.pixels.push_back(float(i % 13));
+  for (const char* c : {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}) {
+    write_exr(d / fmt::format("{}.exr", c), img, {true, c});
+    EXPECT_EQ(exr_header_problem(d / fmt::format("{}.exr", c)), "") << c;
+  }
+  OIIO::ImageSpec tiled(37, 29, 3, OIIO::TypeDesc::FLOAT);
+  tiled.tile_width = tiled.tile_height = 16;
+  auto out = OIIO::ImageOutput::create("exr");
+  ASSERT_TRUE(out->open((d / "tiled.exr").string(), tiled) && out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()) &&
+              out->close());
+  EXPECT_EQ(exr_header_problem(d / "tiled.exr"), "");
+  OIIO::ImageSpec parts[2] = {OIIO::ImageSpec(37, 29, 3, OIIO::TypeDesc::FLOAT), OIIO::ImageSpec(37, 29, 3, OIIO::TypeDesc::FLOAT)};
+  parts[0].attribute("name", "a"), parts[1].attribute("name", "b");
+  out = OIIO::ImageOutput::create("exr");
+  ASSERT_TRUE(out->open((d / "parts.exr").string(), 2, parts));
+  for (int k = 0; k < 2; ++k) {
+    if (k) ASSERT_TRUE(out->open((d / "parts.exr").string(), parts[k], OIIO::ImageOutput::AppendSubimage));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data()));
+  }
+  ASSERT_TRUE(out->close());
+  EXPECT_EQ(exr_header_problem(d / "parts.exr"), "");
+  EXPECT_EQ(read_exr(d / "parts.exr").width, 37);
 }
 
 class CacheDir : public ::testing::Test {

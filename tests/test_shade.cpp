@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "batch/frame_report.h"
 #include "core/field_error.h"
 #include "io/exr_image.h"
 #include "shade/shader.h"
@@ -515,6 +516,28 @@ TEST(ShadePixels, FractionalMaterialIdsAreUnknown) {
     const std::map<std::string, size_t> want = {{"0.99999", 1}, {"1.5", 1}, {"1.9999", 1}};
     EXPECT_EQ(r.unknown_ids, want) << (specialized ? "specialized" : "generic");
   }
+}
+
+// Inputs in range can still overflow float: a point light of 1e30 W/sr a millimetre above a
+// mirror-like pixel. The pixel's Inf is kept (the output says what was computed) but counted and
+// said in the frame's message; the pixel beside it, far from the light, is finite.
+TEST(ShadePixels, NonFiniteResultsAreCountedAndSaid) {
+  GBuffer g;
+  g.width = 2, g.height = 1;
+  g.planes = {{Role::Normal, {{0, 0}, {0, 0}, {1, 1}}}, {Role::Position, {{0, 1e6f}, {0, 0}, {0, 0}}},
+              {Role::Material, {{1, 1}}}};
+  const Scene scene = parse_scene(R"({"camera": {"position": [0, 0, 10]},
+      "lights": [{"type": "point", "position": [0, 0, 0.001], "intensity": 1e30}],
+      "materials": {"1": {"ndf": "ggx", "alpha": 0.001}}})",
+                                  "overflow.json");
+  Shader shader(runtime(), programs());
+  const ShadeResult r = shader.shade(scene, g);
+  EXPECT_EQ(r.counts[FACET_STATUS_OK], 2u);
+  EXPECT_FALSE(std::isfinite(r.rgba[0]));
+  EXPECT_TRUE(std::isfinite(r.rgba[1]));
+  EXPECT_EQ(r.nonfinite, 1u);
+  EXPECT_NE(pixel_warning(summarize(r)).find("1 shaded pixels came out NaN or infinite"), std::string::npos)
+      << pixel_warning(summarize(r));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ namespace facet {
 FrameSummary summarize(const ShadeResult& r) {
   FrameSummary s;
   s.kernel = r.variant, s.seconds = r.seconds, s.pixels = r.counts, s.unknown_ids = r.unknown_ids;
+  s.nonfinite = r.nonfinite;
   if (!r.environment) return s;
   const EnvironmentResult& env = *r.environment;
   EnvironmentSummary e;
@@ -65,6 +66,8 @@ std::string pixel_warning(const FrameSummary& f) {
   std::string msg;
   auto add = [&](const std::string& part) { msg += (msg.empty() ? "" : "; ") + part; };
   if (!parts.empty()) add(fmt::format("pixels left transparent: {}", fmt::join(parts, "; ")));
+  if (f.nonfinite)
+    add(fmt::format("{} shaded pixels came out NaN or infinite (a light or map beyond float's range?)", f.nonfinite));
   if (f.clamped) add(fmt::format("{} pixels beyond half's range written as ±{:g} (a float output keeps them)", f.clamped, kHalfMax));
   if (const auto& e = f.environment) {
     if (e->texels_nonfinite || e->texels_negative)

@@ -24,14 +24,14 @@ struct EnvironmentSummary {
 };
 
 // A shaded frame in numbers: the variant that shaded it, its device time, its pixels per status
-// (ShadeResult::counts), the unknown material ids, the pixels clamped to half's range when
-// written as half, its environment.
+// (ShadeResult::counts), the unknown material ids, the shaded pixels that came out NaN or
+// infinite, the pixels clamped to half's range when written as half, its environment.
 struct FrameSummary {
   std::string kernel;
   double seconds = 0;
   std::array<size_t, FACET_STATUS_COUNT> pixels{};
   std::map<std::string, size_t> unknown_ids;
-  size_t clamped = 0;
+  size_t nonfinite = 0, clamped = 0;
   std::optional<EnvironmentSummary> environment;
 };
 FrameSummary summarize(const ShadeResult& r);

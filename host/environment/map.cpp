@@ -15,6 +15,7 @@
 #include "core/hash.h"
 #include "core/luminance.h"
 #include "core/memory.h"
+#include "io/image_input.h"
 
 namespace facet {
 
@@ -111,8 +112,12 @@ EnvironmentMap load_environment(const EnvironmentSpec& spec, size_t max_bytes) {
   env.path = spec.map.string();
   env.rotation_deg = spec.rotation_deg;
   environment_key(spec);  // the file exists
-  auto in = OIIO::ImageInput::open(env.path);
-  if (!in) throw std::runtime_error(fmt::format("environment.map: {}: cannot read: {}", env.path, OIIO::geterror()));
+  std::unique_ptr<OIIO::ImageInput> in;
+  try {
+    in = open_image(env.path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(fmt::format("environment.map: {}", e.what()));
+  }
   const OIIO::ImageSpec& sp = in->spec();
   if (sp.width != 2 * sp.height || sp.height < 2)
     throw std::runtime_error(fmt::format("environment.map: {}: is {}x{}; an equirectangular map is twice as wide as it "

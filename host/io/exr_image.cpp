@@ -15,6 +15,7 @@
 
 #include "core/hash.h"
 #include "io/atomic_file.h"
+#include "io/image_input.h"
 
 namespace facet {
 
@@ -140,9 +141,10 @@ size_t write_preview(const std::filesystem::path& path, const Image& linear) {
 }
 
 bool exr_pixels_intact(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    OIIO::geterror();  // clears it
+  std::unique_ptr<OIIO::ImageInput> in;
+  try {
+    in = open_image(path);
+  } catch (const std::runtime_error&) {
     return false;
   }
   const OIIO::ImageSpec& spec = in->spec();
@@ -157,8 +159,7 @@ bool exr_pixels_intact(const std::filesystem::path& path) {
 }
 
 Image read_exr(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), OIIO::geterror()));
+  auto in = open_image(path);
   const OIIO::ImageSpec& spec = in->spec();
   Image img;
   img.width = spec.width;
@@ -174,8 +175,7 @@ Image read_exr(const std::filesystem::path& path) {
 }
 
 std::map<std::string, std::string> read_exr_attributes(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), OIIO::geterror()));
+  auto in = open_image(path);
   std::map<std::string, std::string> meta;
   for (const auto& a : in->spec().extra_attribs)
     if (a.type() == OIIO::TypeDesc::STRING) meta[a.name().string()] = a.get_string();

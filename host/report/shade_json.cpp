@@ -13,6 +13,7 @@ nlohmann::json frame_json(const FrameSummary& s) {
                    {"unknown_material_ids", s.unknown_ids},
                    {"bad_normals", s.pixels[FACET_STATUS_BAD_NORMAL]},
                    {"bad_values", s.pixels[FACET_STATUS_BAD_VALUE]},
+                   {"nonfinite_results", s.nonfinite},
                    {"clamped_to_half", s.clamped}};
   if (!s.environment) return j;
   const EnvironmentSummary& e = *s.environment;

@@ -13,6 +13,7 @@
 #include "core/field_error.h"
 #include "core/memory.h"
 #include "core/parse.h"
+#include "io/image_input.h"
 
 namespace facet {
 
@@ -130,8 +131,7 @@ void read_part(OIIO::ImageInput& in, int sub, const std::string& path, const std
 FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted, size_t& budget) {
   FileChannels f;
   f.path = path.string();
-  auto in = OIIO::ImageInput::open(f.path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", f.path, OIIO::geterror()));
+  auto in = open_image(path);
   for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.deep)

@@ -1,6 +1,7 @@
 #include "shade/shader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -24,9 +25,35 @@ std::string shade_variant(const Scene& scene, const ShadeOptions& o, const GBuff
   return s;
 }
 
-ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) { return run(scene, g, nullptr, o); }
+namespace {
 
-ShadeResult Shader::shade(const Scene& scene, GBuffer&& g, const ShadeOptions& o) { return run(scene, g, &g, o); }
+// Shaded pixels whose colour came out NaN or infinite: inputs in range can still overflow float
+// (a light of 1e38 W, a map texel near float's largest); counted, so that no frame carries one
+// without a word.
+size_t nonfinite_pixels(const ShadeResult& r) {
+  const size_t n = r.status.size();
+  size_t count = 0;
+  for (size_t i = 0; i < n; ++i) {
+    bool bad = false;
+    for (int c = 0; c < 4; ++c) bad |= !std::isfinite(r.rgba[c * n + i]);
+    count += bad;
+  }
+  return count;
+}
+
+}  // namespace
+
+ShadeResult Shader::shade(const Scene& scene, const GBuffer& g, const ShadeOptions& o) {
+  ShadeResult r = run(scene, g, nullptr, o);
+  r.nonfinite = nonfinite_pixels(r);
+  return r;
+}
+
+ShadeResult Shader::shade(const Scene& scene, GBuffer&& g, const ShadeOptions& o) {
+  ShadeResult r = run(scene, g, &g, o);
+  r.nonfinite = nonfinite_pixels(r);
+  return r;
+}
 
 std::map<int, Material> Shader::with_compensation(const std::map<int, Material>& materials, const GBuffer& g) {
   std::map<int, Material> out = materials;

@@ -34,6 +34,7 @@ struct ShadeResult {
   // non-finite colour, or a non-finite metallic or anisotropy.
   std::array<size_t, FACET_STATUS_COUNT> counts{};
   std::map<std::string, size_t> unknown_ids;  // pixels per material id the scene does not define
+  size_t nonfinite = 0;  // shaded pixels with a NaN or infinite value (float overflow): kept, counted
   double seconds = 0;                         // device time (lights and environment)
   std::string variant;                        // what the programs were specialized to
   std::optional<EnvironmentResult> environment;  // the scene's environment, when it has one
