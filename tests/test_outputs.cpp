@@ -211,6 +211,22 @@ TEST(Inputs, AnExrHeaderThatDeclaresMoreThanTheFileHoldsIsRefused) {
       << exr_header_problem(d / "tall.exr");
 }
 
+// G-buffers, pass files and facet's outputs are read as OpenEXR only, by that plugin (not every
+// plugin of OpenImageIO in turn): a PNG under an .exr name is refused as what it is.
+TEST(Inputs, AnImageThatIsNotOpenExrIsRefusedAsSuch) {
+  const fs::path d = fresh_dir("outputs", "not-exr");
+  Image img;
+  img.width = 4, img.height = 2, img.channels = {"R", "G", "B"}, img.pixels.assign(24, 0.5f);
+  write_preview(d / "x.png", img);
+  fs::rename(d / "x.png", d / "x.exr");
+  try {
+    read_exr(d / "x.exr");
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("x.exr: cannot read: not an OpenEXR file"), std::string::npos) << e.what();
+  }
+}
+
 // Every EXR the tests read, facet's own outputs in each compression, a tiled and a multi-part
 // file: none is refused.
 TEST(Inputs, TheHeaderWalkPassesWholeFiles) {

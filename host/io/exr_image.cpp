@@ -143,7 +143,7 @@ size_t write_preview(const std::filesystem::path& path, const Image& linear) {
 bool exr_pixels_intact(const std::filesystem::path& path) {
   std::unique_ptr<OIIO::ImageInput> in;
   try {
-    in = open_image(path);
+    in = open_image(path, ImageFormat::OpenExr);
   } catch (const std::runtime_error&) {
     return false;
   }
@@ -159,7 +159,7 @@ bool exr_pixels_intact(const std::filesystem::path& path) {
 }
 
 Image read_exr(const std::filesystem::path& path) {
-  auto in = open_image(path);
+  auto in = open_image(path, ImageFormat::OpenExr);
   const OIIO::ImageSpec& spec = in->spec();
   Image img;
   img.width = spec.width;
@@ -175,7 +175,7 @@ Image read_exr(const std::filesystem::path& path) {
 }
 
 std::map<std::string, std::string> read_exr_attributes(const std::filesystem::path& path) {
-  auto in = open_image(path);
+  auto in = open_image(path, ImageFormat::OpenExr);
   std::map<std::string, std::string> meta;
   for (const auto& a : in->spec().extra_attribs)
     if (a.type() == OIIO::TypeDesc::STRING) meta[a.name().string()] = a.get_string();

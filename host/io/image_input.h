@@ -9,7 +9,11 @@
 
 namespace facet {
 
+// OpenExr: the file must be OpenEXR, read by that plugin alone (G-buffers, pass files, facet's
+// outputs); Any: OpenImageIO finds the format (environment maps: EXR, HDR, PNG, JPEG, ...).
+enum class ImageFormat { OpenExr, Any };
+
 // Throws std::runtime_error "PATH: cannot read: WHY" where the file cannot be opened.
-std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path);
+std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path, ImageFormat format);
 
 }  // namespace facet

@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     facet::EnvironmentSpec spec;
     spec.map = file;
-    const facet::EnvironmentMap m = facet::load_environment(spec, size_t(64) << 20);
+    const facet::EnvironmentMap m = facet::load_environment(spec, size_t(4) << 20);
     for (float v : m.rgb)
       if (!(v >= 0 && std::isfinite(v))) __builtin_trap();
     double sum = 0;
