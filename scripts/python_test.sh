@@ -8,7 +8,6 @@ cd "$(dirname "$0")/.."
 module=$(ls build/python/facet/_facet*.so 2>/dev/null | head -1)
 [ -n "$module" ] || { echo "python_test: build/python/facet/_facet*.so is missing: build the CMake project first" >&2; exit 1; }
 [ -x build/venv/bin/python ] || /usr/bin/python3 -m venv build/venv
-build/venv/bin/python -m pip install -q --upgrade pip
 build/venv/bin/python -m pip install -q ".[test,examples]" \
   --config-settings=cmake.define.FACET_PREBUILT_MODULE="$PWD/$module" \
   --config-settings=build-dir=build/python-wheel

@@ -4,6 +4,7 @@
 #include <iterator>
 #include <fstream>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -52,11 +53,12 @@ class Walker {
   uintmax_t size_;
 };
 
+// Little-endian bytes as T, assembled unsigned (a signed shift into the sign bit is undefined).
 template <typename T>
 T little(const unsigned char* b) {
-  T v = 0;
-  for (size_t i = 0; i < sizeof(T); ++i) v |= T(b[i]) << (8 * i);
-  return v;
+  std::make_unsigned_t<T> v = 0;
+  for (size_t i = 0; i < sizeof(T); ++i) v |= std::make_unsigned_t<T>(b[i]) << (8 * i);
+  return T(v);
 }
 
 // Reads one header's attributes up to its terminating NUL into part; returns a problem or "".
