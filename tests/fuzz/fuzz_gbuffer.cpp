@@ -12,8 +12,16 @@
 #include "shade/gbuffer.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("facet-fuzz-gbuffer-" + std::to_string(::getpid()) + ".exr");
+  // One scratch file per process, removed when it exits.
+  static const struct Scratch {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("facet-fuzz-gbuffer-" + std::to_string(::getpid()) + ".exr");
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove(path, ec);
+    }
+  } scratch;
+  const std::filesystem::path& file = scratch.path;
   std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
   for (const char* preset : {"generic", "blender"}) {
     try {
