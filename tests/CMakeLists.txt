@@ -25,7 +25,17 @@ target_link_libraries(facet_test_support PUBLIC "-Wl,$<TARGET_LINKER_FILE:fmt::f
 # fmt and the standard library are most of what each of them parses.
 set(FACET_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <fmt/format.h> [["cl/opencl.h"]] <algorithm> <cmath>
     <filesystem> <fstream> <map> <string> <vector>)
+# SPLIT: each TEST its own ctest entry (the vectorization guard's and the truth's, each long and
+# independent, which ctest -j spreads). Otherwise the whole file is one entry, one process: a test
+# process that links OpenImageIO spends about half a CPU-second loading its few hundred shared
+# libraries before main, and the programs one test built serve the next from memory; run one
+# process per TEST, these files took 463 CPU-s, run whole 353 (warm PoCL cache, this 2-core VM).
+# One test: build/tests/test_cli --gtest_filter='Cli.PairJson'. COST: the seconds an entry takes
+# warm, for the first run of a fresh clone, which has no timings of its own (ctest starts the
+# costliest first; they would otherwise start last and run alone). TIMEOUT is for a hung test, not
+# a time limit.
 function(facet_test name)
+  cmake_parse_arguments(T "SPLIT" "COST" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE facet_test_support)
   if(NOT TARGET facet_test_pch_owner)
@@ -40,39 +50,42 @@ function(facet_test name)
                                              FACET_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FACET_GUARD_CACHE="${CMAKE_BINARY_DIR}/guard-cache"
                                              FACET_TEST_POCL_CACHE="${CMAKE_BINARY_DIR}/pocl-test-cache")
-  # Each TEST becomes its own ctest entry, so that ctest -j spreads the kernel builds. The timeout
-  # is for a hung test, not a time limit. Extra arguments are more test properties: COST for the
-  # suites whose tests take a minute on a cold PoCL cache, which ctest then starts first (it orders
-  # by its own timings once it has them; a fresh clone has none, and its slowest tests would
-  # otherwise start last and run alone).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 1)
+  endif()
+  if(T_SPLIT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 COST ${T_COST})
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200 COST ${T_COST})
+  endif()
 endfunction()
 
-facet_test(test_kernel_vs_reference)
-facet_test(test_truth COST 15)
-facet_test(test_closed_forms)
-facet_test(test_properties)
-facet_test(test_specialization COST 15)
+facet_test(test_kernel_vs_reference COST 12)
+facet_test(test_truth SPLIT COST 15)
+facet_test(test_closed_forms COST 3)
+facet_test(test_properties COST 3)
+facet_test(test_specialization COST 7)
 facet_test(test_gaussian_c)
 facet_test(test_slice)
-facet_test(test_integrate COST 40)
+facet_test(test_integrate COST 10)
 facet_test(test_tolerance COST 30)
-facet_test(test_vectorization COST 50)
+facet_test(test_vectorization SPLIT COST 50)
 facet_test(test_callfree)
-facet_test(test_samplers)
-facet_test(test_shade)
-facet_test(test_shade_models COST 20)
-facet_test(test_shade_env COST 40)
-facet_test(test_shade_prefiltered COST 50)
+facet_test(test_samplers COST 4)
+facet_test(test_shade COST 3)
+facet_test(test_shade_models COST 4)
+facet_test(test_shade_env COST 20)
+facet_test(test_shade_prefiltered COST 70)
 add_dependencies(test_shade_prefiltered facet)
-facet_test(test_batch)
+facet_test(test_batch COST 13)
 add_dependencies(test_batch facet)
-facet_test(test_batch_safety)
+facet_test(test_batch_safety COST 33)
 add_dependencies(test_batch_safety facet)
-facet_test(test_stability COST 40)
-facet_test(test_cli)
-facet_test(test_parsers)
-facet_test(test_outputs)
+facet_test(test_stability COST 36)
+facet_test(test_cli COST 36)
+facet_test(test_parsers COST 1)
+facet_test(test_outputs COST 2)
 add_dependencies(test_parsers facet)
 add_dependencies(test_cli facet)
 

@@ -33,11 +33,23 @@ ShadeOptions prefiltered() {
   return o;
 }
 
-// Points the disk cache at a folder of its own for the test's lifetime.
+// Points the disk cache at a folder for the test's lifetime: a fresh one of its own for a test of
+// the cache, else the one this process's other tests share, made empty when the process starts. A
+// model's albedo tables do not depend on the map, so the first test that shades a model computes
+// them and the later ones read them back, as a user's second job does; each run of the file
+// computes them once.
 struct CacheDir {
   fs::path dir;
-  explicit CacheDir(const std::string& name) : dir(fresh_dir("prefiltered", name)) { setenv("FACET_CACHE_DIR", dir.c_str(), 1); }
+  explicit CacheDir(const std::string& name) : dir(fresh_dir("prefiltered", name)) { point(); }
+  CacheDir() : dir(shared()) { point(); }
   ~CacheDir() { unsetenv("FACET_CACHE_DIR"); }
+
+ private:
+  void point() const { setenv("FACET_CACHE_DIR", dir.c_str(), 1); }
+  static fs::path shared() {
+    static const fs::path d = fresh_dir("prefiltered", "shared-cache");
+    return d;
+  }
 };
 
 // Under a white map the prefiltered levels are 1, so a pixel gets its lobe's directional albedo
@@ -46,7 +58,7 @@ struct CacheDir {
 // lobe at a width) and Ward (a complete lobe). The tables are bilinear in (μ, r) over 32² cells:
 // that interpolation is the error, largest at grazing views.
 TEST(Prefiltered, WhiteFurnaceGivesTheDirectionalAlbedo) {
-  const CacheDir cache("furnace");
+  const CacheDir cache;
   const fs::path d = fresh_dir("prefiltered", "furnace-map");
   const auto white = write_map(d / "white.exr", 64, [](double, double) { return std::array<double, 3>{1, 1, 1}; });
   Shader shader(runtime(), programs());
@@ -83,7 +95,7 @@ TEST(Prefiltered, WhiteFurnaceGivesTheDirectionalAlbedo) {
 // of the light (E + (1 − E) = 1), and a compensated conductor gives the double reference's
 // directional albedo of the compensated BRDF (its own table filled in the same way).
 TEST(Prefiltered, KullaContyUnderAWhiteMapWithBothEstimators) {
-  const CacheDir cache("kulla-conty");
+  const CacheDir cache;
   const fs::path d = fresh_dir("prefiltered", "kc-map");
   const auto white = write_map(d / "white.exr", 64, [](double, double) { return std::array<double, 3>{1, 1, 1}; });
   Shader shader(runtime(), programs());
@@ -165,7 +177,7 @@ std::array<double, 3> level_reference(const EnvironmentMap& env, const std::arra
 // The levels (filtered importance sampling, few samples) against that quadrature, on a smooth sky
 // with a broad sun, at narrow, middle and wide lobes, over a spread of directions.
 TEST(Prefiltered, LevelsMatchADoubleQuadratureOfTheirDefinition) {
-  const CacheDir cache("levels");
+  const CacheDir cache;
   const fs::path d = fresh_dir("prefiltered", "levels-map");
   const auto sky = write_map(d / "sky.exr", 256, [](double u, double v) {
     const double sun = 20 * std::exp(-60 * ((u - 0.3) * (u - 0.3) + (v - 0.7) * (v - 0.7)));
@@ -199,7 +211,7 @@ TEST(Prefiltered, LevelsMatchADoubleQuadratureOfTheirDefinition) {
 
 // E(n)/π of L(d) = a + b·d is a + (2/3) b·n: the cosine-convolved map against that, everywhere.
 TEST(Prefiltered, IrradianceOfALinearMapIsItsClosedForm) {
-  const CacheDir cache("irradiance");
+  const CacheDir cache;
   const fs::path d = fresh_dir("prefiltered", "irradiance-map");
   auto dir_of = [](double u, double v) {
     const double lat = (v - 0.5) * M_PI, phi = 2 * M_PI * (0.5 - u);
@@ -255,7 +267,7 @@ TEST(Prefiltered, DiskCacheIsReadBackAndACorruptFileRebuilt) {
 // (n = v = r in the levels, one direction for the lobe), not noise: the bounds are what it gives
 // on this scene, measured, so that a change that makes it worse fails.
 TEST(Prefiltered, ComparesWithCyclesUnderAnHdrWorld) {
-  const CacheDir cache("cycles");
+  const CacheDir cache;
   const Scene scene = read_scene(kEnvData + "env_spheres.scene.json");
   const GBuffer g = read_gbuffer(kEnvData + "env_spheres.exr", scene.channels);
   Shader shader(runtime(), programs());
@@ -274,7 +286,7 @@ TEST(Prefiltered, ComparesWithCyclesUnderAnHdrWorld) {
 // reference's error falling as its passes grow, the prefiltered error as the Cycles comparison
 // finds it, the breakdown, and the heat maps written and embedded in the page.
 TEST(EnvReport, ErrorAgainstTimeForBothEstimators) {
-  const CacheDir cache("report");
+  const CacheDir cache;
   const fs::path d = fresh_dir("prefiltered", "report");
   const CliRun r = facet("shade " + kEnvData + "env_spheres.exr --scene " + kEnvData +
                          "env_spheres.scene.json --env-report " + d.string() + " --tol 2e-2 --max-spp 2048 --json");
@@ -318,7 +330,7 @@ TEST(EnvReport, ErrorAgainstTimeForBothEstimators) {
 
 // facet demo --env: the sky, its scene and the env-lit image and preview, every sphere pixel lit.
 TEST(Demo, EnvVariantWritesTheSkyAndTheLitImage) {
-  const CacheDir cache("demo");
+  const CacheDir cache;
   const fs::path d = fresh_dir("prefiltered", "demo");
   const CliRun r = facet("demo --env --size 96x54 -o " + d.string());
   ASSERT_EQ(r.status, 0) << r.out;

@@ -21,6 +21,8 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -119,6 +121,40 @@ Outcome read_ir(const fs::path& bc) {
   return o;
 }
 
+// read_ir's verdicts, kept in the guard's cache by work-group function: a warm run reads the same
+// parallel.bc files again (each llvm-dis-15 costs ~50 ms, ~380 a run). A verdict holds while the
+// file and this test binary (the reading rules) are the ones it was made from: their sizes and
+// times are its key.
+std::string file_stamp(const fs::path& p) {
+  std::error_code ec;
+  const auto size = fs::file_size(p, ec);
+  const auto time = fs::last_write_time(p, ec).time_since_epoch().count();
+  return ec ? std::string() : fmt::format("{}:{}", size, time);
+}
+
+Outcome read_ir_cached(const fs::path& bc) {
+  static const std::string rules = file_stamp(fs::read_symlink("/proc/self/exe"));
+  const std::string key = fmt::format("{} {} {}", bc.string(), file_stamp(bc), rules);
+  const fs::path dir = fs::path(FACET_GUARD_CACHE) / "verdicts";
+  const fs::path file = dir / fmt::format("{:016x}", std::hash<std::string>{}(key));
+  std::ifstream in(file);
+  std::string stored_key, flags, reasons;
+  Outcome o;
+  if (std::getline(in, stored_key) && stored_key == key && std::getline(in, flags) &&
+      std::sscanf(flags.c_str(), "%d", &o.gathers) == 1 && std::getline(in, reasons)) {
+    o.vectorized = flags.find(" vectorized") != std::string::npos;
+    o.reasons = reasons;
+    return o;
+  }
+  o = read_ir(bc);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path tmp = file.string() + fmt::format(".{}.tmp", getpid());
+  std::ofstream(tmp) << key << "\n" << o.gathers << (o.vectorized ? " vectorized" : " scalar") << "\n" << o.reasons << "\n";
+  fs::rename(tmp, file, ec);  // atomic: a guard beside this one reads the old verdict or this one
+  return o;
+}
+
 // The kernel builds this process has run, read from /proc/self/maps: PoCL loads each kernel's
 // work-group function from <cache>/<program>/<kernel>/<local size>/<kernel>.so, built or found in
 // the cache, and keeps it loaded, so the map names exactly the builds a probe used, whatever
@@ -150,7 +186,7 @@ class Probe {
       const std::string name = dir.parent_path().filename().string();
       if (name == "facet_reduce" || name == "facet_sample") continue;  // reductions, the χ² helper
       const fs::path bc = dir / "parallel.bc";
-      Outcome o = fs::exists(bc) ? read_ir(bc)
+      Outcome o = fs::exists(bc) ? read_ir_cached(bc)
                                  : Outcome{false, fmt::format("no parallel.bc in {} (built without "
                                                               "POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: remove it)",
                                                               dir.string())};

@@ -68,16 +68,16 @@ std::vector<Material> parameter_sets(facet_ndf ndf, facet_masking masking, facet
     for (double e : {0.0, 1.0, 20.0, 1e3, 1e4}) add([&](Material& m) { m.exponent_x = e; });
     break;
   case FACET_PARAMS_EXPONENTS:
-    for (auto [nu, nv] : {std::pair{0.0, 0.0}, {10.0, 10.0}, {100.0, 1000.0}, {1e4, 10.0}})
-      add([&](Material& m) { m.exponent_x = nu, m.exponent_y = nv; });
+    for (const std::pair<double, double> e : {std::pair{0.0, 0.0}, {10.0, 10.0}, {100.0, 1000.0}, {1e4, 10.0}})
+      add([&](Material& m) { m.exponent_x = e.first, m.exponent_y = e.second; });
     break;
   case FACET_PARAMS_WIDTH:
     if (FACET_NDF_IS_ISOTROPIC(ndf))
       for (double a : {1e-4, 1e-2, 0.3, 1.0, 3.0}) add([&](Material& m) { m.alpha_x = m.alpha_y = a; });
     else
-      for (auto [ax, ay] : {std::pair{1e-4, 1e-4}, {1e-3, 1e-3}, {0.05, 0.05}, {0.3, 0.3}, {1.0, 1.0}, {10.0, 10.0},
-                            {0.05, 0.5}, {1e-3, 0.1}})
-        add([&](Material& m) { m.alpha_x = ax, m.alpha_y = ay; });
+      for (const std::pair<double, double> a : {std::pair{1e-4, 1e-4}, {1e-3, 1e-3}, {0.05, 0.05}, {0.3, 0.3}, {1.0, 1.0},
+                                                {10.0, 10.0}, {0.05, 0.5}, {1e-3, 0.1}})
+        add([&](Material& m) { m.alpha_x = a.first, m.alpha_y = a.second; });
   }
   // Vary the Fresnel inputs across the sets: colored F0 and both extremes, low/high IOR, metals.
   const Rgb f0s[] = {{0.04, 0.5, 1.0}, {0.0, 0.0, 0.0}, {0.9, 0.6, 0.2}};
