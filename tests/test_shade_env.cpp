@@ -78,6 +78,12 @@ TEST(EnvironmentMap, BadMapsAreNamedOrRepaired) {
   grey.pixels.assign(32, 1.0f);
   write_exr(d / "grey.exr", grey, {false, "zip"});
   EXPECT_NE(error_of(d / "grey.exr").find("has no R, G, B channels (it has Y)"), std::string::npos);
+  // A format facet does not read, whatever its name says: refused by its first bytes, before any
+  // of OpenImageIO's other decoders sees it (a BMP header here).
+  std::ofstream(d / "bitmap.hdr", std::ios::binary) << "BM" << std::string(64, '\0');
+  EXPECT_NE(error_of(d / "bitmap.hdr").find("bitmap.hdr: cannot read: not an OpenEXR, Radiance HDR, PNG, JPEG or TIFF file"),
+            std::string::npos)
+      << error_of(d / "bitmap.hdr");
   const auto holes = write_map(d / "holes.exr", 16, [](double u, double v) {
     const double x = u < 0.1 && v > 0.5 ? NAN : u > 0.9 && v < 0.5 ? -1 : 1;
     return std::array<double, 3>{x, x, x};

@@ -114,7 +114,7 @@ EnvironmentMap load_environment(const EnvironmentSpec& spec, size_t max_bytes) {
   environment_key(spec);  // the file exists
   std::unique_ptr<OIIO::ImageInput> in;
   try {
-    in = open_image(env.path, ImageFormat::Any);
+    in = open_image(env.path, ImageFormat::Map);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("environment.map: {}", e.what()));
   }

@@ -110,12 +110,6 @@ std::optional<int64_t> chunks(const Part& p, bool tiled) {
 
 }  // namespace
 
-bool is_openexr(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char b[4];
-  return in.read(reinterpret_cast<char*>(b), 4) && little<uint32_t>(b) == kMagic;
-}
-
 std::string exr_header_problem(const std::filesystem::path& path) {
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);

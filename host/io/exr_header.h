@@ -15,7 +15,4 @@ namespace facet {
 // declares 1851614510 bytes where 50 remain".
 std::string exr_header_problem(const std::filesystem::path& path);
 
-// Whether the file starts with OpenEXR's magic number.
-bool is_openexr(const std::filesystem::path& path);
-
 }  // namespace facet

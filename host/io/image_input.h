@@ -9,9 +9,12 @@
 
 namespace facet {
 
-// OpenExr: the file must be OpenEXR, read by that plugin alone (G-buffers, pass files, facet's
-// outputs); Any: OpenImageIO finds the format (environment maps: EXR, HDR, PNG, JPEG, ...).
-enum class ImageFormat { OpenExr, Any };
+// OpenExr: the file must be OpenEXR (G-buffers, pass files, facet's outputs); Map: OpenEXR,
+// Radiance HDR, PNG, JPEG or TIFF (environment maps). Either way the format is told by the file's
+// first bytes and read by that one OpenImageIO plugin: left to find it, OpenImageIO tries each of
+// its few dozen formats on a file the first refuses (LibRaw's, DICOM's, FFmpeg's among them),
+// which costs more than the read and exposes every one of those decoders to a hostile file.
+enum class ImageFormat { OpenExr, Map };
 
 // Throws std::runtime_error "PATH: cannot read: WHY" where the file cannot be opened.
 std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path, ImageFormat format);

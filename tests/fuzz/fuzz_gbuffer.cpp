@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
   for (const char* preset : {"generic", "blender"}) {
     try {
-      const facet::GBuffer g = facet::read_gbuffer(file, facet::channel_preset(preset), size_t(4) << 20);
+      const facet::GBuffer g = facet::read_gbuffer(file, facet::channel_preset(preset), size_t(1) << 20);
       for (const auto& [role, planes] : g.planes)
         for (const auto& p : planes)
           if (p.size() != g.pixels()) __builtin_trap();  // every plane covers the frame
