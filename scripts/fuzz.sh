@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-10}"
 cmake --preset fuzz > /dev/null
-cmake --build --preset fuzz
+cmake --build --preset fuzz --target fuzz_targets  # the readers alone, not all of facet_core
 status=0
 for target in ${TARGETS:-fuzz_scene fuzz_csv_pairs fuzz_cache fuzz_gbuffer fuzz_env_map}; do
   run="build-fuzz/runs/$target"
