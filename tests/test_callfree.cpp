@@ -41,10 +41,14 @@ namespace facet::test {
 namespace {
 using namespace callfree;
 
-// Distance in units in the last place of float between x and the double truth t.
+// Distance in units in the last place of float between x and the double truth t. At t = 0 (ln 1,
+// log1p 0) the unit is the smallest subnormal's: ilogb(0) is INT_MIN, and INT_MIN − 23 overflowed
+// (UBSan), into a unit of infinity that counted every error there as none.
 double ulps(float x, double t) {
-  const double ulp = std::ldexp(1.0, std::ilogb(static_cast<float>(t)) - 23);
-  return std::abs(double(x) - t) / std::max(ulp, double(FLT_MIN) * 0x1p-23);
+  const double tiny = double(FLT_MIN) * 0x1p-23;
+  const float tf = static_cast<float>(t);
+  const double ulp = tf == 0 ? tiny : std::ldexp(1.0, std::ilogb(tf) - 23);
+  return std::abs(double(x) - t) / std::max(ulp, tiny);
 }
 
 TEST(CallFree, SinCosTurns) {
