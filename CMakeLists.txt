@@ -115,6 +115,7 @@ add_library(facet_core STATIC
   host/io/exr_header.cpp
   host/io/exr_image.cpp
   host/io/image_input.cpp
+  host/io/png_chunks.cpp
   host/io/text_file.cpp
   ${FACET_EMBEDDED})
 target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)

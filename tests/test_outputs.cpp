@@ -27,6 +27,7 @@
 #include "io/atomic_file.h"
 #include "io/exr_header.h"
 #include "io/exr_image.h"
+#include "io/png_chunks.h"
 #include "shade/scene.h"
 #include "support/temp_dir.h"
 
@@ -213,6 +214,29 @@ TEST(Inputs, AnExrHeaderThatDeclaresMoreThanTheFileHoldsIsRefused) {
 
 // G-buffers, pass files and facet's outputs are read as OpenEXR only, by that plugin (not every
 // plugin of OpenImageIO in turn): a PNG under an .exr name is refused as what it is.
+// The map fuzzer's 355-byte PNG: a text chunk whose length field declares 1.8 GB, which libpng
+// allocated (2.1 GB) before reading it. Refused from the chunk walk; a whole PNG passes it.
+TEST(Inputs, APngChunkThatDeclaresMoreThanTheFileHoldsIsRefused) {
+  const fs::path hostile = fs::path(FACET_TEST_DATA) / "hostile/text_chunk_of_1.8GB.png";
+  EXPECT_NE(png_chunks_problem(hostile).find("PNG chunk 'tEXt' declares 1814048045 bytes where"), std::string::npos)
+      << png_chunks_problem(hostile);
+  EnvironmentSpec spec;
+  spec.map = hostile;
+  try {
+    load_environment(spec);
+    ADD_FAILURE() << "loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("text_chunk_of_1.8GB.png: cannot read: PNG chunk 'tEXt' declares"),
+              std::string::npos)
+        << e.what();
+  }
+  const fs::path d = fresh_dir("outputs", "png");
+  Image img;
+  img.width = 8, img.height = 4, img.channels = {"R", "G", "B"}, img.pixels.assign(96, 0.5f);
+  write_preview(d / "whole.png", img);
+  EXPECT_EQ(png_chunks_problem(d / "whole.png"), "");
+}
+
 TEST(Inputs, AnImageThatIsNotOpenExrIsRefusedAsSuch) {
   const fs::path d = fresh_dir("outputs", "not-exr");
   Image img;

@@ -7,6 +7,7 @@
 
 #include "io/image_input.h"
 #include "io/exr_header.h"
+#include "io/png_chunks.h"
 
 namespace facet {
 
@@ -39,6 +40,8 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path, 
   const std::string plugin = plugin_by_signature(path);
   if (format == ImageFormat::OpenExr && plugin != "openexr") throw fail("not an OpenEXR file");
   if (plugin.empty()) throw fail("not an OpenEXR, Radiance HDR, PNG, JPEG or TIFF file");
+  if (plugin == "png")
+    if (const std::string chunks = png_chunks_problem(path); !chunks.empty()) throw fail(chunks);
   auto in = OIIO::ImageInput::create(plugin);
   OIIO::ImageSpec spec;
   if (!in || !in->open(path.string(), spec)) throw fail(in ? in->geterror() : OIIO::geterror());

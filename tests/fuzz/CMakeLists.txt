@@ -1,7 +1,7 @@
 # libFuzzer targets of the parsers and readers (clang only: the "fuzz" preset builds them with
 # AddressSanitizer, UndefinedBehaviorSanitizer and the fuzzer's coverage). Each target has a seed
-# corpus in corpus/<name>; scripts/fuzz.sh runs them. They link the readers' own sources (19 of
-# facet_core's 63 files, 165 CPU-s to build here), not all of facet_core: a reader that comes to
+# corpus in corpus/<name>; scripts/fuzz.sh runs them. They link the readers' own sources (20 of
+# facet_core's 64 files, 165 CPU-s to build here), not all of facet_core: a reader that comes to
 # need another file fails to link until it is listed.
 add_library(facet_fuzz_core STATIC
   ${CMAKE_SOURCE_DIR}/host/core/parse.cpp ${CMAKE_SOURCE_DIR}/host/core/memory.cpp
@@ -10,7 +10,8 @@ add_library(facet_fuzz_core STATIC
   ${CMAKE_SOURCE_DIR}/host/model/resolved.cpp ${CMAKE_SOURCE_DIR}/host/model/gaussian_c.cpp
   ${CMAKE_SOURCE_DIR}/host/io/atomic_file.cpp ${CMAKE_SOURCE_DIR}/host/io/csv_pairs.cpp
   ${CMAKE_SOURCE_DIR}/host/io/exr_header.cpp ${CMAKE_SOURCE_DIR}/host/io/exr_image.cpp
-  ${CMAKE_SOURCE_DIR}/host/io/image_input.cpp ${CMAKE_SOURCE_DIR}/host/io/text_file.cpp
+  ${CMAKE_SOURCE_DIR}/host/io/image_input.cpp ${CMAKE_SOURCE_DIR}/host/io/png_chunks.cpp
+  ${CMAKE_SOURCE_DIR}/host/io/text_file.cpp
   ${CMAKE_SOURCE_DIR}/host/shade/scene.cpp ${CMAKE_SOURCE_DIR}/host/shade/lights.cpp
   ${CMAKE_SOURCE_DIR}/host/shade/gbuffer.cpp
   ${CMAKE_SOURCE_DIR}/host/environment/map.cpp ${CMAKE_SOURCE_DIR}/host/environment/cache.cpp
