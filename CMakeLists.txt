@@ -122,7 +122,10 @@ target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SO
 target_link_libraries(facet_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm::glm fmt::fmt
   nlohmann_json::nlohmann_json Boost::headers ${MPFR_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(facet_core PUBLIC FACET_VERSION="${PROJECT_VERSION}")
-target_compile_options(facet_core PRIVATE -Wall -Wextra)
+# -O2 in a release build, not CMake's -O3: its 17 files took 262 CPU-s to compile at -O3 and 210 at
+# -O2 (a fifth of the CI build), and the host's references ran no slower (test_stability 37-40 s,
+# test_tolerance 32-35 s either way, this 2-core VM). The kernels, facet's hot code, are PoCL's.
+target_compile_options(facet_core PRIVATE -Wall -Wextra $<$<CONFIG:Release>:-O2>)
 if(FACET_BUILD_PYTHON)
   set_target_properties(facet_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into _facet.so
 endif()

@@ -17,6 +17,9 @@ endif()
 # NO_EXTRAS: no link-time optimization (the work is in the kernels; LTO only slows the link).
 pybind11_add_module(_facet MODULE NO_EXTRAS src/module.cpp)
 target_link_libraries(_facet PRIVATE facet_core)
+# The bindings at -O1 (argument conversion; the work is in facet_core): 30 CPU-s to compile at
+# -O3, 21 at -O1.
+target_compile_options(_facet PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(_facet PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/facet)
 configure_file(facet/__init__.py ${CMAKE_BINARY_DIR}/python/facet/__init__.py COPYONLY)
 install(TARGETS _facet LIBRARY DESTINATION facet)

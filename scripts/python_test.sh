@@ -18,6 +18,11 @@ if [ "$step" != test ]; then
 fi
 if [ "$step" != install ]; then
   # The tests' PoCL cache (the default test preset's): the programs ctest built are not built again.
-  POCL_CACHE_DIR="$PWD/build/pocl-test-cache" build/venv/bin/python -m pytest -q tests/python
-  build/venv/bin/python examples/fit_ggx_to_beckmann.py --out build/fit_ggx_to_beckmann.png
+  # The example beside pytest: each is one process on one core (21 s and 6 s here, 2 cores).
+  export POCL_CACHE_DIR="$PWD/build/pocl-test-cache"
+  build/venv/bin/python examples/fit_ggx_to_beckmann.py --out build/fit_ggx_to_beckmann.png > build/example.log 2>&1 &
+  example=$!
+  build/venv/bin/python -m pytest -q tests/python || { wait $example || true; exit 1; }
+  wait $example || { echo "python_test: the example failed (build/example.log):" >&2; cat build/example.log >&2; exit 1; }
+  cat build/example.log
 fi
