@@ -12,7 +12,9 @@ if [ "$step" != test ]; then
   module=$(ls build/python/facet/_facet*.so 2>/dev/null | head -1)
   [ -n "$module" ] || { echo "python_test: build/python/facet/_facet*.so is missing: build the CMake project first" >&2; exit 1; }
   [ -x build/venv/bin/python ] || /usr/bin/python3 -m venv build/venv
-  build/venv/bin/python -m pip install -q ".[test,examples]" \
+  # --no-compile: no .pyc for the whole of NumPy, SciPy and Matplotlib (the install took 30 CPU-s
+  # with them, 12 without); Python compiles the modules it imports when it imports them.
+  build/venv/bin/python -m pip install -q --no-compile ".[test,examples]" \
     --config-settings=cmake.define.FACET_PREBUILT_MODULE="$PWD/$module" \
     --config-settings=build-dir=build/python-wheel
 fi

@@ -7,7 +7,7 @@
 # Exit 77 (skipped, with the reason) where Slurm cannot run.
 #   tests/slurm_array.sh FACET_BINARY TEST_DATA_DIR
 set -uo pipefail
-facet="$1" data="$2"
+facet="$(realpath "$1")" data="$(realpath "$2")"  # absolute: the array tasks run in the work folder
 command -v oiiotool > /dev/null || { echo "skipped: oiiotool is not installed (openimageio-tools)"; exit 77; }
 root="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d /tmp/facet-slurm-XXXXXX)"
