@@ -89,6 +89,17 @@ facet_test(test_outputs COST 2)
 add_dependencies(test_parsers facet)
 add_dependencies(test_cli facet)
 
+# Every fuzz target's corpus (its seeds and what long runs found) replayed once through its
+# harness, built here against facet_core (tests/fuzz/replay.cpp): one entry per target.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cmake)
+add_executable(fuzz_replay fuzz/replay.cpp)
+target_link_libraries(fuzz_replay PRIVATE facet_core)
+foreach(name IN LISTS FACET_FUZZ_TARGETS)
+  target_sources(fuzz_replay PRIVATE fuzz/${name}.cpp)
+  set_source_files_properties(fuzz/${name}.cpp PROPERTIES COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=${name}_one_input)
+  add_test(NAME Fuzz.Replay.${name} COMMAND fuzz_replay ${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
+endforeach()
+
 # facet shade as a Slurm array job on a single-node Slurm started by the test (exit 77 = skipped,
 # with the reason, where Slurm cannot run).
 add_test(NAME Slurm.ArrayJob COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:facet>

@@ -21,7 +21,7 @@ target_link_libraries(facet_fuzz_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm:
   nlohmann_json::nlohmann_json Boost::headers)
 target_compile_definitions(facet_fuzz_core PUBLIC FACET_VERSION="${PROJECT_VERSION}")
 set_target_properties(facet_fuzz_core PROPERTIES UNITY_BUILD OFF)
-set(FACET_FUZZ_TARGETS fuzz_scene fuzz_csv_pairs fuzz_cache fuzz_gbuffer fuzz_env_map)
+include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 foreach(name IN LISTS FACET_FUZZ_TARGETS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE facet_fuzz_core)
