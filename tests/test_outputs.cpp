@@ -237,6 +237,25 @@ TEST(Inputs, APngChunkThatDeclaresMoreThanTheFileHoldsIsRefused) {
   EXPECT_EQ(png_chunks_problem(d / "whole.png"), "");
 }
 
+// The map fuzzer's 703-byte EXR: a ZIP part 16.7M pixels wide, whose decompressor OpenEXR
+// allocated (over 2 GB) when it opened the file. Refused by name within the reader's budget.
+TEST(Inputs, AnExrChunkOverTheMemoryBudgetIsRefusedBeforeOpenExrAllocatesIt) {
+  const fs::path hostile = fs::path(FACET_TEST_DATA) / "hostile/exr_16.7M_pixels_wide.exr";
+  const std::string problem = exr_header_problem(hostile, size_t(256) << 20);
+  EXPECT_NE(problem.find("part 0 declares chunks that decode to 1.99 GB each"), std::string::npos) << problem;
+  EXPECT_EQ(exr_header_problem(hostile, size_t(4) << 30), "") << "a chunk within the budget is OpenEXR's to read";
+  EnvironmentSpec spec;
+  spec.map = hostile;
+  try {
+    load_environment(spec, size_t(256) << 20);
+    ADD_FAILURE() << "loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("exr_16.7M_pixels_wide.exr: cannot read: part 0 declares chunks"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Inputs, AnImageThatIsNotOpenExrIsRefusedAsSuch) {
   const fs::path d = fresh_dir("outputs", "not-exr");
   Image img;

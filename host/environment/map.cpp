@@ -112,9 +112,10 @@ EnvironmentMap load_environment(const EnvironmentSpec& spec, size_t max_bytes) {
   env.path = spec.map.string();
   env.rotation_deg = spec.rotation_deg;
   environment_key(spec);  // the file exists
+  const size_t budget = max_bytes ? max_bytes : std::max<size_t>(physical_memory_bytes() / 2, size_t(1) << 30);
   std::unique_ptr<OIIO::ImageInput> in;
   try {
-    in = open_image(env.path, ImageFormat::Map);
+    in = open_image(env.path, ImageFormat::Map, budget);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("environment.map: {}", e.what()));
   }
@@ -129,7 +130,6 @@ EnvironmentMap load_environment(const EnvironmentSpec& spec, size_t max_bytes) {
                                          fmt::join(sp.channelnames, ", ")));
   // The file's floats, the map, the luminance and its 3x3 maxima (double), the sampling tables.
   const double need = double(sp.width) * sp.height * (4.0 * sp.nchannels + 12 + 16 + 12);
-  const size_t budget = max_bytes ? max_bytes : std::max<size_t>(physical_memory_bytes() / 2, size_t(1) << 30);
   if (need > double(budget))
     throw std::runtime_error(fmt::format("environment.map: {}: is {}x{}; loading it needs {}, over the memory budget "
                                          "of {}",

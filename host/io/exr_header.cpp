@@ -1,5 +1,6 @@
 #include "io/exr_header.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <iterator>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "core/memory.h"
 
 namespace facet {
 
@@ -22,6 +25,7 @@ constexpr int kLinesPerChunk[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
 
 struct Part {
   std::optional<int64_t> chunk_count;
+  std::vector<std::pair<int, int32_t>> channels;  // bytes per sample (pixel type), x sampling
   std::optional<int32_t> window[4];  // xMin, yMin, xMax, yMax
   int compression = 0;
   uint32_t tile_x = 0, tile_y = 0;
@@ -84,6 +88,17 @@ std::string read_header(Walker& w, size_t max_name, Part& part) {
     } else if (*name == "tiles" && *type == "tiledesc" && size == 9) {
       w.read(b, 9);
       part.tile_x = little<uint32_t>(b), part.tile_y = little<uint32_t>(b + 4);
+    } else if (*name == "channels" && *type == "chlist") {
+      // Each channel: name, pixel type (int: UINT, HALF, FLOAT), pLinear and 3 reserved bytes,
+      // x and y sampling (ints); a NUL ends the list.
+      const uintmax_t end = w.remaining() - uintmax_t(size);
+      while (w.remaining() > end) {
+        const auto channel = w.name(max_name);
+        if (!channel || channel->empty() || !w.read(b, 16)) break;
+        const int32_t pixel_type = little<int32_t>(b), x_sampling = little<int32_t>(b + 8);
+        part.channels.emplace_back(pixel_type == 1 ? 2 : 4, x_sampling > 0 ? x_sampling : 1);
+      }
+      if (w.remaining() > end) w.skip(w.remaining() - end);
     } else if (*name == "chunkCount" && *type == "int" && size == 4) {
       w.read(b, 4);
       part.chunk_count = little<int32_t>(b);
@@ -108,9 +123,30 @@ std::optional<int64_t> chunks(const Part& p, bool tiled) {
   return (h + lines - 1) / lines;
 }
 
+// What one chunk of the part decodes to, in bytes: OpenEXR allocates at least that for its
+// decompressor when it opens the part, before it reads a pixel (a 703-byte ZIP file whose data
+// window is 16.7M pixels wide, 16-line chunks of 2.0 GB, asked for over 2 GB). Scan lines: a line
+// of every channel times the lines per chunk; tiles: a tile of every channel. 0 where the window
+// is not known.
+uintmax_t chunk_bytes(const Part& p, bool tiled) {
+  if (!p.window[0]) return 0;
+  const int64_t w = int64_t(*p.window[2]) - *p.window[0] + 1, h = int64_t(*p.window[3]) - *p.window[1] + 1;
+  if (w < 1 || h < 1) return 0;
+  const bool tiles = tiled && p.tile_x > 0 && p.tile_y > 0;
+  const int64_t across = tiles ? p.tile_x : w;
+  // OpenEXR sizes its decompressor for a whole chunk's lines, whatever the height.
+  const int64_t lines = tiles ? p.tile_y : p.compression < int(std::size(kLinesPerChunk)) ? kLinesPerChunk[p.compression] : 1;
+  uintmax_t line = 0;
+  for (const auto& [bytes, x_sampling] : p.channels) {
+    const uintmax_t add = uintmax_t((across + x_sampling - 1) / x_sampling) * uintmax_t(bytes);  // < 2^35
+    line = line > UINTMAX_MAX - add ? UINTMAX_MAX : line + add;
+  }
+  return line > UINTMAX_MAX / uintmax_t(lines) ? UINTMAX_MAX : line * uintmax_t(lines);
+}
+
 }  // namespace
 
-std::string exr_header_problem(const std::filesystem::path& path) {
+std::string exr_header_problem(const std::filesystem::path& path, size_t max_chunk_bytes) {
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return "";  // not a regular file: OpenImageIO says what it is
@@ -135,6 +171,11 @@ std::string exr_header_problem(const std::filesystem::path& path) {
                          "remain",
                          total + uintmax_t(*n), w.remaining());
     total += uintmax_t(*n);
+    const uintmax_t chunk = chunk_bytes(parts[i], (flags & kTiled) || parts[i].tile_x > 0);
+    if (chunk > max_chunk_bytes)
+      return fmt::format("part {} declares chunks that decode to {} each (OpenEXR allocates one when it opens the "
+                         "file), more than the {} memory budget",
+                         i, format_bytes(double(chunk)), format_bytes(double(max_chunk_bytes)));
   }
   return "";
 }

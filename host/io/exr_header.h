@@ -5,6 +5,7 @@
 // window. The walk reads only names, types and sizes (and the few values that give the chunk
 // count), so that what OpenEXR will allocate for the header is bounded by the file's length.
 // Layout: the OpenEXR file layout document (magic, version flags, attribute list, offset tables).
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -13,6 +14,8 @@ namespace facet {
 // Empty when path is not an OpenEXR file (other formats are OpenImageIO's concern) or when its
 // headers fit in it; otherwise what is wrong, e.g. "header attribute 'comments' (string)
 // declares 1851614510 bytes where 50 remain".
-std::string exr_header_problem(const std::filesystem::path& path);
+// A part whose one chunk decodes to more than max_chunk_bytes (the reader's memory budget) is a
+// problem too: OpenEXR allocates a chunk's buffer when it opens the file.
+std::string exr_header_problem(const std::filesystem::path& path, size_t max_chunk_bytes = SIZE_MAX);
 
 }  // namespace facet

@@ -30,12 +30,12 @@ std::string plugin_by_signature(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path, ImageFormat format) {
+std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path, ImageFormat format, size_t max_bytes) {
   auto fail = [&](const std::string& why) {
     return std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), why));
   };
   if (!std::filesystem::exists(path)) throw fail("no such file");
-  const std::string problem = exr_header_problem(path);
+  const std::string problem = exr_header_problem(path, max_bytes);
   if (!problem.empty()) throw fail(problem);
   const std::string plugin = plugin_by_signature(path);
   if (format == ImageFormat::OpenExr && plugin != "openexr") throw fail("not an OpenEXR file");

@@ -131,7 +131,7 @@ void read_part(OIIO::ImageInput& in, int sub, const std::string& path, const std
 FileChannels read_channels(const std::filesystem::path& path, const std::vector<std::string>& wanted, size_t& budget) {
   FileChannels f;
   f.path = path.string();
-  auto in = open_image(path, ImageFormat::OpenExr);
+  auto in = open_image(path, ImageFormat::OpenExr, budget);
   for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.deep)
