@@ -5,11 +5,13 @@
 # (its input is then in build-fuzz/runs/<target>/, named crash-*, leak-* or oom-*). Leaks in
 # the libraries facet reads through are suppressed by tests/fuzz/lsan.supp, each with its reason.
 # TARGETS (default all five) picks some: TARGETS="fuzz_gbuffer fuzz_env_map" scripts/fuzz.sh 600.
+# `scripts/fuzz.sh build` builds them and runs nothing (scripts/test.sh, beside ctest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-10}"
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz --target fuzz_targets  # the readers alone, not all of facet_core
+[ "$seconds" = build ] && exit 0
 status=0
 for target in ${TARGETS:-fuzz_scene fuzz_csv_pairs fuzz_cache fuzz_gbuffer fuzz_env_map}; do
   run="build-fuzz/runs/$target"

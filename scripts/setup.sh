@@ -13,6 +13,7 @@ packages=(
   libmpfr-dev libgmp-dev                                                          # the 100-bit oracle of facet check
   libgtest-dev libbenchmark-dev                                                   # tests, benchmarks
   llvm-15                                                                         # llvm-dis-15: the vectorization guard reads PoCL's IR
+  clang-15                                                                        # sanitizers and libFuzzer (scripts/fuzz.sh)
   slurm-wlm munge python3                                                         # the Slurm array-job test (tests/slurm_array.sh)
   python3-venv python3-dev pybind11-dev                                           # the Python package (facet._facet, pip install ., tests/python)
 )

@@ -1,8 +1,8 @@
 # libFuzzer targets of the parsers and readers (clang only: the "fuzz" preset builds them with
 # AddressSanitizer, UndefinedBehaviorSanitizer and the fuzzer's coverage). Each target has a seed
 # corpus in corpus/<name>; scripts/fuzz.sh runs them. They link the readers' own sources (20 of
-# facet_core's 64 files, 165 CPU-s to build here), not all of facet_core: a reader that comes to
-# need another file fails to link until it is listed.
+# facet_core's 64 files, 67 CPU-s to build here at the preset's -O1), not all of facet_core: a
+# reader that comes to need another file fails to link until it is listed.
 add_library(facet_fuzz_core STATIC
   ${CMAKE_SOURCE_DIR}/host/core/parse.cpp ${CMAKE_SOURCE_DIR}/host/core/memory.cpp
   ${CMAKE_SOURCE_DIR}/host/core/interrupt.cpp
