@@ -3,13 +3,15 @@
 // height-correlated Smith + Schlick: a plain scalar C++ loop (-O3 -fno-tree-vectorize, one
 // thread) and a -ffast-math auto-vectorized loop on all cores; every NDF × masking with Schlick,
 // every Fresnel × diffuse on GGX, and GGX + smith and Beckmann + smith-walter with a conductor
-// (the configurations compared with Mitsuba 3's roughconductor).
-// Prints ratios at the end.
+// (the configurations compared with Mitsuba 3's roughconductor), and the same kernel moving the
+// same bytes with no BRDF (the memory bound). Prints each rate against the scalar loop, the memory
+// bound and GGX with no masking at the end.
 //   build/bench_eval [--benchmark_filter=REGEX] [--pairs N | --pairs-from FILE]
 // --pairs-from reads the pairs as raw float32 rows lx ly lz vx vy vz (bench/peer_mitsuba writes
 // them, so that facet and Mitsuba time the same pairs).
 // OpenCL times are device execution times (event START..END); the program build and PoCL's
 // first-launch work-group compile happen in an untimed warm-up.
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -83,6 +85,10 @@ class RateReporter : public benchmark::ConsoleReporter {
 };
 
 const std::string kBaseline = "cpu/scalar/ggx/smith-correlated/schlick";
+// eval's kernel with its loads and stores and no BRDF (eval.cl, FACET_EVAL_TRAFFIC_ONLY): the
+// rate that the memory bandwidth allows it, on the same buffers, in the same run.
+const std::string kMemoryFloor = "opencl/memory-bound";
+const std::string kGgxNone = "opencl/ggx/none/schlick";
 
 }  // namespace
 
@@ -128,10 +134,11 @@ int main(int argc, char** argv) {
     s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
   })->Unit(benchmark::kMillisecond)->UseRealTime();
 
-  auto add_opencl = [&](const std::string& name, const Material& material, bool specialized) {
-    benchmark::RegisterBenchmark(name.c_str(), [&, m = resolve(material), specialized](benchmark::State& s) {
+  auto add_opencl = [&](const std::string& name, const Material& material, bool specialized, Defines defines = {}) {
+    benchmark::RegisterBenchmark(name.c_str(), [&, m = resolve(material), specialized, defines](benchmark::State& s) {
       EvalOptions o;
       o.specialized = specialized;
+      o.defines = defines;
       evaluator.launch(m, pairs, out, o).wait();  // warm-up: build and first-launch compile
       for (auto _ : s) {
         const Launched ev = evaluator.launch(m, pairs, out, o);
@@ -164,6 +171,7 @@ int main(int argc, char** argv) {
     add_opencl("opencl/" + model_label(m), m, true);
   }
   add_opencl("opencl-generic/" + model_label(ggx), ggx, false);
+  add_opencl(kMemoryFloor, ggx, true, {{"FACET_EVAL_TRAFFIC_ONLY", "1"}});
 
   fmt::print("device: {}\npairs: {}\n", session.rt.info.name, n);
   RateReporter reporter(n);
@@ -173,8 +181,17 @@ int main(int argc, char** argv) {
   const auto& r = reporter.rates;
   if (!r.count(kBaseline)) return 0;
   const double base = r.at(kBaseline);
-  fmt::print("\nRatios against {} ({:.1f} Meval/s), same process:\n", kBaseline, base * 1e-6);
-  for (const auto& [name, rate] : r) fmt::print("  {:<58} {:8.1f} Meval/s  {:6.2f}x\n", name, rate * 1e-6, rate / base);
+  const double bound = r.count(kMemoryFloor) ? r.at(kMemoryFloor) : NAN;
+  const double ggx_none = r.count(kGgxNone) ? r.at(kGgxNone) : NAN;
+  // 6 float loads and 3 float stores per pair.
+  fmt::print("\nmemory bound ({}): {:.1f} Meval/s = {:.1f} GB/s at 36 bytes per pair\n", kMemoryFloor, bound * 1e-6,
+             bound * 36e-9);
+  fmt::print("\nRatios, same process: against {} ({:.1f} Meval/s), the memory bound and {}:\n", kBaseline,
+             base * 1e-6, kGgxNone);
+  fmt::print("  {:<58} {:>14}  {:>7}  {:>7}  {:>9}\n", "", "rate", "scalar", "bound", "ggx/none");
+  for (const auto& [name, rate] : r)
+    fmt::print("  {:<58} {:8.1f} Meval/s  {:6.2f}x  {:6.2f}x  {:8.2f}x\n", name, rate * 1e-6, rate / base,
+               rate / bound, rate / ggx_none);
   const std::string spec = "opencl/" + model_label(ggx), gen = "opencl-generic/" + model_label(ggx);
   if (r.count(spec) && r.count(gen))
     fmt::print("specialized / generic ({}): {:.2f}x\n", model_label(ggx), r.at(spec) / r.at(gen));

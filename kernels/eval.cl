@@ -19,6 +19,14 @@
 /* out holds 3 planes of n: f_r, f_g, f_b; with terms, FACET_TERM_COUNT planes of n in
  * FACET_TERM_LIST order (shared/model.h). */
 FACET_INLINE void eval_store(size_t i, v3 l, v3 v, int terms, FACET_EVAL_MODEL_ARGS) {
+#ifdef FACET_EVAL_TRAFFIC_ONLY
+  /* bench_eval's memory floor: eval's reads and writes, through the same entry points, with no
+   * BRDF between them (a STREAM triad at eval's 6 loads and 3 stores per pair). */
+  out[i] = l.x + v.x;
+  out[n + i] = l.y + v.y;
+  out[2 * n + i] = l.z + v.z;
+  return;
+#endif
   const facet_terms t = facet_brdf(FACET_EVAL_MATERIAL, l, v);
   if (terms) {
     out[FACET_TERM_D * n + i] = t.D;

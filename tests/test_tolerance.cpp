@@ -111,6 +111,24 @@ TEST(Tolerance, NormalizationBugIsCaught) {
   }
 }
 
+// A tolerance below what float sums carry (8 × 2^-24 of the value: 1.04e-6 here) is refined to that
+// floor, not left at the first rule (it stopped at Q_32 with 7.8e-4), and says double reaches it.
+TEST(Tolerance, ATolBelowTheFloatFloorIsRefinedToIt) {
+  Material m = albedo_material(FACET_NDF_BECKMANN, FACET_MASKING_NONE, 0.1);
+  const Integral what{FACET_QUANTITY_FURNACE, m, outgoing(89)};
+  ToleranceHint hint;
+  const ToleranceEstimate t = integrate_to_tolerance(integrator(), what, 1e-6, {}, hint);
+  const double floor = kernel_rounding(Precision::Float) * t.estimate.value[0];
+  ASSERT_GT(floor, 1e-6);
+  EXPECT_FALSE(t.outcome.reached);
+  EXPECT_LE(t.outcome.error_reached, 1.5 * floor);
+  ASSERT_FALSE(t.outcome.trials.empty());
+  EXPECT_NE(t.outcome.trials.front().outcome.find("double precision reaches it"), std::string::npos)
+      << t.outcome.trials.front().outcome;
+  const ref::Integral truth = ref::integrate_furnace(m, outgoing(89));
+  EXPECT_NEAR(t.estimate.value[0], truth.value, t.estimate.error_estimate[0] + truth.error_estimate);
+}
+
 // E_avg to 1e-6 refines its outer rule until its own error estimate gets there (it stopped at 16
 // nodes and 1.1e-5), against the reference's E_avg from the same rule on reference albedos.
 TEST(Tolerance, AverageAlbedoMeetsTheTolerance) {

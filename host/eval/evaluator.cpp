@@ -14,6 +14,7 @@ ProgramKey eval_program_key(const Material& m, const EvalOptions& o) {
   key.precision = o.precision;
   key.fast_math = o.fast_math;
   if (o.specialized) key.defines = model_defines(m);
+  key.defines.insert(key.defines.end(), o.defines.begin(), o.defines.end());
   return key;
 }
 

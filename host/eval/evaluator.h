@@ -15,6 +15,8 @@ struct EvalOptions {
   bool specialized = true;  // false: the generic program that switches on model IDs at run time
   bool fast_math = false;   // -cl-fast-relaxed-math
   bool terms = false;       // also return D, G1(v), G1(l), G and F
+  // Added to the program's defines: bench_eval's memory floor (FACET_EVAL_TRAFFIC_ONLY, eval.cl).
+  Defines defines;
 };
 
 // Planes of n values each: f_r, f_g, f_b; with terms, D, G1v, G1l, G, F_r, F_g, F_b first

@@ -173,7 +173,8 @@ Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsign
   double previous_err = integrand_has_kinks(in) ? INFINITY : 0;
   for (n *= 2; n <= max_n; n *= 2) {
     const double err = est.max_error();
-    if ((err <= tol && previous_err <= 16 * tol) || est.tol_below_rounding(tol, o.precision)) break;  // or out of reach
+    const double target = std::max(tol, est.rounding_floor(o.precision));  // a tol out of reach: the floor
+    if (err <= target && previous_err <= 16 * target) break;
     previous_err = err;
     if (in.quantity != FACET_QUANTITY_NDF) {
       in.o = glm::normalize(in.o);

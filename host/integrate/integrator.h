@@ -49,8 +49,9 @@ struct Estimate {
   }
   double max_error() const { return std::max({error_estimate[0], error_estimate[1], error_estimate[2]}); }
   // Whether tol is below what the precision's sums can carry for this value (kernel_rounding).
-  bool tol_below_rounding(double tol, Precision p) const {
-    return tol < kernel_rounding(p) * std::max({std::abs(value[0]), std::abs(value[1]), std::abs(value[2])});
+  bool tol_below_rounding(double tol, Precision p) const { return tol < rounding_floor(p); }
+  double rounding_floor(Precision p) const {
+    return kernel_rounding(p) * std::max({std::abs(value[0]), std::abs(value[1]), std::abs(value[2])});
   }
 };
 
@@ -94,7 +95,8 @@ class Integrator {
   // >= start_n) up to max_n, each step
   // reusing the previous rule as its comparison. The estimate
   // is that of the last rule; its error estimate is at least kernel_rounding × |value|, and a tol
-  // below that stops the refinement at once.
+  // below that refines towards that floor instead (the error the precision can reach; the caller
+  // says the tolerance is out of reach: Estimate::tol_below_rounding).
   Estimate run_to_tolerance(const Integral& in, double tol, unsigned max_n = 4096, const IntegrateOptions& o = {},
                             unsigned start_n = 32);
 

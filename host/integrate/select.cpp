@@ -70,8 +70,8 @@ ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, d
   out.trials.push_back(trial_of(
       q, q_reached  ? "reaches the tolerance"
          : in_reach ? fmt::format("stops at the {}-node rule short of the tolerance", kMaxRule)
-                    : fmt::format("stops: the tolerance is below what {} sums can carry ({:.1e} of the value); "
-                                  "double precision reaches it",
+                    : fmt::format("refined to the floor of {0} sums: the tolerance is below what they can carry "
+                                  "({1:.1e} of the value); double precision reaches it",
                                   precision_name(o.precision), kernel_rounding(o.precision))));
 
   // The other estimators: only those whose smallest believable run undercuts the quadrature.
