@@ -8,13 +8,13 @@
 #include <iostream>
 #include <random>
 
-#define ERFC_ULP 7.0
+#define BECKMANN_LAMBDA_ULP 7.0
 
 #include <gtest/gtest.h>
 
 namespace facet::test::callfree {
 // The OpenCL builtins the header uses, for a C++ translation unit.
-using std::exp, std::fabs, std::fma, std::fmax, std::fmin, std::rint, std::sqrt;
+using std::exp, std::erfc, std::fabs, std::fma, std::fmax, std::fmin, std::rint, std::sqrt;
 inline int as_int(float f) {
   int i;
   std::memcpy(&i, &f, sizeof i);
@@ -126,16 +126,20 @@ TEST(CallFree, Atan2) {  // y >= 0, x of either sign, over float's exponent rang
   EXPECT_LE(worst, 2.0) << worst;
 }
 
-TEST(CallFree, Erfc) {
-  double worst = 0;
-  for (int i = 0; i <= 400000; ++i) {
-    const float x = float(i) * 1e-4f * 0.25f;  // [0, 10]: erfc(10) = 2e-45, below float's normal range
-    const double t = std::erfc(double(x));
+// Beckmann's Λ(a) against the erfc form in double, from a = 1e-6 (Λ ~ 3e5) to where Λ leaves
+// float's normal range (a ≈ 9.2); the fit holds K(6) past a = 6.
+TEST(CallFree, BeckmannLambda) {
+  double worst = 0, at = 0;
+  for (int i = 0; i <= 600000; ++i) {
+    const float a = i < 200000 ? float(std::pow(10.0, -6.0 + 6.0 * i / 200000.0)) : float(1 + 9 * (i - 200000) / 400000.0);
+    const double ad = a;
+    const double t = 0.5 * (std::exp(-ad * ad) / (ad * std::sqrt(M_PI)) - std::erfc(ad));
     if (t < double(FLT_MIN)) break;
-    worst = std::max(worst, ulps(cf_erfc_pos(x), t));
+    const double u = ulps(cf_beckmann_lambda(a), t);
+    if (u > worst) worst = u, at = a;
   }
-  std::cout << "worst ulp: erfc " << worst << "\n";
-  EXPECT_LE(worst, ERFC_ULP) << worst;
+  std::cout << "worst ulp: beckmann lambda " << worst << " at a = " << at << "\n";
+  EXPECT_LE(worst, BECKMANN_LAMBDA_ULP) << worst;
 }
 
 }  // namespace

@@ -66,10 +66,36 @@ void remove_old_scratch_files() {
     if (e.path().filename().string().rfind("tempfile_", 0) == 0 && e.last_write_time(ec) < hour_ago) fs::remove(e.path(), ec);
 }
 
-// Variants that stay scalar today, with the reason; the list may only shrink (docs/pocl.md).
+// Variants that stay scalar today, with the reason; the lists may only shrink (docs/pocl.md). One
+// holds those of every CPU; one per PoCL CPU target holds those that stay scalar on that target
+// alone: LLVM's cost model differs between targets, and on AVX2 alone (PoCL's "haswell", the
+// target it takes on an AMD EPYC) the SLP pass packs pairs that it leaves on skylake-avx512.
 const std::set<std::string> kKnownScalar = {
 #include "vectorization_known_scalar.inc"
 };
+const std::map<std::string, std::set<std::string>> kKnownScalarOnTarget = {
+    {"haswell", {
+#include "vectorization_known_scalar_haswell.inc"
+                }},
+};
+
+// PoCL's CPU target: the part of the device name after "pthread-" ("pthread-haswell-AMD EPYC").
+std::string pocl_target() {
+  const std::string& name = runtime().info.name;
+  const size_t from = name.find('-') + 1, to = name.find('-', from);
+  return name.find("pthread-") == 0 && to != std::string::npos ? name.substr(from, to - from) : std::string();
+}
+
+// The list file a scalar variant of this target belongs in.
+std::string debt_file() {
+  return kKnownScalarOnTarget.count(pocl_target()) ? "vectorization_known_scalar_" + pocl_target() + ".inc"
+                                                    : std::string("vectorization_known_scalar.inc");
+}
+
+bool known_scalar(const std::string& name) {
+  const auto t = kKnownScalarOnTarget.find(pocl_target());
+  return kKnownScalar.count(name) > 0 || (t != kKnownScalarOnTarget.end() && t->second.count(name) > 0);
+}
 
 struct Outcome {
   bool vectorized = false;
@@ -252,7 +278,7 @@ class Guard {
     for (const auto& [kernel, o] : kernels) {
       const std::string name = variant + " " + kernel;
       ++checked_;
-      const bool known = kKnownScalar.count(name) > 0;
+      const bool known = known_scalar(name);
       if (!o.vectorized && !known) {
         scalar_ += fmt::format("  {}: {}\n", name, o.reasons);
         listed_ += fmt::format("\"{}\",  // {}\n", name, o.reasons);
@@ -262,16 +288,17 @@ class Guard {
     }
   }
   void expect_clean() const {
-    std::cout << fmt::format("{} kernels checked, {} vectorized, {} scalar (of those listed in "
-                             "vectorization_known_scalar.inc)\n",
-                             checked_, checked_ - still_scalar_, still_scalar_);
+    std::cout << fmt::format("{} kernels checked on {}, {} vectorized, {} scalar (of those listed in "
+                             "vectorization_known_scalar.inc or {})\n",
+                             checked_, runtime().info.name, checked_ - still_scalar_, still_scalar_, debt_file());
     EXPECT_GT(checked_, 0);
     EXPECT_TRUE(scalar_.empty()) << "work-item loops that did not vectorize:\n" << scalar_;
     if (!listed_.empty() && std::getenv("FACET_VECTORIZATION_LIST"))
       std::ofstream(std::getenv("FACET_VECTORIZATION_LIST"), std::ios::app) << listed_;
     // Not a failure: another CPU may vectorize more; on this one, remove them from the list.
     if (!now_vectorized_.empty())
-      std::cout << "these now vectorize: remove them from vectorization_known_scalar.inc\n" << now_vectorized_;
+      std::cout << "these now vectorize: remove them from vectorization_known_scalar.inc or " << debt_file() << "\n"
+                << now_vectorized_;
   }
 
  private:

@@ -31,11 +31,10 @@ FACET_FN real beckmann_a(v3 w, real ax, real ay) {
 }
 
 /* Exact Smith Λ (Walter 2007, eq. 27 / Heitz 2014, eq. 83):
- *   Λ = (erf(a) − 1)/2 + exp(−a²)/(2a√π) = (exp(−a²)/(a√π) − erfc(a)) / 2
- * erfc avoids forming erf(a) − 1. */
+ *   Λ = (erf(a) − 1)/2 + exp(−a²)/(2a√π) = (exp(−a²)/(a√π) − erfc(a)) / 2,
+ * in float through a rational fit of its erfc part (math/callfree.h, cf_beckmann_lambda). */
 FACET_INLINE real beckmann_lambda(v3 w, real ax, real ay) { /* inlined: masking.h, facet_G1 */
-  const real a = beckmann_a(w, ax, ay);
-  return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - cf_erfc_pos(a));
+  return cf_beckmann_lambda(beckmann_a(w, ax, ay));
 }
 
 /* Walter 2007, eq. 27: the rational approximation of Beckmann's Λ, zero for a >= 1.6. */

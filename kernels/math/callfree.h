@@ -5,7 +5,7 @@
  * accuracy and not for speed, keep the builtins. Error bounds (float, against the double
  * builtins over their whole input ranges, tests/test_callfree.cpp): cf_sincos_turns 2 ulp of 1,
  * cf_log 1 ulp (0.74 measured), cf_log1m 1 ulp (0.83), cf_log1p 3 ulp (2.4), cf_expm1 3 ulp (2.1),
- * cf_asinh 2 ulp (1.02), cf_erfc_pos 7 ulp (6.7). */
+ * cf_asinh 2 ulp (1.02), cf_beckmann_lambda 7 ulp (6.9). */
 #ifndef FACET_MATH_CALLFREE_H
 #define FACET_MATH_CALLFREE_H
 #include "../real.h"
@@ -21,7 +21,10 @@ FACET_INLINE real cf_log1p(real x) { return log1p(x); }
 FACET_INLINE real cf_log1m(real s) { return log1p(-s); }
 FACET_INLINE real cf_expm1(real x) { return expm1(x); }
 FACET_INLINE real cf_asinh(real x) { return asinh(x); }
-FACET_INLINE real cf_erfc_pos(real x) { return erfc(x); }
+/* Beckmann's Λ of a (lobes/beckmann.h), in the erfc form the float fit below replaces. */
+FACET_INLINE real cf_beckmann_lambda(real a) {
+  return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - erfc(a));
+}
 FACET_INLINE real cf_atan2_pos(real y, real x) { return atan2(y, x); }
 
 #else
@@ -92,21 +95,26 @@ FACET_INLINE real cf_expm1(real x) {
 /* asinh x = ln(x + sqrt(x² + 1)) for x >= 0 (no cancellation there). */
 FACET_INLINE real cf_asinh(real x) { return cf_log(x + sqrt(fma(x, x, R(1.0)))); }
 
-/* erfc x for x >= 0: t = 1/(1 + x/2), erfc x = t exp(−x² + P(t)) with Press et al.'s nine-term
- * polynomial (Numerical Recipes, 2nd ed., sec. 6.2, erfcc: fractional error < 1.2e-7 everywhere),
- * two exps and no call. */
-FACET_INLINE real cf_erfc_pos(real x) {
-  const real t = R(1.0) / fma(R(0.5), x, R(1.0));
-  const real p = fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, fma(t, R(0.17087277), R(-0.82215223)),
-                                                                           R(1.48851587)), R(-1.13520398)),
-                                                         R(0.27886807)), R(-0.18628806)), R(0.09678418)),
-                                     R(0.37409196)), R(1.00002368)), R(-1.26551223));
-  /* exp(−x²) from x² = hi + lo split exactly (fma), as exp(−hi) exp(p − lo): −x² + p rounded as
-   * one float would carry ulp(x²)/2 ≈ 4e-6 absolute into the exponent at x = 9 (60 ulp). */
-  const real hi = x * x, lo = fma(x, x, -hi);
-  /* Past x = 10 erfc is below float's range, and lo (up to ulp(x²)) could overflow exp. The two
-   * exps multiply through an fma (mul_unpaired, real.h): as a product they are a pair for SLP. */
-  return hi < R(100.0) ? t * mul_unpaired(exp(-hi), exp(p - lo)) : R(0.0);
+/* Beckmann's Smith Λ of a = 1/(α tanθ) (Walter 2007, eq. 27), for a > 0:
+ *   Λ = (exp(−a²)/(a√π) − erfc a)/2 = exp(−a²) K(a)/(2a),  K(a) = 1/√π − a erfcx(a),
+ * erfcx(a) = exp(a²) erfc(a). K falls smoothly from 1/√π at a = 0 to 0 as 1/(2√π a²): a rational
+ * minimax fit P/Q of type (4, 6) on [0, 10] (relative error 4.5e-9 before float rounding;
+ * scripts/fit_beckmann_lambda.py), the 2 of 2a in Q. One exp and one division, where erfc took
+ * two exps and a division more. exp(−a²) from a² = hi + lo split exactly (fma), as
+ * exp(−hi)(1 − lo): rounded, a² would carry ulp(a²)/2 ≈ 4e-6 absolute into the exponent at a = 9
+ * (60 ulp). Past a = 10 (a² >= 100), where Λ < 1e-45 is 0 in float, it returns 0, and so drops
+ * P/(aQ) where P and Q overflow (a reaches 1e15 on the normal): a select on a², as a clamp of a
+ * before P and Q made the l and v computations a pair that PoCL's SLP pass packs on AVX2
+ * (docs/pocl.md). exp(−a²) times P/(aQ), not (exp(−a²) P)/(aQ), keeps the product normal
+ * wherever Λ is. */
+FACET_INLINE real cf_beckmann_lambda(real a) {
+  const real p = fma(a, fma(a, fma(a, fma(a, R(0.00939430203), R(0.072347559)), R(0.267060518)), R(0.543151677)),
+                     R(0.564189553));
+  const real q = fma(a, fma(a, fma(a, fma(a, fma(a, fma(a, R(0.0666021258), R(0.513003469)), R(1.99198961)),
+                                              R(4.63432646)), R(6.64263058)), R(5.47032928)), R(2.0));
+  const real hi = a * a, lo = fma(a, a, -hi);
+  const real e = exp(-hi);
+  return hi < R(100.0) ? fma(-e, lo, e) * (p / (a * q)) : R(0.0);
 }
 
 /* atan2(y, x) for y >= 0 (an angle in [0, π]): t = min/max of y and |x|, so t ∈ [0, 1] and
