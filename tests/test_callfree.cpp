@@ -1,6 +1,7 @@
 // The call-free elementary functions of kernels/math/callfree.h, compiled here for the host's
 // IEEE float (the same source the float kernels build), against the double builtins over their
-// whole input ranges. The header states the bounds these measure.
+// whole input ranges (the header states the bounds these measure), and the bit arithmetic of
+// kernels/sampling/sequences.h against its definition.
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -35,6 +36,9 @@ typedef float real;
 #define FACET_REAL_MIN FLT_MIN
 inline float mul_unpaired(float a, float b) { return std::fma(a, b, 0.0f); }
 #include "../kernels/math/callfree.h"
+typedef unsigned int uint;
+#define FACET_FN static inline
+#include "../kernels/sampling/sequences.h"
 }  // namespace facet::test::callfree
 
 namespace facet::test {
@@ -140,6 +144,23 @@ TEST(CallFree, BeckmannLambda) {
   }
   std::cout << "worst ulp: beckmann lambda " << worst << " at a = " << at << "\n";
   EXPECT_LE(worst, BECKMANN_LAMBDA_ULP) << worst;
+}
+
+// Sobol' dimension 1 (kernels/sampling/sequences.h) against its definition, the XOR of the
+// direction numbers v_0 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1) over the set bits of i.
+TEST(CallFree, SobolDimension1IsItsDirectionNumbers) {
+  const auto by_definition = [](uint32_t i) {
+    uint32_t x = 0, v = 0x80000000u;
+    for (int k = 0; k < 32; ++k, v ^= v >> 1)
+      if ((i >> k) & 1) x ^= v;
+    return x;
+  };
+  std::mt19937 rng(7);
+  for (uint32_t n = 0; n < (1u << 20); ++n) {
+    const uint32_t i = n < (1u << 19) ? n : uint32_t(rng());
+    ASSERT_EQ(sobol_dim1(i), by_definition(i)) << i;
+  }
+  EXPECT_EQ(sobol_dim1(0xffffffffu), by_definition(0xffffffffu));
 }
 
 }  // namespace

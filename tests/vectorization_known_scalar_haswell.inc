@@ -19,67 +19,32 @@
 "eval ggx/cook-torrance-product/schlick float facet_eval_terms",  // 2-wide vectors (SLP)
 "eval ggx/cook-torrance/schlick float facet_eval_terms",  // 2-wide vectors (SLP)
 "integrate ashikhmin-shirley/none/schlick albedo quadrature facet_integrate",  // no parallel.bc in /work/main/build/pocl-test-cache/AB/AFJGOAEGEBMJGLPDFJJDPDOHLHACIDODOLCHJ/facet_integrate/128-1-1-goffs0-smallgrid (built without POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: remove it)
-"integrate ashikhmin-shirley/none/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ashikhmin-shirley/none/schlick albedo rqmc-ndf facet_integrate",  // no parallel.bc in /work/main/build/pocl-test-cache/KB/ADFIAACPGGLEDOCCCPDGMDHDIMPLECKLCMNHO/facet_integrate/128-1-1-goffs0-smallgrid (built without POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: remove it)
 "integrate ashikhmin-shirley/none/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate ashikhmin-shirley/none/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
-"integrate ashikhmin-shirley/none/schlick albedo rqmc-vndf facet_integrate",  // no wide arithmetic
 "integrate beckmann/smith-correlated/schlick albedo quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate beckmann/smith-correlated/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate beckmann/smith-correlated/schlick albedo rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate beckmann/smith-correlated/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate beckmann/smith-correlated/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
 "integrate beckmann/smith-correlated/schlick albedo rqmc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "integrate blinn-phong/smith-correlated/schlick albedo quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate blinn-phong/smith-correlated/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate blinn-phong/smith-correlated/schlick albedo rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate blinn-phong/smith-correlated/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate blinn-phong/smith-correlated/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
-"integrate blinn-phong/smith-correlated/schlick albedo rqmc-vndf facet_integrate",  // no wide arithmetic
 "integrate gaussian/smith-correlated/schlick albedo quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate gaussian/smith-correlated/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate gaussian/smith-correlated/schlick albedo rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate gaussian/smith-correlated/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate gaussian/smith-correlated/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
-"integrate gaussian/smith-correlated/schlick albedo rqmc-vndf facet_integrate",  // no wide arithmetic
 "integrate ggx/smith-correlated/schlick albedo mc-slope facet_integrate",  // 2-wide vectors (SLP)
 "integrate ggx/smith-correlated/schlick albedo mc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "integrate ggx/smith-correlated/schlick albedo quadrature facet_integrate",  // no parallel.bc in /work/main/build/pocl-test-cache/IJ/CKIFLKFNHPBBDEHDLBEKDGMCGKHDPEGCONEJE/facet_integrate/128-1-1-goffs0-smallgrid (built without POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: remove it)
-"integrate ggx/smith-correlated/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ggx/smith-correlated/schlick albedo rqmc-ndf facet_integrate",  // no parallel.bc in /work/main/build/pocl-test-cache/HO/KFOFPMJHOOBCCICNOHFHMJLOOALDIIICHJMFP/facet_integrate/128-1-1-goffs0-smallgrid (built without POCL_LEAVE_KERNEL_COMPILER_TEMP_FILES=1: remove it)
 "integrate ggx/smith-correlated/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate ggx/smith-correlated/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
 "integrate ggx/smith-correlated/schlick albedo rqmc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "integrate ggx/smith-correlated/schlick furnace mc-slope facet_integrate",  // 2-wide vectors (SLP)
 "integrate ggx/smith-correlated/schlick furnace quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate ggx/smith-correlated/schlick furnace rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ggx/smith-correlated/schlick furnace rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate ggx/smith-correlated/schlick furnace rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate ggx/smith-correlated/schlick furnace rqmc-uniform facet_integrate",  // no wide arithmetic
-"integrate ggx/smith-correlated/schlick furnace rqmc-vndf facet_integrate",  // no wide arithmetic
 "integrate ggx/smith-correlated/schlick ndf mc-vndf facet_integrate",  // 2-wide vectors (SLP)
-"integrate ggx/smith-correlated/schlick ndf rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ggx/smith-correlated/schlick ndf rqmc-ndf facet_integrate",  // no wide arithmetic
-"integrate ggx/smith-correlated/schlick ndf rqmc-slope facet_integrate",  // no wide arithmetic
-"integrate ggx/smith-correlated/schlick ndf rqmc-uniform facet_integrate",  // no wide arithmetic
 "integrate ggx/smith-correlated/schlick ndf rqmc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "integrate ward-duer/none/schlick albedo quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate ward-duer/none/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ward-duer/none/schlick albedo rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate ward-duer/none/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate ward-duer/none/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
 "integrate ward-duer/none/schlick albedo rqmc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "integrate ward-gmd/none/schlick albedo quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate ward-gmd/none/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ward-gmd/none/schlick albedo rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate ward-gmd/none/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate ward-gmd/none/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
 "integrate ward-gmd/none/schlick albedo rqmc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "integrate ward/none/schlick albedo quadrature facet_integrate",  // 2-wide vectors (SLP)
-"integrate ward/none/schlick albedo rqmc-cosine facet_integrate",  // no wide arithmetic
-"integrate ward/none/schlick albedo rqmc-ndf facet_integrate",  // no wide arithmetic
 "integrate ward/none/schlick albedo rqmc-slope facet_integrate",  // 2-wide vectors (SLP)
-"integrate ward/none/schlick albedo rqmc-uniform facet_integrate",  // no wide arithmetic
 "integrate ward/none/schlick albedo rqmc-vndf facet_integrate",  // 2-wide vectors (SLP)
 "shade ashikhmin-shirley facet_shade",  // no wide arithmetic
 "shade beckmann facet_shade",  // no wide arithmetic
@@ -145,18 +110,26 @@
 "shade-env ward-gmd facet_env_sample_indexed",  // no wide arithmetic
 "shade-env ward-gmd facet_shade",  // no wide arithmetic
 "shade-prefiltered ashikhmin-shirley facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered ashikhmin-shirley facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered ashikhmin-shirley facet_shade",  // no wide arithmetic
 "shade-prefiltered beckmann facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered beckmann facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered beckmann facet_shade",  // no wide arithmetic
 "shade-prefiltered blinn-phong facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered blinn-phong facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered blinn-phong facet_shade",  // no wide arithmetic
 "shade-prefiltered gaussian facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered gaussian facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered gaussian facet_shade",  // no wide arithmetic
 "shade-prefiltered ggx facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered ggx facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered ggx facet_shade",  // no wide arithmetic
 "shade-prefiltered ward facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered ward facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered ward facet_shade",  // no wide arithmetic
 "shade-prefiltered ward-duer facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered ward-duer facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered ward-duer facet_shade",  // no wide arithmetic
 "shade-prefiltered ward-gmd facet_env_prefiltered",  // no wide arithmetic
+"shade-prefiltered ward-gmd facet_integrate",  // 2-wide vectors (SLP)
 "shade-prefiltered ward-gmd facet_shade",  // no wide arithmetic

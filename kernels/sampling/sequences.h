@@ -16,7 +16,8 @@ FACET_FN uint pcg_hash(uint v) {
 FACET_FN real unit_from_bits(uint bits) { return (real)(bits >> 8) * R(5.9604644775390625e-8); }
 
 /* Sobol' dimension 0 is the van der Corput sequence (bit reversal); dimension 1 uses the
- * direction numbers of x + 1: v_1 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1). */
+ * direction numbers of x + 1: v_0 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1), and is the XOR of v_k
+ * over the set bits k of i. */
 FACET_FN uint reverse_bits(uint v) {
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
@@ -25,14 +26,18 @@ FACET_FN uint reverse_bits(uint v) {
   return (v >> 16) | (v << 16);
 }
 
+/* Bit 31 − j of v_k is C(k, j) mod 2, which is 1 exactly when j ⊆ k bitwise (Lucas' theorem); so
+ * bit 31 − j of the point is the XOR of i's bits k ⊇ j: a superset transform over GF(2), five
+ * shift-mask-XOR steps (one per bit of the 5-bit position), then the reversal. Equal to the
+ * 32-step loop over the direction numbers bit for bit (tests/test_callfree.cpp). */
 FACET_FN uint sobol_dim1(uint i) {
-  uint x = 0u, v = 0x80000000u;
-#pragma unroll
-  for (int k = 0; k < 32; ++k) {
-    x ^= ((i >> k) & 1u) ? v : 0u;
-    v ^= v >> 1;
-  }
-  return x;
+  uint y = i;
+  y ^= (y >> 1) & 0x55555555u;
+  y ^= (y >> 2) & 0x33333333u;
+  y ^= (y >> 4) & 0x0F0F0F0Fu;
+  y ^= (y >> 8) & 0x00FF00FFu;
+  y ^= (y >> 16) & 0x0000FFFFu;
+  return reverse_bits(y);
 }
 
 /* Owen's nested uniform scrambling of a point's bits x (MSB first), by Laine and Karras's hash in
