@@ -30,8 +30,20 @@ FACET_FN facet_lobe integrate_lobe(__constant const real* p) {
   return a;
 }
 
+/* Pairwise sum of 8 values (three levels). */
+FACET_FN real sum8_local(__local const real* x) {
+  return ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
+}
+
+/* The work-group's sums of c and c² per channel, pairwise (error growth log2(n)), for n a power
+ * of two >= 8 (the host checks; launch.h's rule gives 128 on PoCL). scratch holds 6n + 6n/8
+ * values. Three barrier-separated regions: the 6 planes stored; lane i adds the 8 contiguous
+ * values at 8i pairwise (block i % (n/8) of plane i / (n/8)); lane k < 6 adds its plane's n/8
+ * sums pairwise in place. A halving loop over the work-group made log2(n) + 1 regions, each a
+ * pass of the whole work-group for a few lanes' work: two thirds of mc-uniform's time
+ * (bench_integrate). The depth of the additions is the same. */
 FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials) {
-  const uint lid = get_local_id(0), n = get_local_size(0);
+  const uint lid = get_local_id(0), n = get_local_size(0), m = n / 8u;
   scratch[lid] = c.r;
   scratch[n + lid] = c.g;
   scratch[2 * n + lid] = c.b;
@@ -39,12 +51,15 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
   scratch[4 * n + lid] = c.g * c.g;
   scratch[5 * n + lid] = c.b * c.b;
   barrier(CLK_LOCAL_MEM_FENCE);
-  for (uint stride = n / 2; stride > 0; stride /= 2) {  /* pairwise: error grows as log2(n) */
-    if (lid < stride)
-      for (int k = 0; k < 6; ++k) scratch[k * n + lid] += scratch[k * n + lid + stride];
-    barrier(CLK_LOCAL_MEM_FENCE);
+  __local real* sums = scratch + 6u * n;
+  if (lid < 6u * m) sums[lid] = sum8_local(scratch + 8u * lid);
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (lid < 6u) {
+    __local real* s = sums + lid * m;
+    for (uint w = m / 2u; w > 0u; w /= 2u)
+      for (uint t = 0; t < w; ++t) s[t] = s[2u * t] + s[2u * t + 1u];
+    partials[get_group_id(0) * 6u + lid] = s[0];
   }
-  if (lid < 6) partials[get_group_id(0) * 6 + lid] = scratch[lid * n];
 }
 
 /* Segments of `stride` work-items (a whole number of work-groups), each over points 0 .. count

@@ -77,6 +77,9 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
   const size_t real_size = dbl ? sizeof(double) : sizeof(float);
   const cl::Program& program = cache_.get(integrate_program_key(in, e, o));
   const size_t local = work_group(rt_, program, "facet_integrate");
+  if (local < 8)  // group_reduce (integrate.cl) adds blocks of 8
+    throw std::runtime_error(fmt::format("device '{}' takes work-groups of {} for facet_integrate; it needs at least 8",
+                                         rt_.info.name, local));
   const size_t groups = (count + local - 1) / local, stride = groups * local;
   if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
@@ -95,7 +98,7 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
       .u32("seed", seed)
       .u32("count", count)
       .u32("stride", stride)
-      .local("scratch", 6 * local * real_size)
+      .local("scratch", (6 * local + 6 * local / 8) * real_size)  // integrate.cl, group_reduce
       .buffer("partials", partials);
   // Then facet_reduce: one work-group per segment sums its groups' partials.
   const cl::Program& reducer = cache_.get(ProgramKey{"reduce.cl", {}, o.precision});
