@@ -8,19 +8,25 @@
 #include "widths.h"
 #include "../sampling/slope.h"
 
-FACET_FN real ggx_D(v3 h, real ax, real ay) {
+/* 1/D(h) without the fault of the tests (real.h). */
+FACET_FN real ggx_inv_D(v3 h, real ax, real ay) {
   const real tx = h.x / ax, ty = h.y / ay;
   const real e = fma(tx, tx, fma(ty, ty, h.z * h.z)); /* an fma chain, not a sum: docs/pocl.md */
-  return FACET_D_FAULT(R(1.0) / (FACET_PI * ax * ay * e * e));
+  return FACET_PI * ax * ay * e * e;
 }
+
+FACET_FN real ggx_D(v3 h, real ax, real ay) { return FACET_D_FAULT(R(1.0) / ggx_inv_D(h, ax, ay)); }
 
 /* Smith G1 = 1 / (1 + Λ), Λ = (sqrt(1 + α² tan²θ) − 1) / 2 (Heitz 2014, eq. 86), rearranged with
  * q = αx² wx² + αy² wy² (= α² tan²θ · wz²) as 2 wz / (wz + sqrt(wz² + q)): no tan², no cancellation. */
-FACET_FN real ggx_G1(v3 w, real ax, real ay) {
+/* wz + sqrt(wz² + q): G1 = 2 wz / this. */
+FACET_FN real ggx_G1_denominator(v3 w, real ax, real ay) {
   const real qx = ax * w.x, qy = ay * w.y;
   const real q = fma(qx, qx, qy * qy);
-  return R(2.0) * w.z / (w.z + sqrt(w.z * w.z + q));
+  return w.z + sqrt(w.z * w.z + q);
 }
+
+FACET_FN real ggx_G1(v3 w, real ax, real ay) { return R(2.0) * w.z / ggx_G1_denominator(w, ax, ay); }
 
 /* Λ itself, rationalized: (sqrt(wz² + q) − wz) / (2 wz) = q / (2 wz (sqrt(wz² + q) + wz)). */
 FACET_FN real ggx_lambda(v3 w, real ax, real ay) {
@@ -60,8 +66,10 @@ FACET_FN v3 ggx_sample_visible(v3 o, real u1, real u2, real ax, real ay) {
   const real inv_e = rsqrt(fmax(ex * ex + ey * ey + ez * ez, (real)FACET_TINY));
   return v3_make(ex * inv_e, ey * inv_e, ez * inv_e);
 }
+/* G1(o) (o·m)+ D(m) / oz as one quotient, 2 (o·m)+ / (G1's denominator · 1/D): oz cancels. Two
+ * quotients (G1's and D's) were a pair that PoCL's SLP pass packs on AVX2 (docs/pocl.md). */
 FACET_FN real ggx_pdf_visible(v3 o, v3 m, real ax, real ay) {
-  return ggx_G1(o, ax, ay) * fmax(v3_dot(o, m), R(0.0)) * ggx_D(m, ax, ay) / o.z;
+  return FACET_D_FAULT(R(2.0) * fmax(v3_dot(o, m), R(0.0)) / (ggx_G1_denominator(o, ax, ay) * ggx_inv_D(m, ax, ay)));
 }
 
 FACET_FN facet_lobe ggx_from_width(real ax, real ay) {
