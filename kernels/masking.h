@@ -51,12 +51,18 @@ FACET_FN facet_masking_terms facet_masking(int masking, int ndf, facet_lobe a, v
     /* Kelemen & Szirmay-Kalos 2001: G = 2 n·l n·v / (1 + l·v) = 4 n·l n·v / |l + v|² for unit
      * vectors; the second form does not cancel as v → −l. It is <= (n·h)² <= 1. No G1. */
     return masking_make(R(1.0), R(1.0), fmin(R(4.0) * l.z * v.z / len2, R(1.0)));
+  if ((masking == FACET_MASKING_COOK_TORRANCE) | (masking == FACET_MASKING_COOK_TORRANCE_PRODUCT)) {
+    /* The V-cavity's G1(w) = min(1, s n·w), s = 2 n·m / (w·m) the same for v and l: one quotient,
+     * and the two products written unalike (codegen.h), where two vcavity_G1 were a pair that
+     * PoCL's SLP pass packs on AVX2. G1 grows with n·w, so min(G1(v), G1(l)) = G1 at
+     * min(n·v, n·l). Equal to vcavity_G1 up to the rounding of 2 n·m n·w / (w·m). */
+    const real s = R(2.0) * nh / vh;
+    const real g1v = fmin(R(1.0), s * v.z), g1l = fmin(R(1.0), mul_unpaired(s, l.z));
+    const real g = masking == FACET_MASKING_COOK_TORRANCE ? fmin(R(1.0), s * fmin(v.z, l.z)) : mul_unpaired(g1v, g1l);
+    return masking_make(g1v, g1l, g);
+  }
   const real g1v = facet_G1(masking, ndf, a, v, nh, vh), g1l = facet_G1(masking, ndf, a, l, nh, vh);
-  /* The V-cavity's G1 grows with n·w, so min(G1(v), G1(l)) = G1 at min(n·v, n·l): one G1, and no
-   * isomorphic pair for PoCL's SLP pass to pack into a <2 x float> (docs/pocl.md). */
-  const real g = masking == FACET_MASKING_COOK_TORRANCE ? vcavity_G1(nh, fmin(v.z, l.z), vh)
-                                                         : mul_unpaired(g1v, g1l); /* real.h */
-  return masking_make(g1v, g1l, g);
+  return masking_make(g1v, g1l, mul_unpaired(g1v, g1l)); /* codegen.h */
 }
 
 #endif
