@@ -88,9 +88,11 @@ FACET_FN v3 slope_map(real u1, real u2, real ax, real ay, v3 o, int clip, real* 
     drho = (R(1.0) + rho) * log_span;
   } else {
     const real t_max = cut ? rho_max / (R(1.0) + rho_max) : R(1.0);
-    const real t = u1 * t_max, one_minus = R(1.0) - t;
-    rho = t / one_minus;
-    drho = t_max / (one_minus * one_minus);
+    /* One reciprocal: rho's and drho's quotients by the same 1 − t were a pair that PoCL's SLP
+     * pass packs on AVX2 (docs/pocl.md). */
+    const real t = u1 * t_max, inv = R(1.0) / (R(1.0) - t);
+    rho = t * inv;
+    drho = t_max * inv * inv;
   }
   const v3 m = m_from_slope(rho, cphi, sphi, ax, ay);
   *jac = m.z * m.z * m.z * ax * ay * rho * drho * dphi;
