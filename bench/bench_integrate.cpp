@@ -98,7 +98,13 @@ int main(int argc, char** argv) {
   for (const auto& [k, v] : g_results)
     if (k.rfind("samples/s ", 0) == 0)
       fmt::print("  {:<16} {:8.1f} Msamples/s  {:5.2f}x\n", k.substr(10), v * 1e-6, quad > 0 ? v / quad : 0);
-  for (const auto& [key, floor] : {std::pair<std::string, double>{"1e-05", 2.0}, {"1e-06", 2.5}}) {
+  // RQMC against MC of the same sampler: the points' cost (Sobol' and Owen's hash against the PCG hash).
+  for (const char* sampler : {"uniform", "cosine", "ndf", "vndf", "slope"}) {
+    const std::string mc = fmt::format("samples/s mc-{}", sampler), rqmc = fmt::format("samples/s rqmc-{}", sampler);
+    if (g_results.count(mc) && g_results.count(rqmc))
+      fmt::print("  rqmc-{0} / mc-{0}: {1:.2f}x\n", sampler, g_results[rqmc] / g_results[mc]);
+  }
+  for (const auto& [key, floor] : {std::pair<std::string, double>{"1e-05", 2.0}, {"1e-06", 1.0}}) {
     if (!g_results.count("table wall s " + key)) continue;
     fmt::print("32x32 E(mu, alpha) table + E_avg to {}: {:.3f} s wall ({:.3f} s device, checks included), worst "
                "error estimate {:.1e}, {} values short of it; floor {} s: {}\n",
