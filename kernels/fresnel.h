@@ -30,49 +30,51 @@ FACET_FN real fresnel_dielectric(real c, real eta) {
 
 /* Exact conductor Fresnel for complex IOR n = η + ik (relative to the outside medium), from the
  * amplitude coefficients (Born & Wolf; pbrt-v4 FrComplex) rearranged so that nothing cancels as
- * n → 1 (the real-arithmetic form goes negative there). With e = n² − 1,
- * formed as (η − 1)(η + 1) − k² + 2iηk, and g = sqrt(e + c²) = sqrt(n² − s²) (= n cos θt), s² = 1 − c²:
+ * n → 1 (the real-arithmetic form goes negative there). With e = n² − 1 and
+ * g = sqrt(e + c²) = sqrt(n² − s²) (= n cos θt), s² = 1 − c²:
  *   r⊥ = (c − g)/(c + g) = −e/(c + g)²
  *   r∥ = (n²c − g)/(n²c + g) = e (c²(n² + 1) − 1)/(n²c + g)²
  *   F = (|r⊥|² + |r∥|²)/2,  non-negative by construction.
- * n² = (η − k)(η + k) + 2iηk and s² = (1 − c)(1 + c) are formed directly, and Re g² takes whichever of
- * e + c² and n² − s² has the smaller terms: each cancels at one end (n → 1 at grazing c; η = 0.01 at
- * normal incidence, where e + c² is 6e-4 wrong in float). */
-typedef struct { real re, im; } cplx;
-FACET_FN cplx cx_make(real re, real im) { cplx z; z.re = re; z.im = im; return z; }
-FACET_FN real cx_norm2(cplx z) { return fma(z.re, z.re, z.im * z.im); } /* fma: real.h, v3_dot */
-/* Principal square root without cancellation (the smaller part from the larger). */
-FACET_FN cplx cx_sqrt(cplx z) {
-  const real r = sqrt(cx_norm2(z));
-  const real big = sqrt(R(0.5) * (r + fabs(z.re)));
-  const real small = big > R(0.0) ? R(0.5) * fabs(z.im) / big : R(0.0);
-  const real im_sign = z.im < R(0.0) ? R(-1.0) : R(1.0);
-  /* Selected per component: a select of two cplx values is a select of <2 x float> after the
-   * ABI packs the pair, which PoCL's loop vectorizer cannot widen (docs/pocl.md). */
-  const int right = z.re >= R(0.0);
-  return cx_make(right ? big : small, im_sign * (right ? small : big));
-}
-
-/* Inlined where called (FACET_INLINE): left a call, its cost (320 > the inliner's 225) keeps the
- * work-item loop scalar (docs/pocl.md). */
-FACET_INLINE real fresnel_conductor(real c, real eta, real k) {
-  const cplx n2 = cx_make((eta - k) * (eta + k), R(2.0) * eta * k);
-  const cplx e = cx_make((eta - R(1.0)) * (eta + R(1.0)) - k * k, n2.im); /* n² − 1 */
+ * The material-only terms come from the record, formed in double on the host (shared/model.h):
+ * n², Re e = (η − 1)(η + 1) − k² and |e|². s² = (1 − c)(1 + c) is formed directly, and Re g² takes
+ * whichever of e + c² and n² − s² has the smaller terms: each cancels at one end (n → 1 at grazing
+ * c; η = 0.01 at normal incidence, where e + c² is 6e-4 wrong in float).
+ *
+ * Two square roots and one division per channel. g = sqrt(z) is taken without cancellation as
+ * (b, h/b) with b = sqrt((|z| + |Re z|)/2), h = |Im z|/2 (swapped where Re z < 0; Im z = 2ηk ≥ 0
+ * over the accepted η, k). Carried times b, g b = (b², h) is division-free; then with
+ * A = |c b + g b|² s = |c + g|² b² s and P = |n²c b + g b|² s = |n²c + g|² b² s, s a power of two
+ * near 1/b² (exact to multiply by), one quotient w = b² s/(A P) gives both 1/|c + g|² = w P and
+ * 1/|n²c + g|² = w A. A P is then within a factor 4 of |c + g|² |n²c + g|²: it underflows only
+ * where |c + g| is ~1e-8 (n → 1 at grazing), as the guard of the former 1/|c + g|⁴ did. */
+FACET_INLINE real fresnel_conductor(real c, real n2re, real n2im, real ere, real e2) {
   const real s2 = (R(1.0) - c) * (R(1.0) + c);
-  const real g2 = fabs(e.re) + c * c <= fabs(n2.re) + s2 ? e.re + c * c : n2.re - s2;
-  const cplx g = cx_sqrt(cx_make(g2, n2.im));
-  const real e2 = cx_norm2(e);
-  const real cg = cx_norm2(cx_make(c + g.re, g.im));                      /* |c + g|² */
-  const real pg = cx_norm2(cx_make(n2.re * c + g.re, n2.im * c + g.im));  /* |n²c + g|² */
-  const real q = cx_norm2(cx_make(c * c * n2.re - s2, c * c * n2.im));    /* |c²(n² + 1) − 1|² */
-  /* |r⊥|² + |r∥|² = e2 (1/cg² + q/pg²) as an fma, not a sum of two isomorphic quotients (real.h). */
-  const real inv_cg2 = R(1.0) / fmax(cg * cg, (real)FACET_TINY);
-  const real inv_pg2 = R(1.0) / fmax(pg * pg, (real)FACET_TINY);
-  const real rs_rp = e2 * fma(q, inv_pg2, inv_cg2);
+  const real g2 = fabs(ere) + c * c <= fabs(n2re) + s2 ? ere + c * c : n2re - s2;
+  const real b2 = R(0.5) * (sqrt(fma(g2, g2, n2im * n2im)) + fabs(g2));
+  const real b = sqrt(b2);
+  const real h = R(0.5) * n2im;
+  /* Selected per component: a select of two structs is a select of <2 x float> after the ABI packs
+   * the pair, which PoCL's loop vectorizer cannot widen (docs/pocl.md). */
+  const int right = g2 >= R(0.0);
+  const real gbr = right ? b2 : h, gbi = right ? h : b2; /* g b */
+  const real cb = c * b;
+  const real s = pow2_recip(b2);
+  const real A = s * fma(cb + gbr, cb + gbr, gbi * gbi);
+  const real pr = fma(n2re, cb, gbr), pi = fma(n2im, cb, gbi);
+  const real P = s * fma(pr, pr, pi * pi);
+  const real w = (b2 * s) / fmax(A * P, (real)FACET_TINY);
+  const real inv_cg = w * P, inv_pg = w * A;                  /* 1/|c + g|², 1/|n²c + g|² */
+  const real qr = c * c * n2re - s2, qi = c * c * n2im;      /* c²(n² + 1) − 1 */
+  const real q = fma(qr, qr, qi * qi);
+  /* |r⊥|² + |r∥|² = |e|² (1/|c + g|⁴ + q/|n²c + g|⁴) as an fma, not a sum of two isomorphic
+   * quotients (real.h). */
+  const real rs_rp = e2 * fma(q, inv_pg * inv_pg, inv_cg * inv_cg);
   /* k = 0 past the critical angle (η < 1): total internal reflection, F = 1 exactly; the
-   * expression above reaches it only to ~100 ulp. */
-  const int tir = k == R(0.0) && g2 <= R(0.0);
-  return tir ? R(1.0) : fmin(R(0.5) * rs_rp, R(1.0));
+   * expression above reaches it only to ~100 ulp. n2im = 2ηk is 0 only for k = 0 (η ≥ 0.01), or
+   * where k is so small that F is 1 to the last bit anyway. The 1 is tied to |e|² (codegen.h):
+   * read on one side of the select only, its load would sink there and become a masked gather. */
+  const int tir = n2im == R(0.0) && g2 <= R(0.0);
+  return tir ? tie_to(R(1.0), e2) : fmin(R(0.5) * rs_rp, R(1.0));
 }
 
 #endif

@@ -54,6 +54,13 @@ FACET_FN rgb rgb_scale(rgb c, real s) { return rgb_make(c.r * s, c.g * s, c.b * 
 FACET_FN rgb rgb_add(rgb a, rgb b) { return rgb_make(a.r + b.r, a.g + b.g, a.b + b.b); }
 
 FACET_FN real sqr(real x) { return x * x; }
+/* A power of two within a factor of 2 of 1/x, for 0 <= x < 2^126 (2^127 at x = 0 or subnormal x),
+ * from the exponent bits: a scale that costs one integer subtraction and is exact to multiply by. */
+#if defined(FACET_DOUBLE) && FACET_DOUBLE
+FACET_FN real pow2_recip(real x) { return as_double(0x7fe0000000000000L - (as_long(x) & 0x7ff0000000000000L)); }
+#else
+FACET_FN real pow2_recip(real x) { return as_float(0x7f000000 - (as_int(x) & 0x7f800000)); }
+#endif
 
 /* Terms that can leave the normal range before the BRDF does are computed times 2^64 ("scaled"):
  * an exponential lobe at grazing can be subnormal while D · G/(4 n·l n·v) is not (V <= 2.5e17).

@@ -36,7 +36,8 @@ TEST(Stability, ReducedSweepHoldsItsBounds) {
 // Regressions (facet check): pbrt-v3's real conductor formula cancelled as η + ik → 1 and
 // returned negative F (−2e-35) with relative errors up to 8e4; and at η = 0.01, e + c² = n² − s²
 // cancelled after e = n² − 1 was rounded (6e-4 at normal incidence in float). The rearranged form
-// keeps 64 ulp at both ends of the accepted range.
+// keeps 64 ulp at both ends of the accepted range; k = 1e-7 keeps |c + g| near 3e-4 at grazing,
+// where the one quotient of the scaled form must not underflow.
 TEST(Stability, ConductorFresnelNearOne) {
   Directions d;
   for (double t : {0.0, 0.3, 1.0, 1.4, 1.5707}) {
@@ -45,7 +46,8 @@ TEST(Stability, ConductorFresnelNearOne) {
   }
   // (0.2, 0): total internal reflection below cos θ = 0.98, where F must be exactly 1.
   for (auto [eta, k] : {std::pair{1.0, 0.0}, {1 + 1e-6, 0.0}, {1 - 1e-6, 0.0}, {1.0, 1e-3}, {0.05, 10.0}, {3.0, 0.5}, {0.2, 0.0},
-                             {0.010001, 0.0}, {0.0100001, 0.0}, {0.010001, 100.0}, {100.0, 0.0}, {100.0, 100.0}, {1.0, 100.0}}) {
+                             {0.010001, 0.0}, {0.0100001, 0.0}, {0.010001, 100.0}, {100.0, 0.0}, {100.0, 100.0}, {1.0, 100.0},
+                             {1.0, 1e-7}, {1 + 1e-6, 1e-7}, {0.010001, 1e-7}}) {
     Material m;
     m.fresnel = FACET_FRESNEL_CONDUCTOR;
     m.eta = {double(float(eta)), double(float(eta)), double(float(eta))};

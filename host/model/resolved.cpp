@@ -38,6 +38,11 @@ ResolvedMaterial resolve(const Material& m) {
     p[FACET_P_F0_R + c] = m.f0[c];
     p[FACET_P_ETA_R + c] = m.eta[c];
     p[FACET_P_K_R + c] = m.k[c];
+    const double eta = m.eta[c], k = m.k[c], e1re = (eta - 1) * (eta + 1) - k * k, n2im = 2 * eta * k;
+    p[FACET_P_N2RE_R + c] = (eta - k) * (eta + k);
+    p[FACET_P_N2IM_R + c] = n2im;
+    p[FACET_P_E1RE_R + c] = e1re;
+    p[FACET_P_E1SQ_R + c] = e1re * e1re + n2im * n2im;
     p[FACET_P_DIFFUSE_R + c] = m.diffuse_albedo[c];
     p[FACET_P_MS_F_R + c] = m.ms_f[c];
   }

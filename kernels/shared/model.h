@@ -105,7 +105,9 @@ enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT
  *  GAUSS_C     the Gaussian NDF's normalization constant c(m)
  *  F0_*        Schlick reflectance at normal incidence, per channel
  *  IOR         dielectric relative index of refraction η (inside / outside)
- *  ETA_*, K_*  conductor complex IOR η + ik, per channel
+ *  ETA_*, K_*  conductor complex IOR η + ik, per channel, and its material-only Fresnel terms
+ *              (kernels/fresnel.h), formed in double: N2RE_*, N2IM_* = n² = (η − k)(η + k) + 2iηk,
+ *              E1RE_* = Re(n² − 1) = (η − 1)(η + 1) − k², E1SQ_* = |n² − 1|²
  *  DIFFUSE_*   Lambert albedo ρd, per channel
  *  COMPENSATE  1 to add the Kulla-Conty multiple-scattering lobe, 0 not to
  *  MS_EAVG, MS_F_*, MS_TABLE  its E_avg, Fresnel tint F_ms per channel, and E(μ) table */
@@ -113,6 +115,8 @@ enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT
   X(ALPHA_X) X(ALPHA_Y) X(EXPONENT_X) X(EXPONENT_Y) X(GAUSS_C)                                  \
   X(F0_R) X(F0_G) X(F0_B) X(IOR)                                                                \
   X(ETA_R) X(ETA_G) X(ETA_B) X(K_R) X(K_G) X(K_B)                                               \
+  X(N2RE_R) X(N2RE_G) X(N2RE_B) X(N2IM_R) X(N2IM_G) X(N2IM_B)                                   \
+  X(E1RE_R) X(E1RE_G) X(E1RE_B) X(E1SQ_R) X(E1SQ_G) X(E1SQ_B)                                   \
   X(DIFFUSE_R) X(DIFFUSE_G) X(DIFFUSE_B)                                                       \
   X(COMPENSATE) X(MS_EAVG) X(MS_F_R) X(MS_F_G) X(MS_F_B) X(MS_TABLE)
 #define FACET_ENUM_PARAM_(e) FACET_P_##e,

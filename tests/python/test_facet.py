@@ -78,13 +78,15 @@ def test_eval_and_terms_match_the_cli():
          ["--ndf", "ggx", "--fresnel", "dielectric", "--ior", "1.7", "--roughness", "0.6", "--diffuse", "0.2,0.4,0.6"]),
         ({"ndf": "blinn-phong", "exponent": 300}, ["--ndf", "blinn-phong", "--exponent", "300"]),
     ]
+    # In double: the two normalize their directions apart (the CLI on the host, Python's rows in the
+    # kernel), and in float the last-bit differences of the unit vectors reach f as a few ulp.
     wi, wo = unit([0.4, -0.2, 0.9]), unit([-0.3, 0.1, 0.8])
     for fields, flags in cases:
         m = facet.Material(**fields)
-        t = facet.eval(m, wi[None], wo[None], terms=True)
-        j = cli_eval(flags, wi, wo)
+        t = facet.eval(m, wi[None], wo[None], terms=True, precision="double")
+        j = cli_eval(flags + ["--precision", "double"], wi, wo)
         for key in ("f", "D", "G1_wo", "G1_wi", "G", "F"):
-            np.testing.assert_allclose(t[key][0], j[key], rtol=1e-6, err_msg=f"{key}: {json.dumps(j)}")
+            np.testing.assert_allclose(t[key][0], j[key], rtol=1e-12, err_msg=f"{key}: {json.dumps(j)}")
 
 
 def test_shapes_and_dtypes():
