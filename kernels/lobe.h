@@ -59,7 +59,7 @@ FACET_INLINE real facet_smith_lambda(int ndf, facet_lobe a, v3 w) {
   return ndf == FACET_NDF_GGX ? ggx_lambda(w, a.ax, a.ay) : beckmann_lambda(w, a.ax, a.ay);
 }
 FACET_INLINE real facet_smith_G1(int ndf, facet_lobe a, v3 w) {
-  return ndf == FACET_NDF_GGX ? ggx_G1(w, a.ax, a.ay) : R(1.0) / (R(1.0) + beckmann_lambda(w, a.ax, a.ay));
+  return ndf == FACET_NDF_GGX ? ggx_G1(w, a.ax, a.ay) : beckmann_G1(w, a.ax, a.ay);
 }
 
 /* NDF importance sampling of m with density D·cos: exact for GGX, Beckmann and Blinn-Phong; the

@@ -61,6 +61,15 @@ FACET_FN facet_masking_terms facet_masking(int masking, int ndf, facet_lobe a, v
     const real g = masking == FACET_MASKING_COOK_TORRANCE ? fmin(R(1.0), s * fmin(v.z, l.z)) : mul_unpaired(g1v, g1l);
     return masking_make(g1v, g1l, g);
   }
+  if (masking == FACET_MASKING_SMITH && ndf != FACET_NDF_GGX) {
+    /* Beckmann's Λ (and the Beckmann-like lobes'): G1(v), G1(l) and G = G1(v) G1(l) from two
+     * quotients num/den, G as one more, 3 divisions where 1/(1 + Λ) took 2 each and an eval
+     * that wants G alone (not the terms) keeps 1. The products written unalike (codegen.h). */
+    real nv, dv, nl, dl;
+    beckmann_G1_quotient(v, a.ax, a.ay, &nv, &dv);
+    beckmann_G1_quotient(l, a.ax, a.ay, &nl, &dl);
+    return masking_make(nv / dv, nl / dl, nv * nl / mul_unpaired(dv, dl));
+  }
   const real g1v = facet_G1(masking, ndf, a, v, nh, vh), g1l = facet_G1(masking, ndf, a, l, nh, vh);
   return masking_make(g1v, g1l, mul_unpaired(g1v, g1l)); /* codegen.h */
 }

@@ -10,6 +10,7 @@
 #include <random>
 
 #define BECKMANN_LAMBDA_ULP 7.0
+#define BECKMANN_G1_ULP 5.0
 
 #include <gtest/gtest.h>
 
@@ -130,20 +131,32 @@ TEST(CallFree, Atan2) {  // y >= 0, x of either sign, over float's exponent rang
   EXPECT_LE(worst, 2.0) << worst;
 }
 
-// Beckmann's Λ(a) against the erfc form in double, from a = 1e-6 (Λ ~ 3e5) to where Λ leaves
-// float's normal range (a ≈ 9.2); the fit holds K(6) past a = 6.
+// Beckmann's Λ of a = 1/(α tanθ) in double, by its erfc form.
+double beckmann_lambda_double(double a) { return 0.5 * (std::exp(-a * a) / (a * std::sqrt(M_PI)) - std::erfc(a)); }
+
+// Λ(a) from a = 1e-6 (Λ ~ 3e5) to where Λ leaves float's normal range (a ≈ 9.2); the fit holds
+// K(6) past a = 6.
 TEST(CallFree, BeckmannLambda) {
   double worst = 0, at = 0;
   for (int i = 0; i <= 600000; ++i) {
     const float a = i < 200000 ? float(std::pow(10.0, -6.0 + 6.0 * i / 200000.0)) : float(1 + 9 * (i - 200000) / 400000.0);
-    const double ad = a;
-    const double t = 0.5 * (std::exp(-ad * ad) / (ad * std::sqrt(M_PI)) - std::erfc(ad));
+    const double t = beckmann_lambda_double(a);
     if (t < double(FLT_MIN)) break;
-    const double u = ulps(cf_beckmann_lambda(a), t);
-    if (u > worst) worst = u, at = a;
+    if (const double u = ulps(cf_beckmann_lambda(a), t); u > worst) worst = u, at = a;
   }
   std::cout << "worst ulp: beckmann lambda " << worst << " at a = " << at << "\n";
   EXPECT_LE(worst, BECKMANN_LAMBDA_ULP) << worst;
+}
+
+// G1 = 1/(1 + Λ) as one quotient, from a = 1e-6 to 1e15 (the normal, where beckmann_a caps it).
+TEST(CallFree, BeckmannG1) {
+  double worst = 0, at = 0;
+  for (int i = 0; i <= 600000; ++i) {
+    const float a = i < 300000 ? float(std::pow(10.0, -6.0 + 21.0 * i / 300000.0)) : float(1 + 11 * (i - 300000) / 300000.0);
+    if (const double u = ulps(cf_beckmann_G1(a), 1 / (1 + beckmann_lambda_double(a))); u > worst) worst = u, at = a;
+  }
+  std::cout << "worst ulp: beckmann G1 " << worst << " at a = " << at << "\n";
+  EXPECT_LE(worst, BECKMANN_G1_ULP) << worst;
 }
 
 // Sobol' dimension 1 (kernels/sampling/sequences.h) against its definition, the XOR of the

@@ -37,6 +37,11 @@ FACET_INLINE real beckmann_lambda(v3 w, real ax, real ay) { /* inlined: masking.
   return cf_beckmann_lambda(beckmann_a(w, ax, ay));
 }
 
+FACET_INLINE real beckmann_G1(v3 w, real ax, real ay) { return cf_beckmann_G1(beckmann_a(w, ax, ay)); }
+FACET_INLINE void beckmann_G1_quotient(v3 w, real ax, real ay, real* num, real* den) {
+  cf_beckmann_G1_quotient(beckmann_a(w, ax, ay), num, den);
+}
+
 /* Walter 2007, eq. 27: the rational approximation of Beckmann's Λ, zero for a >= 1.6. */
 FACET_INLINE real beckmann_lambda_walter(v3 w, real ax, real ay) {
   const real a = beckmann_a(w, ax, ay);

@@ -5,7 +5,7 @@
  * accuracy and not for speed, keep the builtins. Error bounds (float, against the double
  * builtins over their whole input ranges, tests/test_callfree.cpp): cf_sincos_turns 2 ulp of 1,
  * cf_log 1 ulp (0.74 measured), cf_log1m 1 ulp (0.83), cf_log1p 3 ulp (2.4), cf_expm1 3 ulp (2.1),
- * cf_asinh 2 ulp (1.02), cf_beckmann_lambda 7 ulp (6.9). */
+ * cf_asinh 2 ulp (1.02), cf_beckmann_lambda 7 ulp (6.9), cf_beckmann_G1 5 ulp (4.9). */
 #ifndef FACET_MATH_CALLFREE_H
 #define FACET_MATH_CALLFREE_H
 #include "../real.h"
@@ -25,6 +25,11 @@ FACET_INLINE real cf_asinh(real x) { return asinh(x); }
 FACET_INLINE real cf_beckmann_lambda(real a) {
   return R(0.5) * (exp(-a * a) * FACET_INV_SQRT_PI / a - erfc(a));
 }
+FACET_INLINE void cf_beckmann_G1_quotient(real a, real* num, real* den) {
+  *num = R(1.0);
+  *den = R(1.0) + cf_beckmann_lambda(a);
+}
+FACET_INLINE real cf_beckmann_G1(real a) { return R(1.0) / (R(1.0) + cf_beckmann_lambda(a)); }
 FACET_INLINE real cf_atan2_pos(real y, real x) { return atan2(y, x); }
 
 #else
@@ -107,14 +112,41 @@ FACET_INLINE real cf_asinh(real x) { return cf_log(x + sqrt(fma(x, x, R(1.0))));
  * before P and Q made the l and v computations a pair that PoCL's SLP pass packs on AVX2
  * (docs/pocl.md). exp(−a²) times P/(aQ), not (exp(−a²) P)/(aQ), keeps the product normal
  * wherever Λ is. */
+FACET_INLINE void cf_beckmann_pq(real a, real* p, real* q) {
+  *p = fma(a, fma(a, fma(a, fma(a, R(0.00939430203), R(0.072347559)), R(0.267060518)), R(0.543151677)),
+           R(0.564189553));
+  *q = fma(a, fma(a, fma(a, fma(a, fma(a, fma(a, R(0.0666021258), R(0.513003469)), R(1.99198961)), R(4.63432646)),
+                        R(6.64263058)), R(5.47032928)),
+           R(2.0));
+}
+/* exp(−a²), with a² = hi + lo (*hi returned) split exactly. */
+FACET_INLINE real cf_exp_neg_sq(real a, real* hi) {
+  *hi = a * a;
+  const real lo = fma(a, a, -*hi), e = exp(-*hi);
+  return fma(-e, lo, e);
+}
 FACET_INLINE real cf_beckmann_lambda(real a) {
-  const real p = fma(a, fma(a, fma(a, fma(a, R(0.00939430203), R(0.072347559)), R(0.267060518)), R(0.543151677)),
-                     R(0.564189553));
-  const real q = fma(a, fma(a, fma(a, fma(a, fma(a, fma(a, R(0.0666021258), R(0.513003469)), R(1.99198961)),
-                                              R(4.63432646)), R(6.64263058)), R(5.47032928)), R(2.0));
-  const real hi = a * a, lo = fma(a, a, -hi);
-  const real e = exp(-hi);
-  return hi < R(100.0) ? fma(-e, lo, e) * (p / (a * q)) : R(0.0);
+  real p, q, hi;
+  cf_beckmann_pq(a, &p, &q);
+  const real e = cf_exp_neg_sq(a, &hi);
+  return hi < R(100.0) ? e * (p / (a * q)) : R(0.0);
+}
+
+/* G1 = 1/(1 + Λ) of the same a as one quotient num/den = a Q/(a Q + exp(−a²) P), where 1/(1 + Λ)
+ * took two (the uncorrelated Smith G1 of l and v; their product G is one more). 1/1 past a = 10,
+ * as Λ is 0 there; a Q < 1e7 and den > 0.5 below it, so a product of two stays in range. */
+FACET_INLINE void cf_beckmann_G1_quotient(real a, real* num, real* den) {
+  real p, q, hi;
+  cf_beckmann_pq(a, &p, &q);
+  const real e = cf_exp_neg_sq(a, &hi), aq = a * q;
+  const int lit = hi < R(100.0);
+  *num = lit ? aq : R(1.0);
+  *den = lit ? fma(e, p, aq) : R(1.0);
+}
+FACET_INLINE real cf_beckmann_G1(real a) {
+  real num, den;
+  cf_beckmann_G1_quotient(a, &num, &den);
+  return num / den;
 }
 
 /* atan2(y, x) for y >= 0 (an angle in [0, π]): t = min/max of y and |x|, so t ∈ [0, 1] and
