@@ -43,7 +43,12 @@ FACET_FN real sum8_local(__local const real* x) {
  * pass of the whole work-group for a few lanes' work: two thirds of mc-uniform's time
  * (bench_integrate). The depth of the additions is the same. */
 FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials) {
-  const uint lid = get_local_id(0), n = get_local_size(0), m = n / 8u;
+  const uint n = get_local_size(0), m = n / 8u;
+  /* get_local_id read anew in each region, times 1 spelled so that clang cannot merge the three:
+   * one local id kept across a barrier is saved per work-item as a 64-bit index, and that 64-bit
+   * store limits the loop vectorizer to 4 lanes (docs/pocl.md, "Barriers"). */
+  const uint one = get_local_size(0) != 0;
+  uint lid = get_local_id(0);
   scratch[lid] = c.r;
   scratch[n + lid] = c.g;
   scratch[2 * n + lid] = c.b;
@@ -52,8 +57,10 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
   scratch[5 * n + lid] = c.b * c.b;
   barrier(CLK_LOCAL_MEM_FENCE);
   __local real* sums = scratch + 6u * n;
+  lid = get_local_id(0) * one;
   if (lid < 6u * m) sums[lid] = sum8_local(scratch + 8u * lid);
   barrier(CLK_LOCAL_MEM_FENCE);
+  lid = get_local_id(0) * (one + one - 1u);
   if (lid < 6u) {
     __local real* s = sums + lid * m;
     for (uint w = m / 2u; w > 0u; w /= 2u)
