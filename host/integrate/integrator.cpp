@@ -61,6 +61,9 @@ ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const I
 }
 
 namespace {
+// Up to this many partial sums (6 per work-group) are read back and added on the host.
+constexpr size_t kHostReduceMax = size_t(1) << 16;
+
 template <typename T>
 void read_as(Runtime& rt, const cl::Buffer& b, size_t n, double* out) {
   std::vector<T> t(n);
@@ -84,7 +87,6 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
   if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
   cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * segments * real_size);
-  cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * segments * real_size);
   KernelArgs args;
   add_model_args(args, rt_, rm, o.precision);
   args.i32("quantity", in.quantity)
@@ -100,15 +102,29 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
       .u32("stride", stride)
       .local("scratch", (6 * local + 6 * local / 8) * real_size)  // integrate.cl, group_reduce
       .buffer("partials", partials);
-  // Then facet_reduce: one work-group per segment sums its groups' partials.
-  const cl::Program& reducer = cache_.get(ProgramKey{"reduce.cl", {}, o.precision});
-  const size_t rlocal = work_group(rt_, reducer, "facet_reduce", 256);
-  KernelArgs rargs;
-  rargs.buffer("partials", partials).u32("per_segment", groups).local("scratch", 6 * rlocal * real_size).buffer("out", out);
   Launched ev = facet::launch(rt_, program, "facet_integrate", stride * segments, local, args);
-  ev += facet::launch(rt_, reducer, "facet_reduce", rlocal * segments, rlocal, rargs);
-  std::vector<double> flat(6 * size_t(segments));
-  dbl ? read_as<double>(rt_, out, flat.size(), flat.data()) : read_as<float>(rt_, out, flat.size(), flat.data());
+  std::vector<double> flat(6 * size_t(segments), 0.0);
+  const auto read = [&](const cl::Buffer& b, size_t n, double* to) {
+    dbl ? read_as<double>(rt_, b, n, to) : read_as<float>(rt_, b, n, to);
+  };
+  if (6 * groups * segments <= kHostReduceMax) {
+    // Few partials (a table cell's rule, a small estimate): summed here in double. A second
+    // launch would cost more than the sum, and each launch waits on the queue (the 32×32 table
+    // makes ~8,000 of them).
+    std::vector<double> p(6 * groups * segments);
+    read(partials, p.size(), p.data());
+    for (size_t g = 0; g < groups * segments; ++g)
+      for (int k = 0; k < 6; ++k) flat[6 * (g / groups) + k] += p[6 * g + k];
+  } else {
+    // Then facet_reduce: one work-group per segment sums its groups' partials.
+    const cl::Program& reducer = cache_.get(ProgramKey{"reduce.cl", {}, o.precision});
+    const size_t rlocal = work_group(rt_, reducer, "facet_reduce", 256);
+    cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * segments * real_size);
+    KernelArgs rargs;
+    rargs.buffer("partials", partials).u32("per_segment", groups).local("scratch", 6 * rlocal * real_size).buffer("out", out);
+    ev += facet::launch(rt_, reducer, "facet_reduce", rlocal * segments, rlocal, rargs);
+    read(out, flat.size(), flat.data());
+  }
   est.seconds += ev.seconds();
   est.launches += 1;
   std::vector<Sums> sums(segments);
