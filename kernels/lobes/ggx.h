@@ -43,27 +43,23 @@ FACET_FN v3 ggx_sample(real u1, real u2, real ax, real ay) {
 }
 FACET_FN real ggx_pdf(v3 m, real ax, real ay) { return ggx_D(m, ax, ay) * m.z; }
 
-/* Visible normals for direction o (Heitz 2018, "Sampling the GGX Distribution of Visible
- * Normals", listing 1). Density D_o(m) = G1(o) max(0, o·m) D(m) / (n·o). */
+/* Visible normals for direction o, by spherical caps (Dupuy & Benyoub 2023, "Sampling Visible GGX
+ * Normals with Spherical Caps", listing 3): o stretched to the hemisphere configuration (α = 1),
+ * c uniform on the sphere's cap z > −w.z, and m = normalize(α (c + w).xy, (c + w).z). The same
+ * density as Heitz 2018's listing 1, D_o(m) = G1(o) max(0, o·m) D(m) / (n·o), from 1 sqrt and
+ * 2 rsqrt where the orthonormal frame took 3 sqrt and 3 rsqrt. With t = u1 (1 + w.z), z = 1 − t
+ * and 1 − z² = t (2 − t) are formed without cancellation near the pole. */
 FACET_FN v3 ggx_sample_visible(v3 o, real u1, real u2, real ax, real ay) {
   const real hx = ax * o.x, hy = ay * o.y, hz = o.z;
-  const real inv_h = rsqrt(hx * hx + hy * hy + hz * hz);
-  const v3 vh = v3_make(hx * inv_h, hy * inv_h, hz * inv_h);
-  const real lensq = vh.x * vh.x + vh.y * vh.y;
-  const real inv_l = lensq > R(0.0) ? rsqrt(lensq) : R(0.0);
-  const v3 t1 = lensq > R(0.0) ? v3_make(-vh.y * inv_l, vh.x * inv_l, R(0.0)) : v3_make(R(1.0), R(0.0), R(0.0));
-  const v3 t2 = v3_make(vh.y * t1.z - vh.z * t1.y, vh.z * t1.x - vh.x * t1.z, vh.x * t1.y - vh.y * t1.x);
-  const real r = sqrt(u1);
+  const real inv_h = rsqrt(fma(hx, hx, fma(hy, hy, hz * hz)));
+  const v3 w = v3_make(hx * inv_h, hy * inv_h, hz * inv_h);
+  const real t = u1 * (R(1.0) + w.z);
+  const real sin_theta = sqrt(fmax(t * (R(2.0) - t), R(0.0)));
   real sphi, cphi;
   cf_sincos_turns(u2, &sphi, &cphi);
-  const real p1 = r * cphi;
-  const real s = R(0.5) * (R(1.0) + vh.z);
-  const real p2 = (R(1.0) - s) * sqrt(fmax(R(0.0), R(1.0) - p1 * p1)) + s * r * sphi;
-  const real p3 = sqrt(fmax(R(0.0), R(1.0) - p1 * p1 - p2 * p2));
-  const v3 nh = v3_make(p1 * t1.x + p2 * t2.x + p3 * vh.x, p1 * t1.y + p2 * t2.y + p3 * vh.y,
-                        p1 * t1.z + p2 * t2.z + p3 * vh.z);
-  const real ex = ax * nh.x, ey = ay * nh.y, ez = fmax(nh.z, R(0.0));
-  const real inv_e = rsqrt(fmax(ex * ex + ey * ey + ez * ez, (real)FACET_TINY));
+  const real ex = ax * fma(sin_theta, cphi, w.x), ey = ay * fma(sin_theta, sphi, w.y);
+  const real ez = fmax((R(1.0) - t) + w.z, R(0.0));
+  const real inv_e = rsqrt(fmax(fma(ex, ex, fma(ey, ey, ez * ez)), (real)FACET_TINY));
   return v3_make(ex * inv_e, ey * inv_e, ez * inv_e);
 }
 /* G1(o) (o·m)+ D(m) / oz as one quotient, 2 (o·m)+ / (G1's denominator · 1/D): oz cancels. Two
