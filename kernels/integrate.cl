@@ -127,14 +127,23 @@ __kernel void facet_integrate(__constant real* params, int ndf, int masking, int
     spec.diffuse = FACET_DIFFUSE_NONE;
     spec.compensate = 0;
     const int draws_m = (sampler_id != FACET_SAMPLER_UNIFORM) & (sampler_id != FACET_SAMPLER_COSINE);
-    facet_terms t;
-    if (draws_m) {
+    if (FACET_VNDF_WEIGHT_APPLIES(sampler_id, ndf_id, masking_id, quantity_id)) {
+      /* f cos θl / pdf without D (draw.h): 1 quotient where D, G and 1/pdf took 6. */
       const real om = v3_dot(o, drawn_m);
-      t = facet_brdf_half(spec, d, o, drawn_m, clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om);
+      const int ok = (om > R(0.0)) & (d.z > (real)FACET_COS_MIN) & (o.z > (real)FACET_COS_MIN);
+      const rgb F = facet_fresnel(spec, clamp(om, (real)FACET_COS_MIN, R(1.0)));
+      const real s = ok ? ggx_vndf_masking_weight(masking_id, mat.lobe, d, o) * w : R(0.0);
+      c = rgb_make(F.r * spec.tint.r * s, F.g * spec.tint.g * s, F.b * spec.tint.b * s);
     } else {
-      t = facet_brdf(spec, d, o);
+      facet_terms t;
+      if (draws_m) {
+        const real om = v3_dot(o, drawn_m);
+        t = facet_brdf_half(spec, d, o, drawn_m, clamp(om, (real)FACET_COS_MIN, R(1.0)), R(4.0) * om * om);
+      } else {
+        t = facet_brdf(spec, d, o);
+      }
+      c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
     }
-    c = rgb_scale(t.f, d.z > R(0.0) ? d.z * inv_pdf * w : R(0.0));
     if ((diffuse_id != FACET_DIFFUSE_NONE) | compensate_id) {
       const v3 lc = sample_cosine_hemisphere(u1, u2);
       const int ok = lc.z > (real)FACET_COS_MIN && o.z > (real)FACET_COS_MIN;

@@ -42,6 +42,27 @@ FACET_FN v3 draw(int sampler, int ndf, facet_lobe a, int quantity, real u1, real
   return v3_make(R(2.0) * om * m.x - o.x, R(2.0) * om * m.y - o.y, R(2.0) * om * m.z - o.z);
 }
 
+/* The albedo's Smith factor of f cos θl / pdf for l = reflect(o, m), m drawn by ggx_sample_visible,
+ * where the model is GGX with a Smith masking of GGX's own Λ: D, the cosines and 4 (o·m) cancel,
+ * and f cos θl / pdf = F(o·m) G2(o, l) / G1(o) (Heitz 2018, "Sampling the GGX Distribution of
+ * Visible Normals", JCGT 7(4)). This returns G2 / G1(o): G1(l) for the separable G2, and
+ * (1 + Λo) / (1 + Λo + Λl) for the height-correlated one, one quotient with Λl = ql / dl
+ * (ggx_lambda). Cosines clamped as facet_brdf_half clamps them. */
+FACET_FN real ggx_vndf_masking_weight(int masking, facet_lobe a, v3 l, v3 o) {
+  const v3 lc = v3_make(l.x, l.y, fmax(l.z, (real)FACET_COS_MIN));
+  if (masking == FACET_MASKING_SMITH) return ggx_G1(lc, a.ax, a.ay);
+  const real lo = R(1.0) + ggx_lambda(v3_make(o.x, o.y, fmax(o.z, (real)FACET_COS_MIN)), a.ax, a.ay);
+  const real qx = a.ax * lc.x, qy = a.ay * lc.y;
+  const real ql = fma(qx, qx, qy * qy);
+  const real dl = R(2.0) * lc.z * (sqrt(lc.z * lc.z + ql) + lc.z);
+  return lo * dl / fma(lo, dl, ql);
+}
+
+/* Whether the albedo under the VNDF sampler takes ggx_vndf_masking_weight instead of f cos / pdf. */
+#define FACET_VNDF_WEIGHT_APPLIES(sampler, ndf, masking, quantity)                                      \
+  ((sampler) == FACET_SAMPLER_VNDF && (ndf) == FACET_NDF_GGX && (quantity) == FACET_QUANTITY_ALBEDO &&   \
+   FACET_USES_MASKING(masking) && ((masking) == FACET_MASKING_SMITH || (masking) == FACET_MASKING_SMITH_CORRELATED))
+
 /* The density per solid angle of l (unit, local frame) under draw's sampler for the albedo,
  * o the view: uniform 1/2π, cosine l.z/π, and for the samplers of m its density over the half
  * vector m = (l + o)/|l + o| divided by 4 (o·m) (Walter 2007, eq. 14). 0 below the horizon, and
