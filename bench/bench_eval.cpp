@@ -25,24 +25,13 @@
 
 #include "cl/session.h"
 #include "cpu_brdf.h"
+#include "random_pairs.h"
 #include "eval/evaluator.h"
 
 namespace fb = facet::bench;
 using namespace facet;
 
 namespace {
-
-Directions random_pairs(size_t n) {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> u(0, 1);
-  auto dir = [&] {  // uniform on the upper hemisphere
-    const double z = u(rng), phi = 2 * M_PI * u(rng), r = std::sqrt(std::max(0.0, 1 - z * z));
-    return glm::dvec3(r * std::cos(phi), r * std::sin(phi), z);
-  };
-  Directions d;
-  for (size_t i = 0; i < n; ++i) d.push(dir(), dir());
-  return d;
-}
 
 // Raw float32 rows lx ly lz vx vy vz; exits naming the file when it is unreadable or ragged.
 Directions pairs_from(const std::string& path) {
@@ -106,7 +95,7 @@ int main(int argc, char** argv) {
     }
   benchmark::Initialize(&argc, argv);
 
-  const Directions d = from.empty() ? random_pairs(n) : pairs_from(from);
+  const Directions d = from.empty() ? fb::random_pairs(n) : pairs_from(from);
   n = d.size();
   Session session;
   Evaluator evaluator(session.rt, session.cache);

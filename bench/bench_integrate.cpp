@@ -8,20 +8,28 @@
 // - For comparison in the same run, the way Cycles regenerates its table: Monte Carlo with 1e6
 //   samples per cell, here mc-ndf on the same device, timed on one row of 32 cells and scaled to 32
 //   rows. Ratios are printed at the end.
+// - Evaluation of the same model (eval.cl, 2^20 random pairs, specialized float program), for
+//   each estimator's rate against it.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "cl/session.h"
+#include "eval/evaluator.h"
 #include "integrate/quantities.h"
+#include "random_pairs.h"
 
 using namespace facet;
 
 namespace {
 std::map<std::string, double> g_results;  // name → value, for the summary
+std::map<std::string, std::vector<std::pair<double, double>>> g_table_runs;  // tolerance → (wall s, device s) per run
 }
 
 int main(int argc, char** argv) {
@@ -47,6 +55,23 @@ int main(int argc, char** argv) {
     })->UseManualTime()->Unit(benchmark::kMillisecond);
   }
 
+  // The same model evaluated at pairs: what an integrand evaluation costs without its sampler.
+  Evaluator evaluator(session.rt, session.cache);
+  const DevicePairs pairs(session.rt, bench::random_pairs(n), Precision::Float);
+  cl::Buffer eval_out(session.rt.context, CL_MEM_WRITE_ONLY, 3 * n * sizeof(float));
+  benchmark::RegisterBenchmark("eval/same-model", [&, rm = resolve(m)](benchmark::State& s) {
+    evaluator.launch(rm, pairs, eval_out, {}).wait();  // warm-up
+    double seconds = 0;
+    for (auto _ : s) {
+      const Launched ev = evaluator.launch(rm, pairs, eval_out, {});
+      ev.wait();
+      s.SetIterationTime(ev.seconds());
+      seconds += ev.seconds();
+    }
+    s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
+    g_results["eval rate"] = double(s.iterations()) * double(n) / seconds;
+  })->UseManualTime()->Unit(benchmark::kMillisecond);
+
   Material table_m = m;
   table_m.fresnel = FACET_FRESNEL_NONE;
   for (double tol : {1e-5, 1e-6}) {
@@ -63,7 +88,7 @@ int main(int argc, char** argv) {
         int short_of = 0;
         for (const auto& c : t.cells) worst = std::max(worst, c.e.error_estimate[0]), short_of += !c.tolerance->reached;
         for (const auto& c : t.averages) worst = std::max(worst, c.e.error_estimate[0]), short_of += !c.tolerance->reached;
-        g_results["table wall s " + key] = wall, g_results["table device s " + key] = t.seconds;
+        g_table_runs[key].push_back({wall, t.seconds});
         g_results["table worst error " + key] = worst, g_results["table short " + key] = short_of;
         s.SetIterationTime(wall);
       }
@@ -93,20 +118,36 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 
-  fmt::print("\nSamples per second (albedo, {} samples, device time), ratio to quadrature:\n", n);
+  fmt::print("\nSamples per second (albedo, {} samples, device time), ratio to quadrature and to evaluation of "
+             "the same model ({:.1f} Meval/s):\n",
+             n, g_results.count("eval rate") ? g_results["eval rate"] * 1e-6 : NAN);
   const double quad = g_results.count("samples/s quadrature") ? g_results["samples/s quadrature"] : 0;
+  const double eval = g_results.count("eval rate") ? g_results["eval rate"] : 0;
   for (const auto& [k, v] : g_results)
     if (k.rfind("samples/s ", 0) == 0)
-      fmt::print("  {:<16} {:8.1f} Msamples/s  {:5.2f}x\n", k.substr(10), v * 1e-6, quad > 0 ? v / quad : 0);
+      fmt::print("  {:<16} {:8.1f} Msamples/s  {:5.2f}x  {:5.2f}x eval\n", k.substr(10), v * 1e-6,
+                 quad > 0 ? v / quad : NAN, eval > 0 ? v / eval : NAN);
+  if (eval > 0 && g_results.count("samples/s mc-vndf"))
+    fmt::print("  mc-vndf / eval: {:.2f}x (floor 0.25x: {})\n", g_results["samples/s mc-vndf"] / eval,
+               g_results["samples/s mc-vndf"] / eval >= 0.25 ? "met" : "NOT met");
   // RQMC against MC of the same sampler: the points' cost (Sobol' and Owen's hash against the PCG hash).
   for (const char* sampler : {"uniform", "cosine", "ndf", "vndf", "slope"}) {
     const std::string mc = fmt::format("samples/s mc-{}", sampler), rqmc = fmt::format("samples/s rqmc-{}", sampler);
     if (g_results.count(mc) && g_results.count(rqmc))
-      fmt::print("  rqmc-{0} / mc-{0}: {1:.2f}x\n", sampler, g_results[rqmc] / g_results[mc]);
+      fmt::print("  rqmc-{0} / mc-{0}: {1:.2f}x (floor 0.8x: {2})\n", sampler, g_results[rqmc] / g_results[mc],
+                 g_results[rqmc] / g_results[mc] >= 0.8 ? "met" : "NOT met");
+  }
+  for (auto& [key, runs] : g_table_runs) {  // the run of median wall time (the first runs warm PoCL up)
+    std::sort(runs.begin(), runs.end());
+    g_results["table wall s " + key] = runs[runs.size() / 2].first;
+    g_results["table device s " + key] = runs[runs.size() / 2].second;
+    fmt::print("32x32 table to {}, wall s per run (sorted):", key);
+    for (const auto& r : runs) fmt::print(" {:.3f}", r.first);
+    fmt::print("\n");
   }
   for (const auto& [key, floor] : {std::pair<std::string, double>{"1e-05", 2.0}, {"1e-06", 1.0}}) {
     if (!g_results.count("table wall s " + key)) continue;
-    fmt::print("32x32 E(mu, alpha) table + E_avg to {}: {:.3f} s wall ({:.3f} s device, checks included), worst "
+    fmt::print("32x32 E(mu, alpha) table + E_avg to {}: {:.3f} s wall (median) ({:.3f} s device, checks included), worst "
                "error estimate {:.1e}, {} values short of it; floor {} s: {}\n",
                key, g_results["table wall s " + key], g_results["table device s " + key],
                g_results["table worst error " + key], g_results["table short " + key], floor,

@@ -72,6 +72,23 @@ void read_as(Runtime& rt, const cl::Buffer& b, size_t n, double* out) {
 }
 }  // namespace
 
+const cl::Buffer& Integrator::rule_buffer(const std::vector<double>& gl, unsigned qn, Precision p) {
+  const std::pair<unsigned, Precision> key{gl.empty() ? 0u : qn, p};
+  auto it = rules_.find(key);
+  if (it != rules_.end()) return it->second;
+  if (rules_.size() >= 32) rules_.clear();  // run(samples) may ask for any n: keep a few
+  return rules_.emplace(key, upload(rt_, gl, p)).first->second;
+}
+
+cl::Buffer Integrator::partials_buffer(size_t bytes) {
+  if (bytes > (size_t(1) << 20)) return cl::Buffer(rt_.context, CL_MEM_READ_WRITE, bytes);  // not kept
+  if (bytes > partials_bytes_) {
+    partials_ = cl::Buffer(rt_.context, CL_MEM_READ_WRITE, bytes);
+    partials_bytes_ = bytes;
+  }
+  return partials_;
+}
+
 std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
                                                  const std::vector<double>& gl, unsigned qn, unsigned seed,
                                                  size_t count, unsigned segments, const IntegrateOptions& o,
@@ -86,7 +103,7 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
   const size_t groups = (count + local - 1) / local, stride = groups * local;
   if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
-  cl::Buffer partials(rt_.context, CL_MEM_READ_WRITE, 6 * groups * segments * real_size);
+  const cl::Buffer partials = partials_buffer(6 * groups * segments * real_size);
   KernelArgs args;
   add_model_args(args, rt_, rm, o.precision);
   args.i32("quantity", in.quantity)
@@ -95,7 +112,7 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
       .real("ox", in.o.x, o.precision)
       .real("oy", in.o.y, o.precision)
       .real("oz", in.o.z, o.precision)
-      .buffer("qnodes", upload(rt_, gl, o.precision))
+      .buffer("qnodes", rule_buffer(gl, qn, o.precision))
       .u32("qn", qn)
       .u32("seed", seed)
       .u32("count", count)

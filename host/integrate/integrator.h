@@ -3,7 +3,9 @@
 // error estimate, its sample count and its device time.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -120,8 +122,17 @@ class Integrator {
   std::vector<Sums> launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
                            const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count, unsigned segments,
                            const IntegrateOptions& o, Estimate& est);
+  // The buffers a launch reuses (a table makes thousands of launches of a few rules): the
+  // Gauss-Legendre rule of qn nodes per precision (qn 0: none), and the partial sums, grown to
+  // the largest launch up to 1 MiB (a larger one gets its own). Launches are synchronous, so one
+  // partials buffer serves them all.
+  const cl::Buffer& rule_buffer(const std::vector<double>& gl, unsigned qn, Precision p);
+  cl::Buffer partials_buffer(size_t bytes);
   Runtime& rt_;
   ProgramCache& cache_;
+  std::map<std::pair<unsigned, Precision>, cl::Buffer> rules_;
+  cl::Buffer partials_;
+  size_t partials_bytes_ = 0;
 };
 
 // Whether the integrand has kinks, where a product rule converges only algebraically: the
