@@ -17,8 +17,8 @@
 
 /* A material's lobe as the host resolved it (host/model/resolved.cpp). */
 FACET_FN facet_lobe facet_lobe_from_params(__constant const real* p) {
-  return lobe_make(p[FACET_P_ALPHA_X], p[FACET_P_ALPHA_Y], p[FACET_P_EXPONENT_X], p[FACET_P_EXPONENT_Y],
-                   p[FACET_P_GAUSS_C]);
+  return lobe_make_inv(p[FACET_P_ALPHA_X], p[FACET_P_ALPHA_Y], p[FACET_P_INV_ALPHA_X], p[FACET_P_INV_ALPHA_Y],
+                       p[FACET_P_EXPONENT_X], p[FACET_P_EXPONENT_Y], p[FACET_P_GAUSS_C]);
 }
 
 /* The lobe of a width (αx, αy), e.g. from a roughness channel: each model derives all of its
@@ -36,7 +36,7 @@ FACET_FN facet_lobe facet_lobe_from_width(int ndf, real ax, real ay) {
 FACET_FN real facet_D_scaled(int ndf, facet_lobe a, v3 h) {
   if (FACET_IS_(ndf, GAUSSIAN)) return gaussian_D_scaled(h, a.ax, a.c);
   if (FACET_IS_(ndf, BECKMANN)) return beckmann_D_scaled(h, a.ax, a.ay);
-  if (FACET_IS_(ndf, GGX)) return ggx_D(h, a.ax, a.ay) * FACET_SCALE;
+  if (FACET_IS_(ndf, GGX)) return ggx_D(h, a) * FACET_SCALE;
   if (FACET_IS_(ndf, BLINN_PHONG)) return blinn_phong_D_scaled(h, a.ex);
   return R(0.0);
 }
@@ -70,7 +70,7 @@ FACET_FN v3 facet_sample_ndf(int ndf, facet_lobe a, real u1, real u2) {
   return beckmann_sample(u1, u2, a.ax, a.ay);
 }
 FACET_FN real facet_pdf_ndf(int ndf, facet_lobe a, v3 m) {
-  if (ndf == FACET_NDF_GGX) return ggx_pdf(m, a.ax, a.ay);
+  if (ndf == FACET_NDF_GGX) return ggx_pdf(m, a);
   if (ndf == FACET_NDF_BLINN_PHONG) return blinn_phong_pdf(m, a.ex);
   return beckmann_pdf(m, a.ax, a.ay);
 }

@@ -29,7 +29,7 @@ FACET_INLINE real spec_pdf(int ndf, facet_lobe a, v3 l, v3 v) {
   const real inv = rsqrt(fmax(len2, (real)FACET_TINY));
   const v3 m = v3_make(hm.x * inv, hm.y * inv, hm.z * inv);
   const real vm = v3_dot(v, m);
-  const real pm = ndf == FACET_NDF_GGX ? ggx_pdf_visible(v, m, a.ax, a.ay) : facet_pdf_ndf(ndf, a, m);
+  const real pm = ndf == FACET_NDF_GGX ? ggx_pdf_visible(v, m, a) : facet_pdf_ndf(ndf, a, m);
   return m.z > R(0.0) && vm > R(0.0) ? pm / (R(4.0) * vm) : R(0.0);
 }
 

@@ -9,13 +9,13 @@
 #include "../sampling/slope.h"
 
 /* 1/D(h) without the fault of the tests (real.h). */
-FACET_FN real ggx_inv_D(v3 h, real ax, real ay) {
-  const real tx = h.x / ax, ty = h.y / ay;
+FACET_FN real ggx_inv_D(v3 h, facet_lobe a) {
+  const real tx = h.x * a.ix, ty = h.y * a.iy;
   const real e = fma(tx, tx, fma(ty, ty, h.z * h.z)); /* an fma chain, not a sum: docs/pocl.md */
-  return FACET_PI * ax * ay * e * e;
+  return FACET_PI * a.ax * a.ay * e * e;
 }
 
-FACET_FN real ggx_D(v3 h, real ax, real ay) { return FACET_D_FAULT(R(1.0) / ggx_inv_D(h, ax, ay)); }
+FACET_FN real ggx_D(v3 h, facet_lobe a) { return FACET_D_FAULT(R(1.0) / ggx_inv_D(h, a)); }
 
 /* Smith G1 = 1 / (1 + Λ), Λ = (sqrt(1 + α² tan²θ) − 1) / 2 (Heitz 2014, eq. 86), rearranged with
  * q = αx² wx² + αy² wy² (= α² tan²θ · wz²) as 2 wz / (wz + sqrt(wz² + q)): no tan², no cancellation. */
@@ -41,7 +41,7 @@ FACET_FN v3 ggx_sample(real u1, real u2, real ax, real ay) {
   cf_sincos_turns(u2, &s, &c);
   return m_from_slope(sqrt(u1 / (R(1.0) - u1)), c, s, ax, ay);
 }
-FACET_FN real ggx_pdf(v3 m, real ax, real ay) { return ggx_D(m, ax, ay) * m.z; }
+FACET_FN real ggx_pdf(v3 m, facet_lobe a) { return ggx_D(m, a) * m.z; }
 
 /* Visible normals for direction o, by spherical caps (Dupuy & Benyoub 2023, "Sampling Visible GGX
  * Normals with Spherical Caps", listing 3): o stretched to the hemisphere configuration (α = 1),
@@ -64,8 +64,8 @@ FACET_FN v3 ggx_sample_visible(v3 o, real u1, real u2, real ax, real ay) {
 }
 /* G1(o) (o·m)+ D(m) / oz as one quotient, 2 (o·m)+ / (G1's denominator · 1/D): oz cancels. Two
  * quotients (G1's and D's) were a pair that PoCL's SLP pass packs on AVX2 (docs/pocl.md). */
-FACET_FN real ggx_pdf_visible(v3 o, v3 m, real ax, real ay) {
-  return FACET_D_FAULT(R(2.0) * fmax(v3_dot(o, m), R(0.0)) / (ggx_G1_denominator(o, ax, ay) * ggx_inv_D(m, ax, ay)));
+FACET_FN real ggx_pdf_visible(v3 o, v3 m, facet_lobe a) {
+  return FACET_D_FAULT(R(2.0) * fmax(v3_dot(o, m), R(0.0)) / (ggx_G1_denominator(o, a.ax, a.ay) * ggx_inv_D(m, a)));
 }
 
 FACET_FN facet_lobe ggx_from_width(real ax, real ay) {

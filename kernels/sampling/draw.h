@@ -28,7 +28,7 @@ FACET_FN v3 draw(int sampler, int ndf, facet_lobe a, int quantity, real u1, real
   } else {
     const int ndf_sampler = sampler == FACET_SAMPLER_NDF;
     m = ndf_sampler ? facet_sample_ndf(ndf, a, u1, u2) : ggx_sample_visible(o, u1, u2, a.ax, a.ay);
-    const real pdf = ndf_sampler ? facet_pdf_ndf(ndf, a, m) : ggx_pdf_visible(o, m, a.ax, a.ay);
+    const real pdf = ndf_sampler ? facet_pdf_ndf(ndf, a, m) : ggx_pdf_visible(o, m, a);
     jac = pdf > R(0.0) ? R(1.0) / pdf : R(0.0);
   }
   if (quantity != FACET_QUANTITY_ALBEDO) {
@@ -73,7 +73,7 @@ FACET_FN real draw_pdf(int sampler, int ndf, facet_lobe a, v3 l, v3 o) {
   const real inv_h = hl2 > (real)FACET_TINY ? rsqrt(hl2) : R(0.0);
   const v3 m = v3_make(h.x * inv_h, h.y * inv_h, h.z * inv_h);
   const real om = v3_dot(o, m);
-  const real pm = sampler == FACET_SAMPLER_NDF ? facet_pdf_ndf(ndf, a, m) : ggx_pdf_visible(o, m, a.ax, a.ay);
+  const real pm = sampler == FACET_SAMPLER_NDF ? facet_pdf_ndf(ndf, a, m) : ggx_pdf_visible(o, m, a);
   const real p = sampler == FACET_SAMPLER_UNIFORM  ? R(0.15915494309189535)
                  : sampler == FACET_SAMPLER_COSINE ? l.z * R(0.31830988618379067)
                  : sampler == FACET_SAMPLER_SLOPE  ? R(0.0)
