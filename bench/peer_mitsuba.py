@@ -2,7 +2,8 @@
 
 Writes N random pairs (uniform on the upper hemisphere), times Mitsuba 3's roughconductor
 eval on them in llvm_ad_rgb (best of R, input already on the device, dr.eval + sync_thread
-timed), runs build/bench_eval --pairs-from on the same file for facet's kernel (device time),
+timed), runs build/bench_eval --pairs-from on the same file for facet's kernel (device time, best
+of R repetitions: the same statistic),
 checks on the first 2,000 pairs that both evaluate the same BRDF (f = Mitsuba's eval / cos θ_l
 against `facet eval --csv`), and prints facet / Mitsuba per configuration.
 """
@@ -73,16 +74,21 @@ def facet_values(root, flags, pairs, tmp):
     return np.array([[float(x) for x in r[-3:]] for r in rows])
 
 
-def facet_rates(root, path, tmp):
+def facet_rates(root, path, tmp, repeats):
+    """Best of `repeats` bench_eval repetitions per configuration: the statistic Mitsuba's side takes."""
     out = os.path.join(tmp, "bench.json")
     labels = "|".join(c[0] for c in CONFIGS)
     subprocess.run([os.path.join(root, "build", "bench_eval"), "--pairs-from", path,
-                    f"--benchmark_filter=^opencl/({labels})/", "--benchmark_out=" + out,
-                    "--benchmark_out_format=json"], check=True, stdout=subprocess.DEVNULL)
+                    f"--benchmark_filter=^opencl/({labels})/", f"--benchmark_repetitions={repeats}",
+                    "--benchmark_out=" + out, "--benchmark_out_format=json"], check=True, stdout=subprocess.DEVNULL)
     with open(out) as f:
         runs = json.load(f)["benchmarks"]
-    return {r["name"].split("/manual_time")[0][len("opencl/"):]: r["items_per_second"] for r in runs
-            if r.get("run_type") == "iteration"}
+    rates = {}
+    for r in runs:
+        if r.get("run_type") == "iteration":
+            name = r["name"].split("/manual_time")[0][len("opencl/"):]
+            rates[name] = max(rates.get(name, 0.0), r["items_per_second"])
+    return rates
 
 
 def main():
@@ -97,11 +103,11 @@ def main():
     mi.set_variant("llvm_ad_rgb")
     pairs = hemisphere_pairs(a.pairs)
     print(f"pairs: {a.pairs}; Mitsuba {mi.__version__} llvm_ad_rgb on {os.environ.get('DRJIT_LIBLLVM_PATH')}, "
-          f"best of {a.repeats}; facet: build/bench_eval device time")
+          f"best of {a.repeats}; facet: build/bench_eval device time, best of {a.repeats} repetitions")
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "pairs.f32")
         pairs.tofile(path)
-        rates = facet_rates(a.root, path, tmp)
+        rates = facet_rates(a.root, path, tmp, a.repeats)
         worst_agreement = 0.0
         for label, flags, dist in CONFIGS:
             mrate, mf = mitsuba_rate(mi, dr, pairs, dist, a.repeats)
