@@ -17,7 +17,7 @@
 
 /* A material's lobe as the host resolved it (host/model/resolved.cpp). */
 FACET_FN facet_lobe facet_lobe_from_params(__constant const real* p) {
-  return lobe_make_inv(p[FACET_P_ALPHA_X], p[FACET_P_ALPHA_Y], p[FACET_P_INV_ALPHA_X], p[FACET_P_INV_ALPHA_Y],
+  return lobe_make_inv(p[FACET_P_ALPHA_X], p[FACET_P_ALPHA_Y], p[FACET_P_INV_ALPHA2_X], p[FACET_P_INV_ALPHA2_Y],
                        p[FACET_P_EXPONENT_X], p[FACET_P_EXPONENT_Y], p[FACET_P_GAUSS_C]);
 }
 
@@ -35,7 +35,7 @@ FACET_FN facet_lobe facet_lobe_from_width(int ndf, real ax, real ay) {
 /* 2^64 D (real.h: FACET_SCALE), so that f = F D V keeps full precision where D alone is subnormal. */
 FACET_FN real facet_D_scaled(int ndf, facet_lobe a, v3 h) {
   if (FACET_IS_(ndf, GAUSSIAN)) return gaussian_D_scaled(h, a.ax, a.c);
-  if (FACET_IS_(ndf, BECKMANN)) return beckmann_D_scaled(h, a.ax, a.ay);
+  if (FACET_IS_(ndf, BECKMANN)) return beckmann_D_scaled(h, a);
   if (FACET_IS_(ndf, GGX)) return ggx_D(h, a) * FACET_SCALE;
   if (FACET_IS_(ndf, BLINN_PHONG)) return blinn_phong_D_scaled(h, a.ex);
   return R(0.0);
@@ -46,9 +46,9 @@ FACET_FN real facet_D(int ndf, facet_lobe a, v3 h) { return facet_D_scaled(ndf, 
 /* The whole lobe of the models that are not microfacet NDFs (FACET_NDF_IS_LOBE), without F;
  * len2 = |l + v|², the cosines clamped to >= FACET_COS_MIN. */
 FACET_FN real facet_complete_lobe(int ndf, facet_lobe a, v3 h, real len2, real nl, real nv, real vh) {
-  if (FACET_IS_(ndf, WARD)) return ward_lobe(h, nl, nv, a.ax, a.ay);
-  if (FACET_IS_(ndf, WARD_GMD)) return ward_gmd_lobe(h, len2, a.ax, a.ay);
-  if (FACET_IS_(ndf, WARD_DUER)) return ward_duer_lobe(h, nl, nv, a.ax, a.ay);
+  if (FACET_IS_(ndf, WARD)) return ward_lobe(h, nl, nv, a);
+  if (FACET_IS_(ndf, WARD_GMD)) return ward_gmd_lobe(h, len2, a);
+  if (FACET_IS_(ndf, WARD_DUER)) return ward_duer_lobe(h, nl, nv, a);
   if (FACET_IS_(ndf, ASHIKHMIN_SHIRLEY)) return ashikhmin_shirley_lobe(h, vh, nl, nv, a.ex, a.ey);
   return R(0.0);
 }
@@ -72,7 +72,7 @@ FACET_FN v3 facet_sample_ndf(int ndf, facet_lobe a, real u1, real u2) {
 FACET_FN real facet_pdf_ndf(int ndf, facet_lobe a, v3 m) {
   if (ndf == FACET_NDF_GGX) return ggx_pdf(m, a);
   if (ndf == FACET_NDF_BLINN_PHONG) return blinn_phong_pdf(m, a.ex);
-  return beckmann_pdf(m, a.ax, a.ay);
+  return beckmann_pdf(m, a);
 }
 
 #endif

@@ -31,8 +31,8 @@ ResolvedMaterial resolve(const Material& m) {
   auto& p = r.params;
   p[FACET_P_ALPHA_X] = r.alpha_x;
   p[FACET_P_ALPHA_Y] = r.alpha_y;
-  p[FACET_P_INV_ALPHA_X] = 1 / r.alpha_x;
-  p[FACET_P_INV_ALPHA_Y] = 1 / r.alpha_y;
+  p[FACET_P_INV_ALPHA2_X] = 1 / (r.alpha_x * r.alpha_x);
+  p[FACET_P_INV_ALPHA2_Y] = 1 / (r.alpha_y * r.alpha_y);
   p[FACET_P_EXPONENT_X] = r.exponent_x;
   p[FACET_P_EXPONENT_Y] = r.exponent_y;
   p[FACET_P_GAUSS_C] = r.gaussian_c;

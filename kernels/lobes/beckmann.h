@@ -10,14 +10,13 @@
 
 /* 2^64 D (real.h: FACET_SCALE); <= 2^64 / (π αx αy), finite in float for α >= FACET_ALPHA_MIN.
  * The denominator only underflows where the exponential is already 0. */
-FACET_FN real beckmann_D_scaled(v3 h, real ax, real ay) {
+FACET_FN real beckmann_D_scaled(v3 h, facet_lobe a) {
   const real z2 = h.z * h.z;
-  const real tx = h.x / ax, ty = h.y / ay;
-  const real t = fma(tx, tx, ty * ty) / z2; /* an fma chain, not a sum: docs/pocl.md */
-  return FACET_D_FAULT(exp_neg_scaled(t) / fmax(FACET_PI * ax * ay * z2 * z2, (real)FACET_TINY));
+  const real t = fma(h.x * h.x, a.ix2, h.y * h.y * a.iy2) / z2; /* an fma chain, not a sum: docs/pocl.md */
+  return FACET_D_FAULT(exp_neg_scaled(t) / fmax(FACET_PI * a.ax * a.ay * z2 * z2, (real)FACET_TINY));
 }
 
-FACET_FN real beckmann_D(v3 h, real ax, real ay) { return beckmann_D_scaled(h, ax, ay) * FACET_INV_SCALE; }
+FACET_FN real beckmann_D(v3 h, facet_lobe a) { return beckmann_D_scaled(h, a) * FACET_INV_SCALE; }
 
 /* a = 1 / (α tanθ) for direction w, α taken along w's azimuth: a = wz / sqrt(αx² wx² + αy² wy²),
  * with FACET_TINY added under the root, which caps a at 1e15 (w on the normal, q = 0: there Λ is
@@ -62,7 +61,7 @@ FACET_FN v3 beckmann_sample(real u1, real u2, real ax, real ay) {
   cf_sincos_turns(u2, &s, &c);
   return m_from_slope(sqrt(-cf_log1p(-u1)), c, s, ax, ay);
 }
-FACET_FN real beckmann_pdf(v3 m, real ax, real ay) { return beckmann_D(m, ax, ay) * m.z; }
+FACET_FN real beckmann_pdf(v3 m, facet_lobe a) { return beckmann_D(m, a) * m.z; }
 
 FACET_FN facet_lobe beckmann_from_width(real ax, real ay) {
   return lobe_make(width_clamp(ax), width_clamp(ay), R(0.0), R(0.0), R(0.0));

@@ -10,8 +10,7 @@
 
 /* 1/D(h) without the fault of the tests (real.h). */
 FACET_FN real ggx_inv_D(v3 h, facet_lobe a) {
-  const real tx = h.x * a.ix, ty = h.y * a.iy;
-  const real e = fma(tx, tx, fma(ty, ty, h.z * h.z)); /* an fma chain, not a sum: docs/pocl.md */
+  const real e = fma(h.x * h.x, a.ix2, fma(h.y * h.y, a.iy2, h.z * h.z)); /* an fma chain, not a sum: docs/pocl.md */
   return FACET_PI * a.ax * a.ay * e * e;
 }
 

@@ -7,14 +7,13 @@
 #define FACET_LOBES_WARD_H
 #include "widths.h"
 
-FACET_FN real ward_exponent(v3 h, real ax, real ay) {
-  const real tx = h.x / ax, ty = h.y / ay;
-  return fma(tx, tx, ty * ty) / (h.z * h.z); /* an fma chain, not a sum: docs/pocl.md */
+FACET_FN real ward_exponent(v3 h, facet_lobe a) {
+  return fma(h.x * h.x, a.ix2, h.y * h.y * a.iy2) / (h.z * h.z); /* an fma chain, not a sum: docs/pocl.md */
 }
 
 /* nl, nv are already clamped to >= FACET_COS_MIN by the caller. */
-FACET_FN real ward_lobe(v3 h, real nl, real nv, real ax, real ay) {
-  return exp_neg_over(ward_exponent(h, ax, ay), R(4.0) * FACET_PI * ax * ay * sqrt(nl * nv));
+FACET_FN real ward_lobe(v3 h, real nl, real nv, facet_lobe a) {
+  return exp_neg_over(ward_exponent(h, a), R(4.0) * FACET_PI * a.ax * a.ay * sqrt(nl * nv));
 }
 
 FACET_FN facet_lobe ward_from_width(real ax, real ay) {

@@ -11,8 +11,8 @@
 
 /* nl, nv are already clamped to >= FACET_COS_MIN by the caller: the denominator is >= 4π αx αy 1e-18,
  * and 1 / it stays finite in float for α >= FACET_ALPHA_MIN. */
-FACET_FN real ward_duer_lobe(v3 h, real nl, real nv, real ax, real ay) {
-  return exp_neg_over(ward_exponent(h, ax, ay), R(4.0) * FACET_PI * ax * ay * nl * nv);
+FACET_FN real ward_duer_lobe(v3 h, real nl, real nv, facet_lobe a) {
+  return exp_neg_over(ward_exponent(h, a), R(4.0) * FACET_PI * a.ax * a.ay * nl * nv);
 }
 
 #endif

@@ -7,9 +7,9 @@
 #include "ward.h"
 
 /* len2 = |l + v|². */
-FACET_FN real ward_gmd_lobe(v3 h, real len2, real ax, real ay) {
+FACET_FN real ward_gmd_lobe(v3 h, real len2, facet_lobe a) {
   const real z2 = h.z * h.z;
-  return exp_neg_over(ward_exponent(h, ax, ay), fmax(FACET_PI * ax * ay * len2 * z2 * z2, (real)FACET_TINY));
+  return exp_neg_over(ward_exponent(h, a), fmax(FACET_PI * a.ax * a.ay * len2 * z2 * z2, (real)FACET_TINY));
 }
 
 #endif

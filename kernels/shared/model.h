@@ -101,7 +101,8 @@ enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT
  *  ALPHA_X/Y   the lobe widths after the α → 0 policy, for every model: Beckmann, GGX, Ward's α;
  *              the Gaussian's m (X = Y); the Beckmann-equivalent widths sqrt(2/(e + 2)) of the
  *              Blinn-Phong and Ashikhmin-Shirley exponents (masking, sampling, quadrature map)
- *  INV_ALPHA_X/Y  1/ALPHA_X, 1/ALPHA_Y, formed in double: GGX's D multiplies by them
+ *  INV_ALPHA2_X/Y  1/ALPHA_X², 1/ALPHA_Y², formed in double: the NDFs' and Ward's exponents
+ *              multiply by them
  *  EXPONENT_X/Y  Blinn-Phong exponent (X = Y), Ashikhmin-Shirley nu (X) and nv (Y)
  *  GAUSS_C     the Gaussian NDF's normalization constant c(m)
  *  F0_*        Schlick reflectance at normal incidence, per channel
@@ -113,7 +114,7 @@ enum facet_sampler { FACET_SAMPLER_LIST(FACET_ENUM_SAMPLER_) FACET_SAMPLER_COUNT
  *  COMPENSATE  1 to add the Kulla-Conty multiple-scattering lobe, 0 not to
  *  MS_EAVG, MS_F_*, MS_TABLE  its E_avg, Fresnel tint F_ms per channel, and E(μ) table */
 #define FACET_PARAM_LIST(X)                                                                     \
-  X(ALPHA_X) X(ALPHA_Y) X(INV_ALPHA_X) X(INV_ALPHA_Y) X(EXPONENT_X) X(EXPONENT_Y) X(GAUSS_C)      \
+  X(ALPHA_X) X(ALPHA_Y) X(INV_ALPHA2_X) X(INV_ALPHA2_Y) X(EXPONENT_X) X(EXPONENT_Y) X(GAUSS_C)    \
   X(F0_R) X(F0_G) X(F0_B) X(IOR)                                                                \
   X(ETA_R) X(ETA_G) X(ETA_B) X(K_R) X(K_G) X(K_B)                                               \
   X(N2RE_R) X(N2RE_G) X(N2RE_B) X(N2IM_R) X(N2IM_G) X(N2IM_B)                                   \
