@@ -42,6 +42,35 @@ typedef unsigned int uint;
 #include "../kernels/sampling/sequences.h"
 }  // namespace facet::test::callfree
 
+// The same header as the double kernels build it (FACET_DOUBLE 1), against long double.
+#undef FACET_MATH_CALLFREE_H
+#undef FACET_DOUBLE
+#undef R
+#undef FACET_REAL_MIN
+namespace facet::test::callfree_double {
+using std::exp, std::fabs, std::fma, std::fmax, std::fmin, std::rint, std::sqrt;
+inline long as_long(double f) {
+  long i;
+  std::memcpy(&i, &f, sizeof i);
+  return i;
+}
+inline double as_double(long i) {
+  double f;
+  std::memcpy(&f, &i, sizeof f);
+  return f;
+}
+inline double tie_to(double x, double dep) { return std::fma(dep, 0.0, x); }
+inline double sinpi(double x) { return std::sin(M_PI * x); }  // compiled, not measured here
+inline double cospi(double x) { return std::cos(M_PI * x); }
+#define FACET_DOUBLE 1
+typedef double real;
+#define R(x) x
+#define FACET_REAL_MIN DBL_MIN
+#define FACET_INV_SQRT_PI 0.564189583547756286948
+#include "../kernels/math/callfree.h"
+#undef FACET_INV_SQRT_PI
+}  // namespace facet::test::callfree_double
+
 namespace facet::test {
 namespace {
 using namespace callfree;
@@ -157,6 +186,82 @@ TEST(CallFree, BeckmannG1) {
   }
   std::cout << "worst ulp: beckmann G1 " << worst << " at a = " << at << "\n";
   EXPECT_LE(worst, BECKMANN_G1_ULP) << worst;
+}
+
+// The double forms against long double (64-bit significand: 11 bits past double's).
+double ulps_double(double x, long double t) {
+  const long double tiny = (long double)DBL_MIN * 0x1p-52L;
+  const double td = double(t);
+  const long double ulp = td == 0 ? tiny : std::ldexp(1.0L, std::ilogb(td) - 52);
+  return double(std::fabs((long double)x - t) / std::max(ulp, tiny));
+}
+
+TEST(CallFreeDouble, LogFamily) {
+  namespace d = callfree_double;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> e(std::log(DBL_MIN), std::log(DBL_MAX)), u(0, 1), s1(std::log(1e-300), std::log(0.5)),
+      sw(0.28, 0.31);
+  double w_log = 0, w_log1m = 0, w_log1p = 0, w_expm1 = 0, w_asinh = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const double x = std::exp(e(rng));
+    w_log = std::max(w_log, ulps_double(d::cf_log(x), std::log((long double)x)));
+    const double near1 = 1 + (u(rng) - 0.5) * 0x1p-20;  // where ln x → 0
+    w_log = std::max(w_log, ulps_double(d::cf_log(near1), std::log((long double)near1)));
+    const double s = i % 2 ? std::exp(s1(rng)) : sw(rng);  // [1e-300, ½], and around 1 − √½
+    w_log1m = std::max(w_log1m, ulps_double(d::cf_log1m(s), std::log1p(-(long double)s)));
+    const double a = -1 + std::exp(-60 * u(rng)), b = std::exp(std::log(1e-15) + 50 * u(rng));
+    w_log1p = std::max({w_log1p, ulps_double(d::cf_log1p(a), std::log1p((long double)a)),
+                        ulps_double(d::cf_log1p(b), std::log1p((long double)b))});
+    const double y = 20 * u(rng);
+    w_expm1 = std::max(w_expm1, ulps_double(d::cf_expm1(y), std::expm1((long double)y)));
+    const double z = M_PI * std::exp(40 * u(rng));
+    w_asinh = std::max(w_asinh, ulps_double(d::cf_asinh(z), std::asinh((long double)z)));
+  }
+  std::cout << "worst ulp (double): log " << w_log << ", log1m " << w_log1m << ", log1p " << w_log1p << ", expm1 "
+            << w_expm1 << ", asinh " << w_asinh << "\n";
+  EXPECT_LE(w_log, 1.0) << w_log;
+  EXPECT_LE(w_log1m, 1.0) << w_log1m;
+  EXPECT_LE(w_log1p, 3.0) << w_log1p;
+  EXPECT_LE(w_expm1, 3.0) << w_expm1;
+  EXPECT_LE(w_asinh, 2.0) << w_asinh;
+}
+
+TEST(CallFreeDouble, Atan2) {
+  namespace d = callfree_double;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> e(std::log(1e-300), std::log(1e300)), u(-1, 1);
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const double y = std::exp(e(rng)), x = (i % 3 ? std::exp(e(rng)) : std::abs(u(rng)) * y) * (i % 2 ? 1 : -1);
+    worst = std::max(worst, ulps_double(d::cf_atan2_pos(y, x), std::atan2((long double)y, (long double)x)));
+  }
+  for (double t : {0.4375, 0.6875, std::nextafter(0.4375, 0.0), std::nextafter(0.6875, 0.0), 1.0})
+    worst = std::max(worst, ulps_double(d::cf_atan2_pos(t, 1.0), std::atan2((long double)t, 1.0L)));
+  for (double y : {0.0, 1.0})
+    for (double x : {0.0, 1.0, -1.0})
+      worst = std::max(worst, ulps_double(d::cf_atan2_pos(y, x), std::atan2((long double)y, (long double)x)));
+  std::cout << "worst ulp (double): atan2 " << worst << "\n";
+  EXPECT_LE(worst, 2.0) << worst;
+}
+
+// erfc on [0, 26.5] (erfc 26.5 ≈ 1e-307, still normal), densest around fdlibm's piece ends.
+TEST(CallFreeDouble, Erfc) {
+  namespace d = callfree_double;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(0, 26.5), e(std::log(1e-300), std::log(1.0));
+  double worst = 0, at = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const double x = i % 4 ? u(rng) : std::exp(e(rng));
+    if (const double w = ulps_double(d::cf_erfc(x), std::erfc((long double)x)); w > worst) worst = w, at = x;
+  }
+  for (double x : {0.0, 0.25, 0.84375, 1.25, 1 / 0.35, 28.0})
+    for (double y : {std::nextafter(x, 0.0), x, std::nextafter(x, 30.0)})
+      if (y <= 26.5)
+        if (const double w = ulps_double(d::cf_erfc(y), std::erfc((long double)y)); w > worst) worst = w, at = y;
+  std::cout << "worst ulp (double): erfc " << worst << " at x = " << at << "\n";
+  EXPECT_LE(worst, 3.0) << worst;  // at the tail, where two exps and a quotient round
+  EXPECT_EQ(d::cf_erfc(28.0), 0.0);
+  EXPECT_EQ(d::cf_erfc(1e300), 0.0);
 }
 
 // Sobol' dimension 1 (kernels/sampling/sequences.h) against its definition, the XOR of the

@@ -7,7 +7,8 @@
 // on GGX, integrate for every quantity × estimator on GGX and the albedo on every NDF, and shade
 // for a one-model scene of every NDF and a scene that mixes them; eval's rows layout (the Python
 // package's) without terms (FACET_VECTORIZATION_FULL: with terms too). Only PoCL is checked.
-// FACET_VECTORIZATION_LIST=FILE appends the scalar variants to FILE in the list's format.
+// FACET_VECTORIZATION_LIST=FILE appends the scalar variants to FILE in the list's format;
+// FACET_VECTORIZATION_MODEL=TEXT checks only the models whose label contains TEXT.
 
 #include <algorithm>
 #include <array>
@@ -224,6 +225,12 @@ class Probe {
 };
 
 bool full() { return std::getenv("FACET_VECTORIZATION_FULL") != nullptr; }
+// FACET_VECTORIZATION_MODEL=TEXT keeps the variants whose model label contains TEXT (as facet
+// check --model), for checking one family of the full set without the whole sweep.
+bool model_wanted(const Material& m) {
+  const char* want = std::getenv("FACET_VECTORIZATION_MODEL");
+  return !want || model_label(m).find(want) != std::string::npos;
+}
 
 bool pocl_x86() {
   static const bool once = (cache_dir(), std::atexit(remove_old_scratch_files), true);
@@ -347,6 +354,7 @@ void check_eval(EvalSet set, int part = 0) {
   for (Precision p : full() ? std::vector<Precision>{Precision::Float, Precision::Double}
                             : std::vector<Precision>{Precision::Float}) {
     for (const Material& m : eval_materials(set, part)) {
+      if (!model_wanted(m)) continue;
       const std::string variant = fmt::format("eval {} {}", model_label(m), precision_name(p));
       auto kernels = probe.run([&] {
         for (bool terms : {false, true}) ev.run(m, d, {p, true, false, terms});
@@ -389,6 +397,7 @@ void check_integrate(const std::vector<int>& ndfs) {
   }
   for (const Material& m : models)
     for (int q = 0; q < FACET_QUANTITY_COUNT; ++q) {
+      if (!model_wanted(m)) continue;
       if (FACET_NDF_IS_LOBE(m.ndf) && q != FACET_QUANTITY_ALBEDO) continue;
       if (q == FACET_QUANTITY_FURNACE && m.masking == FACET_MASKING_KELEMEN) continue;
       if (!full() && m.ndf != FACET_NDF_GGX && q != FACET_QUANTITY_ALBEDO) continue;
