@@ -139,9 +139,12 @@ FACET_INLINE facet_terms facet_brdf_half(facet_material m, v3 l, v3 v, v3 h, rea
   } else {
     const real d_scaled = facet_D_scaled(m.ndf, m.lobe, h);
     t.D = d_scaled * FACET_INV_SCALE;
-    /* The clamped cosines keep Λ finite for lanes below the horizon (zeroed below). */
+    /* The clamped cosines keep Λ finite for lanes below the horizon (zeroed below). The
+     * Gaussian's v·h tied to its D (codegen.h): its θ/m and the V-cavity's 2 n·h/(v·h), each
+     * followed by a product and a compare, were a pair that PoCL's SLP pass packs on haswell. */
+    const real vh_g = FACET_IS_(m.ndf, GAUSSIAN) ? tie_to(vh, d_scaled) : vh;
     const facet_masking_terms g = facet_masking(m.masking, m.ndf, m.lobe, v3_make(l.x, l.y, nl),
-                                                v3_make(v.x, v.y, nv), h.z, vh, len2);
+                                                v3_make(v.x, v.y, nv), h.z, vh_g, len2);
     t.g1v = g.g1v;
     t.g1l = g.g1l;
     t.G = g.g;
