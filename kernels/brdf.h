@@ -99,7 +99,7 @@ FACET_FN real facet_ms_E_unpaired(__constant const real* p, real mu) {
  *   f_ms = F_ms (1 − E(μo))(1 − E(μi)) / (π (1 − E_avg)),
  * which makes the albedo of the F = 1 BRDF exactly 1 (slides "Revisiting Physically Based
  * Shading at Imageworks", eq. for f_ms; F_ms = F_avg² E_avg / (1 − F_avg (1 − E_avg))). */
-FACET_FN rgb facet_broad(facet_material m, real nl, real nv) {
+FACET_INLINE rgb facet_broad(facet_material m, real nl, real nv) {
   __constant const real* p = m.p;
   rgb f = rgb_splat(R(0.0));
   if (m.diffuse == FACET_DIFFUSE_LAMBERT) f = rgb_scale(facet_kd(m), FACET_INV_PI);

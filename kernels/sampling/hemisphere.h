@@ -12,7 +12,7 @@ FACET_FN v3 sample_uniform_hemisphere(real u1, real u2) {
 }
 
 /* pdf cosθ/π (Malley's method: a uniform disk point lifted to the hemisphere). */
-FACET_FN v3 sample_cosine_hemisphere(real u1, real u2) {
+FACET_INLINE v3 sample_cosine_hemisphere(real u1, real u2) {
   const real r = sqrt(u1);
   real s, c;
   cf_sincos_turns(u2, &s, &c);
