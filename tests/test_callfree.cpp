@@ -14,19 +14,22 @@
 
 #include <gtest/gtest.h>
 
+namespace facet::test {
+// OpenCL's as_type reinterpretations, for a C++ translation unit.
+template <typename To, typename From>
+To bits_as(From x) {
+  static_assert(sizeof(To) == sizeof(From));
+  To t;
+  std::memcpy(&t, &x, sizeof t);
+  return t;
+}
+}  // namespace facet::test
+
 namespace facet::test::callfree {
 // The OpenCL builtins the header uses, for a C++ translation unit.
 using std::exp, std::erfc, std::fabs, std::fma, std::fmax, std::fmin, std::rint, std::sqrt;
-inline int as_int(float f) {
-  int i;
-  std::memcpy(&i, &f, sizeof i);
-  return i;
-}
-inline float as_float(int i) {
-  float f;
-  std::memcpy(&f, &i, sizeof f);
-  return f;
-}
+inline int as_int(float f) { return bits_as<int>(f); }
+inline float as_float(int i) { return bits_as<float>(i); }
 #define FACET_DOUBLE 0
 #define FACET_REAL_H  // only these: real.h itself is OpenCL C
 typedef float real;
@@ -49,16 +52,8 @@ typedef unsigned int uint;
 #undef FACET_REAL_MIN
 namespace facet::test::callfree_double {
 using std::exp, std::fabs, std::fma, std::fmax, std::fmin, std::rint, std::sqrt;
-inline long as_long(double f) {
-  long i;
-  std::memcpy(&i, &f, sizeof i);
-  return i;
-}
-inline double as_double(long i) {
-  double f;
-  std::memcpy(&f, &i, sizeof f);
-  return f;
-}
+inline long as_long(double f) { return bits_as<long>(f); }
+inline double as_double(long i) { return bits_as<double>(i); }
 inline double tie_to(double x, double dep) { return std::fma(dep, 0.0, x); }
 inline double sinpi(double x) { return std::sin(M_PI * x); }  // compiled, not measured here
 inline double cospi(double x) { return std::cos(M_PI * x); }
