@@ -40,8 +40,12 @@ int main(int argc, char** argv) {
   const Integral what{FACET_QUANTITY_ALBEDO, m, outgoing(60)};
   const size_t n = size_t(1) << 20;
 
-  for (const Estimator& e : all_estimators()) {
-    benchmark::RegisterBenchmark(("estimator/" + e.name()).c_str(), [&, e](benchmark::State& s) {
+  // The default material is grey (F0 = 0.04 in every channel), so that its specialized albedo
+  // sums one channel (FACET_ONE_CHANNEL); a coloured F0 makes mc-vndf and eval do all three.
+  Material coloured = m;
+  coloured.f0 = {0.9, 0.5, 0.1};
+  const auto estimator = [&](const std::string& name, const Integral& what, const Estimator& e) {
+    benchmark::RegisterBenchmark(("estimator/" + name).c_str(), [&, name, what, e](benchmark::State& s) {
       in.run(what, e, 1024);  // warm-up: program build and first launch
       double seconds = 0;
       size_t samples = 0;
@@ -51,26 +55,33 @@ int main(int argc, char** argv) {
         seconds += r.seconds, samples += r.samples;
       }
       s.SetItemsProcessed(int64_t(samples));
-      g_results["samples/s " + e.name()] = double(samples) / seconds;
+      g_results["samples/s " + name] = double(samples) / seconds;
     })->UseManualTime()->Unit(benchmark::kMillisecond);
-  }
+  };
+  for (const Estimator& e : all_estimators()) estimator(e.name(), what, e);
+  estimator("mc-vndf-coloured", {FACET_QUANTITY_ALBEDO, coloured, outgoing(60)},
+            {FACET_POINTS_RANDOM, FACET_SAMPLER_VNDF});
 
   // The same model evaluated at pairs: what an integrand evaluation costs without its sampler.
   Evaluator evaluator(session.rt, session.cache);
   const DevicePairs pairs(session.rt, bench::random_pairs(n), Precision::Float);
   cl::Buffer eval_out(session.rt.context, CL_MEM_WRITE_ONLY, 3 * n * sizeof(float));
-  benchmark::RegisterBenchmark("eval/same-model", [&, rm = resolve(m)](benchmark::State& s) {
-    evaluator.launch(rm, pairs, eval_out, {}).wait();  // warm-up
-    double seconds = 0;
-    for (auto _ : s) {
-      const Launched ev = evaluator.launch(rm, pairs, eval_out, {});
-      ev.wait();
-      s.SetIterationTime(ev.seconds());
-      seconds += ev.seconds();
-    }
-    s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
-    g_results["eval rate"] = double(s.iterations()) * double(n) / seconds;
-  })->UseManualTime()->Unit(benchmark::kMillisecond);
+  const auto evaluation = [&](const std::string& name, const std::string& key, const Material& mm) {
+    benchmark::RegisterBenchmark(("eval/" + name).c_str(), [&, key, rm = resolve(mm)](benchmark::State& s) {
+      evaluator.launch(rm, pairs, eval_out, {}).wait();  // warm-up
+      double seconds = 0;
+      for (auto _ : s) {
+        const Launched ev = evaluator.launch(rm, pairs, eval_out, {});
+        ev.wait();
+        s.SetIterationTime(ev.seconds());
+        seconds += ev.seconds();
+      }
+      s.SetItemsProcessed(int64_t(s.iterations()) * int64_t(n));
+      g_results[key] = double(s.iterations()) * double(n) / seconds;
+    })->UseManualTime()->Unit(benchmark::kMillisecond);
+  };
+  evaluation("same-model", "eval rate", m);
+  evaluation("coloured", "eval rate coloured", coloured);
 
   Material table_m = m;
   table_m.fresnel = FACET_FRESNEL_NONE;
@@ -130,6 +141,10 @@ int main(int argc, char** argv) {
   if (eval > 0 && g_results.count("samples/s mc-vndf"))
     fmt::print("  mc-vndf / eval: {:.2f}x (floor 0.25x: {})\n", g_results["samples/s mc-vndf"] / eval,
                g_results["samples/s mc-vndf"] / eval >= 0.25 ? "met" : "NOT met");
+  if (g_results.count("eval rate coloured") && g_results.count("samples/s mc-vndf-coloured"))
+    fmt::print("  mc-vndf / eval, coloured F0 (three channels summed): {:.1f} / {:.1f} = {:.2f}x\n",
+               g_results["samples/s mc-vndf-coloured"] * 1e-6, g_results["eval rate coloured"] * 1e-6,
+               g_results["samples/s mc-vndf-coloured"] / g_results["eval rate coloured"]);
   // RQMC against MC of the same sampler: the points' cost (Sobol' and Owen's hash against the PCG hash).
   for (const char* sampler : {"uniform", "cosine", "ndf", "vndf", "slope"}) {
     const std::string mc = fmt::format("samples/s mc-{}", sampler), rqmc = fmt::format("samples/s rqmc-{}", sampler);

@@ -35,12 +35,22 @@ FACET_FN real sum8_local(__local const real* x) {
   return ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
 }
 
-/* The work-group's sums of c and c² per channel, pairwise (error growth log2(n)), for n a power
- * of two >= 8 (the host checks; launch.h's rule gives 128 on PoCL). scratch holds 6n + 6n/8
- * values. Three barrier-separated regions: the 6 planes stored; lane i adds the 8 contiguous
- * values at 8i pairwise (block i % (n/8) of plane i / (n/8)); lane k < 6 adds its plane's n/8
- * sums pairwise in place. A halving loop over the work-group made log2(n) + 1 regions, each a
- * pass of the whole work-group for a few lanes' work: two thirds of mc-uniform's time
+/* The planes a work-group sums: c and c² per channel, or, where the build knows the three
+ * channels equal (FACET_ONE_CHANNEL: a quantity of D alone, or an albedo of a grey material),
+ * c.r and c.r², whose sums the host repeats for the other channels. Their work is then dead
+ * code, and the reduction a third. partials holds FACET_PLANES values per group. */
+#ifdef FACET_ONE_CHANNEL
+#define FACET_PLANES 2u
+#else
+#define FACET_PLANES 6u
+#endif
+
+/* The work-group's sums of the planes, pairwise (error growth log2(n)), for n a power of two
+ * >= 8 (the host checks; launch.h's rule gives 128 on PoCL). scratch holds 6n + 6n/8 values.
+ * Three barrier-separated regions: the planes stored; lane i adds the 8 contiguous values at 8i
+ * pairwise (block i % (n/8) of plane i / (n/8)); lane k < FACET_PLANES adds its plane's n/8 sums
+ * pairwise in place. A halving loop over the work-group made log2(n) + 1 regions, each a pass
+ * of the whole work-group for a few lanes' work: two thirds of mc-uniform's time
  * (bench_integrate). The depth of the additions is the same. */
 FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials) {
   const uint n = get_local_size(0), m = n / 8u;
@@ -49,23 +59,28 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
    * store limits the loop vectorizer to 4 lanes (docs/pocl.md, "Barriers"). */
   const uint one = get_local_size(0) != 0;
   uint lid = get_local_id(0);
+#ifdef FACET_ONE_CHANNEL
+  scratch[lid] = c.r;
+  scratch[n + lid] = c.r * c.r;
+#else
   scratch[lid] = c.r;
   scratch[n + lid] = c.g;
   scratch[2 * n + lid] = c.b;
   scratch[3 * n + lid] = c.r * c.r;
   scratch[4 * n + lid] = c.g * c.g;
   scratch[5 * n + lid] = c.b * c.b;
+#endif
   barrier(CLK_LOCAL_MEM_FENCE);
   __local real* sums = scratch + 6u * n;
   lid = get_local_id(0) * one;
-  if (lid < 6u * m) sums[lid] = sum8_local(scratch + 8u * lid);
+  if (lid < FACET_PLANES * m) sums[lid] = sum8_local(scratch + 8u * lid);
   barrier(CLK_LOCAL_MEM_FENCE);
   lid = get_local_id(0) * (one + one - 1u);
-  if (lid < 6u) {
+  if (lid < FACET_PLANES) {
     __local real* s = sums + lid * m;
     for (uint w = m / 2u; w > 0u; w /= 2u)
       for (uint t = 0; t < w; ++t) s[t] = s[2u * t] + s[2u * t + 1u];
-    partials[get_group_id(0) * 6u + lid] = s[0];
+    partials[get_group_id(0) * FACET_PLANES + lid] = s[0];
   }
 }
 
@@ -74,10 +89,10 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
  * seed + k·0x9e3779b9 (segment k), and facet_reduce sums each segment on its own. qnodes holds
  * the Gauss-Legendre rule on [0,1]: qn abscissae, then qn weights; point i is (node i / qn,
  * node i % qn). */
-__kernel void facet_integrate(__constant real* params, int ndf, int masking, int fresnel, int diffuse,
+__kernel void facet_integrate(__constant real* restrict params, int ndf, int masking, int fresnel, int diffuse,
                               int quantity, int points, int sampler, real ox, real oy, real oz,
-                              __global const real* qnodes, uint qn, uint seed, uint count, uint stride,
-                              __local real* scratch, __global real* partials) {
+                              __global const real* restrict qnodes, uint qn, uint seed, uint count, uint stride,
+                              __local real* restrict scratch, __global real* restrict partials) {
   const uint i = get_global_id(0);
   const uint segment = udiv_small(i, stride), idx = i - segment * stride;
   seed += segment * 0x9e3779b9u;

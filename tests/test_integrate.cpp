@@ -252,13 +252,65 @@ TEST(Integrate, SpecializedMatchesGeneric) {
   for (const Material& m : {mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH, 0.5), mat(FACET_NDF_GGX, FACET_MASKING_COOK_TORRANCE, 1.0, 0.1),
                             mat(FACET_NDF_GGX, FACET_MASKING_SCHLICK_SMITH_GGX, 0.5)})
     cases.push_back({FACET_QUANTITY_FURNACE, m, outgoing(70)});
+  // Coloured and grey channels: a specialized albedo of a grey material sums one channel
+  // (FACET_ONE_CHANNEL), of a coloured one all three.
+  Material tinted = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.3);
+  tinted.fresnel = FACET_FRESNEL_SCHLICK, tinted.f0 = {0.9, 0.5, 0.1};
+  tinted.diffuse = FACET_DIFFUSE_LAMBERT, tinted.diffuse_albedo = {0.1, 0.4, 0.2};
+  Material grey_metal = mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH, 0.4);
+  grey_metal.fresnel = FACET_FRESNEL_CONDUCTOR, grey_metal.eta = {1.5, 1.5, 1.5}, grey_metal.k = {3, 3, 3};
+  cases.push_back({FACET_QUANTITY_ALBEDO, tinted, outgoing(40)});
+  cases.push_back({FACET_QUANTITY_ALBEDO, grey_metal, outgoing(40)});
   for (const Integral& in : cases)
     for (const Estimator& est : {kQuadrature, Estimator{FACET_POINTS_SOBOL, FACET_SAMPLER_NDF}}) {
       if (in.quantity == FACET_QUANTITY_NDF && est.sampler == FACET_SAMPLER_NDF) continue;  // weighs 1 exactly
       const Estimate a = integrator().run(in, est, 1 << 14), b = integrator().run(in, est, 1 << 14, generic());
-      EXPECT_NEAR(a.value[0], b.value[0], 1e-6 * std::max(1.0, std::abs(b.value[0])))
-          << model_label(in.material) << " " << quantity_names()[in.quantity] << " " << est.name();
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(a.value[c], b.value[c], 1e-6 * std::max(1.0, std::abs(b.value[c])))
+            << model_label(in.material) << " " << quantity_names()[in.quantity] << " " << est.name() << " channel " << c;
+        EXPECT_NEAR(a.error_estimate[c], b.error_estimate[c], 1e-3 * b.error_estimate[c] + 1e-9)
+            << model_label(in.material) << " " << quantity_names()[in.quantity] << " " << est.name() << " channel " << c;
+      }
     }
+}
+
+// Past 2^16 partials the groups' sums are added on the device (facet_reduce): one channel's 2
+// planes per group and three channels' 6 give the same sums.
+TEST(Integrate, DeviceReductionOfOneAndThreeChannels) {
+  Material grey = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.3), tinted = grey;
+  grey.fresnel = tinted.fresnel = FACET_FRESNEL_SCHLICK;
+  tinted.f0 = {0.9, 0.5, 0.1};
+  const Estimator mc{FACET_POINTS_RANDOM, FACET_SAMPLER_VNDF};
+  for (const Material& m : {grey, tinted}) {
+    const Integral in{FACET_QUANTITY_ALBEDO, m, outgoing(50)};
+    const Estimate a = integrator().run(in, mc, 1 << 23), b = integrator().run(in, mc, 1 << 23, generic());
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(a.value[c], b.value[c], 1e-6) << model_label(m) << " channel " << c;
+      EXPECT_NEAR(a.error_estimate[c], b.error_estimate[c], 1e-3 * b.error_estimate[c]) << model_label(m);
+      const double want = ref::integrate_albedo(m, outgoing(50), c).value;
+      EXPECT_LE(std::abs(a.value[c] - want), 4 * a.error_estimate[c] + 1e-6) << model_label(m) << " channel " << c;
+    }
+  }
+}
+
+TEST(Integrate, OneChannelOnlyWhereTheModelsReadEqualChannels) {
+  Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.3);
+  m.fresnel = FACET_FRESNEL_SCHLICK;
+  EXPECT_TRUE(one_channel(m)) << "Schlick with the default grey F0";
+  m.f0 = {0.04, 0.04, 0.05};
+  EXPECT_FALSE(one_channel(m));
+  m.fresnel = FACET_FRESNEL_DIELECTRIC;
+  EXPECT_TRUE(one_channel(m)) << "F0 unread";
+  m.fresnel = FACET_FRESNEL_CONDUCTOR;
+  EXPECT_FALSE(one_channel(m)) << "the default gold";
+  m.eta = {1, 1, 1}, m.k = {2, 2, 2};
+  EXPECT_TRUE(one_channel(m));
+  m.diffuse = FACET_DIFFUSE_LAMBERT, m.diffuse_albedo = {0.5, 0.5, 0.4};
+  EXPECT_FALSE(one_channel(m));
+  m.diffuse_albedo = {0.5, 0.5, 0.5}, m.compensate = true, m.ms_f = {1, 1, 0.9};
+  EXPECT_FALSE(one_channel(m));
+  m.ms_f = {0.9, 0.9, 0.9};
+  EXPECT_TRUE(one_channel(m));
 }
 
 TEST(Integrate, BadRequests) {

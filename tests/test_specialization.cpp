@@ -110,9 +110,9 @@ TEST(Launch, ArgumentsAreCheckedAgainstTheKernel) {
   const cl::Program& p = programs().get(ProgramKey{"reduce.cl", {}, Precision::Float});
   cl::Buffer b(runtime().context, CL_MEM_READ_WRITE, 256);
   KernelArgs ok, few, renamed;
-  ok.buffer("partials", b).u32("per_segment", 1).local("scratch", 6 * sizeof(float)).buffer("out", b);
+  ok.buffer("partials", b).u32("per_segment", 1).u32("planes", 6).local("scratch", 6 * sizeof(float)).buffer("out", b);
   few.buffer("partials", b);
-  renamed.buffer("partial", b).u32("per_segment", 1).local("scratch", 6 * sizeof(float)).buffer("out", b);
+  renamed.buffer("partial", b).u32("per_segment", 1).u32("planes", 6).local("scratch", 6 * sizeof(float)).buffer("out", b);
   EXPECT_NO_THROW(launch(runtime(), p, "facet_reduce", 1, 1, ok).wait());
   auto message = [&](const KernelArgs& a, size_t global, size_t local) {
     try {
@@ -122,7 +122,7 @@ TEST(Launch, ArgumentsAreCheckedAgainstTheKernel) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(few, 1, 1), "facet_reduce takes 4 arguments; the host gives 1");
+  EXPECT_EQ(message(few, 1, 1), "facet_reduce takes 5 arguments; the host gives 1");
   EXPECT_EQ(message(renamed, 1, 1), "facet_reduce: argument 0 is partials, the host gives partial");
   EXPECT_NE(message(ok, 3, 2).find("a launch of 3 work-items in groups of 2"), std::string::npos);
   EXPECT_THROW(KernelArgs().i32("n", 1LL << 40), std::logic_error);

@@ -46,6 +46,10 @@ Estimator parse_estimator(const std::string& name) {
   throw FieldError("estimator", fmt::format("'{}' is unknown; expected one of: {}", name, names));
 }
 
+bool sums_one_channel(const Integral& in, const IntegrateOptions& o) {
+  return o.specialized && (in.quantity != FACET_QUANTITY_ALBEDO || one_channel(in.material));
+}
+
 ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const IntegrateOptions& o) {
   ProgramKey key;
   key.source = "integrate.cl";
@@ -55,6 +59,7 @@ ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const I
     key.defines.insert(key.defines.end(), {{"FACET_QUANTITY", std::to_string(in.quantity)},
                                            {"FACET_POINTS", std::to_string(e.points)},
                                            {"FACET_SAMPLER", std::to_string(e.sampler)}});
+    if (sums_one_channel(in, o)) key.defines.push_back({"FACET_ONE_CHANNEL", "1"});
   }
   key.defines.insert(key.defines.end(), o.defines.begin(), o.defines.end());
   return key;
@@ -103,7 +108,9 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
   const size_t groups = (count + local - 1) / local, stride = groups * local;
   if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
-  const cl::Buffer partials = partials_buffer(6 * groups * segments * real_size);
+  // Sums per group: c and c² per channel, or of one channel (integrate.cl, FACET_PLANES).
+  const size_t planes = sums_one_channel(in, o) ? 2 : 6;
+  const cl::Buffer partials = partials_buffer(planes * groups * segments * real_size);
   KernelArgs args;
   add_model_args(args, rt_, rm, o.precision);
   args.i32("quantity", in.quantity)
@@ -120,32 +127,37 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
       .local("scratch", (6 * local + 6 * local / 8) * real_size)  // integrate.cl, group_reduce
       .buffer("partials", partials);
   Launched ev = facet::launch(rt_, program, "facet_integrate", stride * segments, local, args);
-  std::vector<double> flat(6 * size_t(segments), 0.0);
+  std::vector<double> flat(planes * size_t(segments), 0.0);
   const auto read = [&](const cl::Buffer& b, size_t n, double* to) {
     dbl ? read_as<double>(rt_, b, n, to) : read_as<float>(rt_, b, n, to);
   };
-  if (6 * groups * segments <= kHostReduceMax) {
+  if (planes * groups * segments <= kHostReduceMax) {
     // Few partials (a table cell's rule, a small estimate): summed here in double. A second
     // launch would cost more than the sum, and each launch waits on the queue (the 32×32 table
     // makes ~8,000 of them).
-    std::vector<double> p(6 * groups * segments);
+    std::vector<double> p(planes * groups * segments);
     read(partials, p.size(), p.data());
     for (size_t g = 0; g < groups * segments; ++g)
-      for (int k = 0; k < 6; ++k) flat[6 * (g / groups) + k] += p[6 * g + k];
+      for (size_t k = 0; k < planes; ++k) flat[planes * (g / groups) + k] += p[planes * g + k];
   } else {
     // Then facet_reduce: one work-group per segment sums its groups' partials.
     const cl::Program& reducer = cache_.get(ProgramKey{"reduce.cl", {}, o.precision});
     const size_t rlocal = work_group(rt_, reducer, "facet_reduce", 256);
-    cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, 6 * segments * real_size);
+    cl::Buffer out(rt_.context, CL_MEM_WRITE_ONLY, planes * segments * real_size);
     KernelArgs rargs;
-    rargs.buffer("partials", partials).u32("per_segment", groups).local("scratch", 6 * rlocal * real_size).buffer("out", out);
+    rargs.buffer("partials", partials)
+        .u32("per_segment", groups)
+        .u32("planes", planes)
+        .local("scratch", 6 * rlocal * real_size)
+        .buffer("out", out);
     ev += facet::launch(rt_, reducer, "facet_reduce", rlocal * segments, rlocal, rargs);
     read(out, flat.size(), flat.data());
   }
   est.seconds += ev.seconds();
   est.launches += 1;
   std::vector<Sums> sums(segments);
-  for (unsigned g = 0; g < segments; ++g) std::copy_n(flat.begin() + 6 * g, 6, sums[g].s);
+  for (unsigned g = 0; g < segments; ++g)
+    for (int k = 0; k < 6; ++k) sums[g].s[k] = flat[planes * g + (planes == 6 ? k : k / 3)];
   return sums;
 }
 

@@ -141,5 +141,8 @@ class Integrator {
 bool integrand_has_kinks(const Integral& in);
 
 ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const IntegrateOptions& o);
+// Whether that program sums one channel for all three (FACET_ONE_CHANNEL): specialized, and a
+// quantity of D alone or an albedo of a material that one_channel calls grey.
+bool sums_one_channel(const Integral& in, const IntegrateOptions& o);
 
 }  // namespace facet

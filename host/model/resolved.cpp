@@ -63,4 +63,11 @@ std::vector<std::pair<std::string, std::string>> model_defines(const Material& m
           {"FACET_COMPENSATE", m.compensate ? "1" : "0"}};
 }
 
+bool one_channel(const Material& m) {
+  const auto grey = [](const Rgb& c) { return c[0] == c[1] && c[1] == c[2]; };
+  return (m.fresnel != FACET_FRESNEL_SCHLICK || grey(m.f0)) &&
+         (m.fresnel != FACET_FRESNEL_CONDUCTOR || (grey(m.eta) && grey(m.k))) &&
+         (m.diffuse == FACET_DIFFUSE_NONE || grey(m.diffuse_albedo)) && (!m.compensate || grey(m.ms_f));
+}
+
 }  // namespace facet

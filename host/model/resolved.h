@@ -30,4 +30,9 @@ ResolvedMaterial resolve(const Material& m);
 // FACET_FRESNEL, FACET_DIFFUSE and FACET_COMPENSATE.
 std::vector<std::pair<std::string, std::string>> model_defines(const Material& m);
 
+// Whether m's three channels are equal wherever its models read them (F0 under Schlick, η and k
+// under the conductor, the Lambert albedo, the Kulla-Conty tint): its BRDF is then grey, and
+// a specialized integration sums one channel (FACET_ONE_CHANNEL).
+bool one_channel(const Material& m);
+
 }  // namespace facet

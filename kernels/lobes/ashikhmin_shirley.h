@@ -12,8 +12,11 @@
 FACET_FN real ashikhmin_shirley_lobe(v3 h, real vh, real nl, real nv, real nu, real nv_exp) {
   const real s2 = h.x * h.x + h.y * h.y;
   const real e = s2 > R(0.0) ? (nu * h.x * h.x + nv_exp * h.y * h.y) / s2 : nu;
-  /* The scaled power times 2^-64 k / (v·h max) (in [2^-69, 2^11]) never passes through subnormals. */
-  const real k = sqrt((nu + R(1.0)) * (nv_exp + R(1.0))) * (R(0.125) * FACET_INV_PI);
+  /* The scaled power times 2^-64 k / (v·h max) (in [2^-69, 2^11]) never passes through subnormals.
+   * (nu + 1)(nv + 1) as nu (nv + 1) + (nv + 1): the two alike sums of the record's adjacent
+   * exponents were a pair for PoCL's SLP pass once the loads were hoisted (docs/pocl.md). */
+  const real nv1 = nv_exp + R(1.0);
+  const real k = sqrt(fma(nu, nv1, nv1)) * (R(0.125) * FACET_INV_PI);
   return cos_pow_scaled(s2, h.z, e) * (k / (vh * fmax(nl, nv)) * FACET_INV_SCALE);
 }
 
