@@ -126,7 +126,10 @@ __kernel void facet_integrate(__constant real* restrict params, int ndf, int mas
   if (quantity_id == FACET_QUANTITY_NDF) {
     c = rgb_splat(d.z > R(0.0) ? mul_unpaired(facet_D(ndf_id, mat.lobe, d), d.z * inv_pdf * w) : R(0.0));
   } else if (quantity_id == FACET_QUANTITY_FURNACE) {
-    const real om = v3_dot(o, d);
+    /* o·m tied to 1/pdf (bounded: tie_to needs a finite value), so that G1's quotient follows the
+     * density's: side by side, the V-cavity's 2 (n·m)(n·o)/(o·m) and the ndf or vndf sampler's
+     * density quotient, each followed by a compare, were a pair for PoCL's SLP pass (docs/pocl.md). */
+    const real om = tie_to(v3_dot(o, d), fmin(inv_pdf, (real)1e30f));
     const real g1 = facet_G1(masking_id, ndf_id, mat.lobe, o, d.z, fmax(om, (real)FACET_COS_MIN));
     const real D = facet_D(ndf_id, mat.lobe, d);
     c = rgb_splat(d.z > R(0.0) && om > R(0.0) ? mul_unpaired(g1 * om, mul_unpaired(D, inv_pdf * w / o.z)) : R(0.0));

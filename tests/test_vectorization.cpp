@@ -18,9 +18,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -104,29 +106,57 @@ struct Outcome {
   int gathers = 0;  // llvm.masked.gather calls
 };
 
+// The line spans [header, latch] of the IR's loops: a branch with !llvm.loop is a latch, and the
+// label it branches back to (defined above it) the header. LLVM prints a loop's blocks between
+// the two.
+std::vector<std::pair<size_t, size_t>> loop_spans(const std::vector<std::string>& lines) {
+  static const std::regex label_def(R"(^([A-Za-z0-9._$-]+):)"), target(R"(label %([A-Za-z0-9._$-]+))");
+  std::map<std::string, size_t> labels;
+  std::vector<std::pair<size_t, size_t>> spans;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    if (std::regex_search(lines[i], m, label_def)) labels[m[1].str()] = i;
+    if (lines[i].rfind("define", 0) == 0) labels.clear();
+    if (lines[i].find("!llvm.loop") == std::string::npos) continue;
+    for (auto it = std::sregex_iterator(lines[i].begin(), lines[i].end(), target); it != std::sregex_iterator(); ++it)
+      if (auto h = labels.find((*it)[1].str()); h != labels.end()) spans.push_back({h->second, i});
+  }
+  return spans;
+}
+
 // What keeps a work-item loop scalar, read from its IR: calls that stayed calls (PoCL's loop
 // vectorizer: "call instruction cannot be vectorized") and 2-wide vectors that the SLP pass built
-// before the loop existed ("instruction return type cannot be vectorized"), and vector integer
-// divisions by a non-constant, which the backend splits into one scalar divide a lane.
-// Vectorized: 8-wide float (or 4-wide double) arithmetic and none of those.
+// before the loop existed ("instruction return type cannot be vectorized") inside a loop, and
+// vector integer divisions by a non-constant, which the backend splits into one scalar divide a
+// lane. A 2-wide vector outside every loop is work of the whole work-group, made once (the
+// record's terms of two channels, hoisted in front of the vectorized loop). Vectorized: 8-wide
+// float (or 4-wide double) arithmetic and none of those.
 Outcome read_ir(const fs::path& bc) {
   const std::string cmd = "llvm-dis-15 '" + bc.string() + "' -o - 2>/dev/null";
   FILE* f = popen(cmd.c_str(), "r");
   Outcome o;
   if (!f) return {false, "llvm-dis-15 failed"};
+  std::vector<std::string> lines;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), f)) lines.emplace_back(buffer.data());
+  pclose(f);
+  const auto spans = loop_spans(lines);
+  const auto in_loop = [&](size_t i) {
+    return std::any_of(spans.begin(), spans.end(), [&](const auto& s) { return i >= s.first && i <= s.second; });
+  };
   std::set<std::string> calls;
   bool wide = false, narrow = false, branch_table = false, divide = false;
   static const std::regex call(R"(call [^@]*@([A-Za-z_][A-Za-z_0-9.]*)\()");
   // A vector integer / or % by a non-constant: x86 has no such instruction, so each lane becomes
   // a scalar divide (kernels/math/divide.h). A constant divisor is a literal vector.
   static const std::regex vector_divide(R"(= [su](div|rem) <\d+ x i\d+> [^,]+, %)");
-  std::array<char, 4096> line;
-  while (fgets(line.data(), line.size(), f)) {
-    const std::string l = line.data();
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
     for (const char* w : {"<4 x float>", "<8 x float>", "<16 x float>", "<4 x double>", "<8 x double>"})
       if (l.find(w) != std::string::npos) wide = true;
     if (l.rfind("define", 0) == 0 || l.rfind("declare", 0) == 0 || l.rfind("@", 0) == 0) continue;  // not code
-    if (l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) narrow = true;
+    if ((l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) && in_loop(i))
+      narrow = true;
     if (l.find(" switch ") != std::string::npos) branch_table = true;  // "loop contains a switch statement"
     if (std::regex_search(l, vector_divide)) divide = true;
     if (l.find("@llvm.masked.gather") != std::string::npos) ++o.gathers;
@@ -138,7 +168,6 @@ Outcome read_ir(const fs::path& bc) {
         calls.insert(name);
     }
   }
-  pclose(f);
   for (const auto& c : calls) o.reasons += (o.reasons.empty() ? "" : ", ") + ("call " + c);
   if (narrow) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "2-wide vectors (SLP)";
   if (branch_table) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "switch (not if-converted)";
