@@ -85,18 +85,22 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
 }
 
 /* Segments of `stride` work-items (a whole number of work-groups), each over points 0 .. count
- * of the rule or sequence: one launch for all the replicates of RQMC, each with its own seed
- * seed + k·0x9e3779b9 (segment k), and facet_reduce sums each segment on its own. qnodes holds
- * the Gauss-Legendre rule on [0,1]: qn abscissae, then qn weights; point i is (node i / qn,
- * node i % qn). */
+ * of the rule or sequence, and facet_reduce sums each segment on its own. Segment s integrates
+ * with the outgoing direction k = s / replicates (dirs holds x, y, z of each: one launch for the
+ * integrals of a θ list or a table's row) and the seed seed + (s % replicates)·0x9e3779b9 (RQMC's
+ * independent replicates). The segment is the work-group's, so the direction is loaded once per
+ * group. qnodes holds the Gauss-Legendre rule on [0,1]: qn abscissae, then qn weights; point i
+ * is (node i / qn, node i % qn). */
 __kernel void facet_integrate(__constant real* restrict params, int ndf, int masking, int fresnel, int diffuse,
-                              int quantity, int points, int sampler, real ox, real oy, real oz,
+                              int quantity, int points, int sampler, __constant real* restrict dirs, uint replicates,
                               __global const real* restrict qnodes, uint qn, uint seed, uint count, uint stride,
                               __local real* restrict scratch, __global real* restrict partials) {
-  const uint i = get_global_id(0);
-  const uint segment = udiv_small(i, stride), idx = i - segment * stride;
-  seed += segment * 0x9e3779b9u;
-  const v3 o = v3_make(ox, oy, oz);
+  /* Integer divisions of the group's values, made once per work-group (udiv_small's float
+   * quotient here sat beside the rule's node index one, a pair for the SLP pass). */
+  const uint segment = (uint)get_group_id(0) / (stride / (uint)get_local_size(0));
+  const uint idx = get_global_id(0) - segment * stride, k = segment / replicates;
+  seed += (segment % replicates) * 0x9e3779b9u;
+  const v3 o = v3_make(dirs[3u * k], dirs[3u * k + 1u], dirs[3u * k + 2u]);
   /* Locals, so that a specialized build compares constants without clang's warnings. */
   const int ndf_id = FACET_NDF_ID, masking_id = FACET_MASKING_ID, fresnel_id = FACET_FRESNEL_ID;
   const int diffuse_id = FACET_DIFFUSE_ID, compensate_id = FACET_COMPENSATE_ID;

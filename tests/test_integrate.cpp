@@ -293,6 +293,53 @@ TEST(Integrate, DeviceReductionOfOneAndThreeChannels) {
   }
 }
 
+// A batch (a θ list, a table's row) runs its directions in one launch, each a segment with its
+// own direction: every estimate is the one the integral gets alone, bit for bit (the same
+// points, seeds and partition into work-groups), also where a launch's point budget splits the
+// batch into several launches (2^23 MC points: two directions a launch).
+TEST(Integrate, BatchGivesWhatEachIntegralGetsAlone) {
+  Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.3);
+  m.fresnel = FACET_FRESNEL_SCHLICK, m.f0 = {0.9, 0.5, 0.1};
+  Integrals batch{FACET_QUANTITY_ALBEDO, m, {}};
+  for (double t : {0.0, 30.0, 60.0, 80.0, 89.0}) batch.o.push_back(outgoing(t));
+  const std::vector<std::pair<Estimator, size_t>> runs{{kQuadrature, 128 * 128},
+                                                       {{FACET_POINTS_RANDOM, FACET_SAMPLER_VNDF}, 1 << 14},
+                                                       {{FACET_POINTS_SOBOL, FACET_SAMPLER_SLOPE}, 1 << 14},
+                                                       {{FACET_POINTS_RANDOM, FACET_SAMPLER_COSINE}, 1 << 23}};
+  for (const auto& [est, n] : runs) {
+    const std::vector<Estimate> together = integrator().run(batch, est, n);
+    ASSERT_EQ(together.size(), batch.size());
+    for (size_t k = 0; k < batch.size(); ++k) {
+      const Estimate alone = integrator().run(batch.at(k), est, n);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(together[k].value[c], alone.value[c]) << est.name() << " direction " << k << " channel " << c;
+        EXPECT_EQ(together[k].error_estimate[c], alone.error_estimate[c]) << est.name() << " direction " << k;
+      }
+      EXPECT_EQ(together[k].samples, alone.samples) << est.name();
+    }
+  }
+  Integrals below = batch;
+  below.o.push_back({1, 0, 0});
+  EXPECT_THROW(integrator().run(below, kQuadrature, 1024), std::invalid_argument) << "one direction on the horizon";
+}
+
+// The batch to a tolerance: each integral to its own tolerance, against the double reference.
+TEST(Integrate, BatchToTolerancePerIntegral) {
+  const Material m = mat(FACET_NDF_BECKMANN, FACET_MASKING_SMITH, 0.2);
+  Integrals batch{FACET_QUANTITY_ALBEDO, m, {outgoing(10), outgoing(70), outgoing(87)}};
+  const std::vector<double> tols{1e-6, 1e-4, 1e-5};
+  ToleranceHint hint;
+  const std::vector<ToleranceEstimate> t = integrate_to_tolerance(integrator(), batch, tols, {}, hint);
+  ASSERT_EQ(t.size(), batch.size());
+  for (size_t k = 0; k < batch.size(); ++k) {
+    EXPECT_TRUE(t[k].outcome.reached) << k << "\n" << tolerance_text(t[k].outcome);
+    EXPECT_LE(t[k].estimate.max_error(), tols[k]) << k;
+    const double want = ref::integrate_albedo(m, batch.o[k], 0).value;
+    EXPECT_LE(std::abs(t[k].estimate.value[0] - want), tols[k]) << "direction " << k;
+  }
+  EXPECT_THROW(integrate_to_tolerance(integrator(), batch, {1e-6}, {}, hint), std::logic_error);
+}
+
 TEST(Integrate, OneChannelOnlyWhereTheModelsReadEqualChannels) {
   Material m = mat(FACET_NDF_GGX, FACET_MASKING_SMITH_CORRELATED, 0.3);
   m.fresnel = FACET_FRESNEL_SCHLICK;

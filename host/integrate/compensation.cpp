@@ -59,13 +59,17 @@ double add_compensation(Material& m, Integrator& in, const IntegrateOptions& o) 
   ss.compensate = false;
   double seconds = 0;
   const Estimator quad;  // Gauss-Legendre over the slope map
+  Integrals table{FACET_QUANTITY_ALBEDO, ss, {}};
   for (int k = 0; k < FACET_MS_TABLE_SIZE; ++k) {
     // μ_k = (k/(K − 1))²; the grazing end is evaluated at μ = 1e-4 (E is 0 at μ = 0 exactly,
     // by the horizon policy, but its limit is not).
     const double s = double(k) / (FACET_MS_TABLE_SIZE - 1), mu = std::max(s * s, 1e-4);
-    const Estimate e = in.run({FACET_QUANTITY_ALBEDO, ss, {std::sqrt(1 - mu * mu), 0, mu}}, quad, 256 * 256, o);
-    m.ms_table[k] = std::min(1.0, e.value[0]);
-    seconds += e.seconds;
+    table.o.push_back({std::sqrt(1 - mu * mu), 0, mu});
+  }
+  const std::vector<Estimate> e = in.run(table, quad, 256 * 256, o);
+  for (int k = 0; k < FACET_MS_TABLE_SIZE; ++k) {
+    m.ms_table[k] = std::min(1.0, e[k].value[0]);
+    seconds += e[k].seconds;
   }
   m.compensate = true;
   // E_avg of the interpolated table (what the kernels use), so that the compensated albedo is 1

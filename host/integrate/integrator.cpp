@@ -68,6 +68,9 @@ ProgramKey integrate_program_key(const Integral& in, const Estimator& e, const I
 namespace {
 // Up to this many partial sums (6 per work-group) are read back and added on the host.
 constexpr size_t kHostReduceMax = size_t(1) << 16;
+// A batch's launch covers directions up to this many points in all (a larger rule launches one
+// direction at a time), and at most this many directions.
+constexpr size_t kBatchPoints = size_t(1) << 24, kBatchDirections = 1024;
 
 template <typename T>
 void read_as(Runtime& rt, const cl::Buffer& b, size_t n, double* out) {
@@ -94,31 +97,55 @@ cl::Buffer Integrator::partials_buffer(size_t bytes) {
   return partials_;
 }
 
-std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
+std::vector<Integrator::Sums> Integrator::launch(const Integrals& in, const ResolvedMaterial& rm, const Estimator& e,
                                                  const std::vector<double>& gl, unsigned qn, unsigned seed,
-                                                 size_t count, unsigned segments, const IntegrateOptions& o,
-                                                 Estimate& est) {
+                                                 size_t count, const std::vector<glm::dvec3>& dirs,
+                                                 unsigned replicates, const IntegrateOptions& o, double& seconds,
+                                                 unsigned& launches) {
+  // Directions per launch: as many as keep it within kBatchPoints (and the kernel's uint index),
+  // at least one; at most kBatchDirections (the directions' __constant buffer).
+  const size_t per_direction = std::max<size_t>(count, 1) * replicates;
+  const size_t chunk = std::clamp<size_t>(kBatchPoints / per_direction, 1, kBatchDirections);
+  std::vector<Sums> sums;
+  sums.reserve(dirs.size() * replicates);
+  for (size_t first = 0; first < dirs.size(); first += chunk) {
+    const std::vector<glm::dvec3> part(dirs.begin() + first, dirs.begin() + std::min(dirs.size(), first + chunk));
+    const std::vector<Sums> s = launch_chunk(in, rm, e, gl, qn, seed, count, part, replicates, o, seconds);
+    sums.insert(sums.end(), s.begin(), s.end());
+    ++launches;
+  }
+  return sums;
+}
+
+std::vector<Integrator::Sums> Integrator::launch_chunk(const Integrals& in, const ResolvedMaterial& rm,
+                                                       const Estimator& e, const std::vector<double>& gl, unsigned qn,
+                                                       unsigned seed, size_t count, const std::vector<glm::dvec3>& dirs,
+                                                       unsigned replicates, const IntegrateOptions& o,
+                                                       double& seconds) {
   const bool dbl = o.precision == Precision::Double;
   const size_t real_size = dbl ? sizeof(double) : sizeof(float);
-  const cl::Program& program = cache_.get(integrate_program_key(in, e, o));
+  const Integral common = in.common();
+  const cl::Program& program = cache_.get(integrate_program_key(common, e, o));
   const size_t local = work_group(rt_, program, "facet_integrate");
   if (local < 8)  // group_reduce (integrate.cl) adds blocks of 8
     throw std::runtime_error(fmt::format("device '{}' takes work-groups of {} for facet_integrate; it needs at least 8",
                                          rt_.info.name, local));
+  const size_t segments = dirs.size() * replicates;
   const size_t groups = (count + local - 1) / local, stride = groups * local;
   if (stride * segments > kMaxSamples)  // run() keeps counts in range: this is a bug, not bad input
     throw std::logic_error(fmt::format("a launch of {} × {} points overflows the kernel's uint index", segments, count));
   // Sums per group: c and c² per channel, or of one channel (integrate.cl, FACET_PLANES).
-  const size_t planes = sums_one_channel(in, o) ? 2 : 6;
+  const size_t planes = sums_one_channel(common, o) ? 2 : 6;
   const cl::Buffer partials = partials_buffer(planes * groups * segments * real_size);
+  std::vector<double> xyz;
+  for (const glm::dvec3& d : dirs) xyz.insert(xyz.end(), {d.x, d.y, d.z});
   KernelArgs args;
   add_model_args(args, rt_, rm, o.precision);
   args.i32("quantity", in.quantity)
       .i32("points", e.points)
       .i32("sampler", e.sampler)
-      .real("ox", in.o.x, o.precision)
-      .real("oy", in.o.y, o.precision)
-      .real("oz", in.o.z, o.precision)
+      .buffer("dirs", upload(rt_, xyz, o.precision))
+      .u32("replicates", replicates)
       .buffer("qnodes", rule_buffer(gl, qn, o.precision))
       .u32("qn", qn)
       .u32("seed", seed)
@@ -127,14 +154,13 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
       .local("scratch", (6 * local + 6 * local / 8) * real_size)  // integrate.cl, group_reduce
       .buffer("partials", partials);
   Launched ev = facet::launch(rt_, program, "facet_integrate", stride * segments, local, args);
-  std::vector<double> flat(planes * size_t(segments), 0.0);
+  std::vector<double> flat(planes * segments, 0.0);
   const auto read = [&](const cl::Buffer& b, size_t n, double* to) {
     dbl ? read_as<double>(rt_, b, n, to) : read_as<float>(rt_, b, n, to);
   };
   if (planes * groups * segments <= kHostReduceMax) {
     // Few partials (a table cell's rule, a small estimate): summed here in double. A second
-    // launch would cost more than the sum, and each launch waits on the queue (the 32×32 table
-    // makes ~8,000 of them).
+    // launch would cost more than the sum, and each launch waits on the queue.
     std::vector<double> p(planes * groups * segments);
     read(partials, p.size(), p.data());
     for (size_t g = 0; g < groups * segments; ++g)
@@ -153,10 +179,9 @@ std::vector<Integrator::Sums> Integrator::launch(const Integral& in, const Resol
     ev += facet::launch(rt_, reducer, "facet_reduce", rlocal * segments, rlocal, rargs);
     read(out, flat.size(), flat.data());
   }
-  est.seconds += ev.seconds();
-  est.launches += 1;
+  seconds += ev.seconds();
   std::vector<Sums> sums(segments);
-  for (unsigned g = 0; g < segments; ++g)
+  for (size_t g = 0; g < segments; ++g)
     for (int k = 0; k < 6; ++k) sums[g].s[k] = flat[planes * g + (planes == 6 ? k : k / 3)];
   return sums;
 }
@@ -203,50 +228,83 @@ bool integrand_has_kinks(const Integral& in) {
          (albedo && m.fresnel == FACET_FRESNEL_DIELECTRIC && m.ior < 1);
 }
 
-Estimate Integrator::run_to_tolerance(const Integral& in_raw, double tol, unsigned max_n, const IntegrateOptions& o,
+namespace {
+// The direction the kernel sees: normalized, above the horizon (else std::invalid_argument), and
+// rounded to float for the float kernel. ndf does not read it.
+glm::dvec3 launch_direction(facet_quantity q, glm::dvec3 o, Precision p) {
+  if (q == FACET_QUANTITY_NDF) return o;
+  o = glm::normalize(o);
+  if (!(o.z > double(FACET_COS_MIN)))
+    throw std::invalid_argument("the outgoing direction must be above the horizon (θo < 90°)");
+  return p == Precision::Float ? glm::dvec3(float(o.x), float(o.y), float(o.z)) : o;
+}
+}  // namespace
+
+Estimate Integrator::run_to_tolerance(const Integral& in, double tol, unsigned max_n, const IntegrateOptions& o,
                                       unsigned start_n) {
-  if (!(tol > 0 && std::isfinite(tol)))
-    throw FieldError("tolerance", fmt::format("{} is invalid: expected a finite value > 0", tol));
-  Integral in = in_raw;
+  return run_to_tolerance(Integrals{in.quantity, in.material, {in.o}}, {tol}, max_n, o, start_n)[0];
+}
+
+std::vector<Estimate> Integrator::run_to_tolerance(const Integrals& in, const std::vector<double>& tol, unsigned max_n,
+                                                   const IntegrateOptions& o, unsigned start_n) {
+  if (tol.size() != in.size())
+    throw std::logic_error(fmt::format("{} tolerances for {} integrals", tol.size(), in.size()));
+  for (double t : tol)
+    if (!(t > 0 && std::isfinite(t)))
+      throw FieldError("tolerance", fmt::format("{} is invalid: expected a finite value > 0", t));
   unsigned n = 32;
   while (n < std::min(start_n, max_n)) n *= 2;
   const ResolvedMaterial rm = resolve(in.material);
-  Estimate est = run(in, rm, Estimator{}, size_t(n) * n, o);  // Q_n against Q_{n/2}
-  est.estimator = "quadrature-adaptive";
-  double prev[3] = {est.value[0], est.value[1], est.value[2]};
+  std::vector<Estimate> est = run(in, rm, Estimator{}, size_t(n) * n, o);  // Q_n against Q_{n/2}
   // Stop when |Q_n − Q_{n/2}| <= tol, and for a kinked integrand only after a step before it of
   // <= 16 tol: there the rule converges algebraically and erratically, and one small difference
   // can be luck (Blinn-Phong with Cook-Torrance, α = 0.71: |Q_64 − Q_32| = 7e-7 with Q_64 2.8e-6
   // off). Smooth integrands converge geometrically, and the extra step would cost 4× for nothing.
-  double previous_err = integrand_has_kinks(in) ? INFINITY : 0;
+  std::vector<double> previous_err(in.size(), integrand_has_kinks(in.common()) ? INFINITY : 0);
+  for (Estimate& e : est) e.estimator = "quadrature-adaptive";
   for (n *= 2; n <= max_n; n *= 2) {
-    const double err = est.max_error();
-    const double target = std::max(tol, est.rounding_floor(o.precision));  // a tol out of reach: the floor
-    if (err <= target && previous_err <= 16 * target) break;
-    previous_err = err;
-    if (in.quantity != FACET_QUANTITY_NDF) {
-      in.o = glm::normalize(in.o);
-      if (o.precision == Precision::Float) in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
+    std::vector<size_t> open;  // the integrals not converged, refined together
+    std::vector<glm::dvec3> dirs;
+    for (size_t k = 0; k < in.size(); ++k) {
+      const double err = est[k].max_error();
+      const double target = std::max(tol[k], est[k].rounding_floor(o.precision));  // out of reach: the floor
+      if (err <= target && previous_err[k] <= 16 * target) continue;
+      previous_err[k] = err;
+      open.push_back(k);
+      dirs.push_back(launch_direction(in.quantity, in.o[k], o.precision));
     }
-    const Sums s = launch(in, rm, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, 1, o, est)[0];
-    est.samples += size_t(n) * n;
-    est.rule_n = n;
-    for (int c = 0; c < 3; ++c) {
-      const double spread = std::abs(s.s[c] - prev[c]);
-      est.value[c] = prev[c] = s.s[c];
-      est.set_error(c, spread, o.precision);
+    if (open.empty()) break;
+    double seconds = 0;
+    unsigned launches = 0;
+    const std::vector<Sums> s =
+        launch(in, rm, Estimator{}, gauss_legendre01_packed(int(n)), n, 0, size_t(n) * n, dirs, 1, o, seconds, launches);
+    for (size_t j = 0; j < open.size(); ++j) {
+      Estimate& e = est[open[j]];
+      e.seconds += seconds / double(open.size());
+      e.launches += launches;
+      e.samples += size_t(n) * n;
+      e.rule_n = n;
+      for (int c = 0; c < 3; ++c) {
+        const double spread = std::abs(s[j].s[c] - e.value[c]);
+        e.value[c] = s[j].s[c];
+        e.set_error(c, spread, o.precision);
+      }
     }
   }
   return est;
 }
 
 Estimate Integrator::run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o) {
+  return run(Integrals{in.quantity, in.material, {in.o}}, e, samples, o)[0];
+}
+
+std::vector<Estimate> Integrator::run(const Integrals& in, const Estimator& e, size_t samples,
+                                      const IntegrateOptions& o) {
   return run(in, resolve(in.material), e, samples, o);
 }
 
-Estimate Integrator::run(const Integral& in_raw, const ResolvedMaterial& rm, const Estimator& e, size_t samples,
-                         const IntegrateOptions& o) {
-  Integral in = in_raw;
+std::vector<Estimate> Integrator::run(const Integrals& in, const ResolvedMaterial& rm, const Estimator& e,
+                                      size_t samples, const IntegrateOptions& o) {
   const Material& m = in.material;
   if (FACET_NDF_IS_LOBE(m.ndf) && in.quantity != FACET_QUANTITY_ALBEDO)
     throw FieldError("ndf", fmt::format("{} has no microfacet distribution D: only albedo applies to it",
@@ -255,46 +313,49 @@ Estimate Integrator::run(const Integral& in_raw, const ResolvedMaterial& rm, con
     throw FieldError("masking", "kelemen has no single-direction G1: the furnace test does not apply");
   if (e.points == FACET_POINTS_GAUSS_LEGENDRE && e.sampler != FACET_SAMPLER_SLOPE)
     throw std::invalid_argument(fmt::format("estimator {}: quadrature uses the slope map", e.name()));
-  if (in.quantity != FACET_QUANTITY_NDF) {
-    in.o = glm::normalize(in.o);
-    if (!(in.o.z > double(FACET_COS_MIN)))
-      throw std::invalid_argument("the outgoing direction must be above the horizon (θo < 90°)");
-  }
+  std::vector<glm::dvec3> dirs;
+  for (const glm::dvec3& d : in.o) dirs.push_back(launch_direction(in.quantity, d, o.precision));
   check_samples((long long)std::min<size_t>(samples, size_t(1) << 62));
-  const bool dbl = o.precision == Precision::Double;
-  if (!dbl) {  // the float kernel sees a float direction
-    in.o = glm::dvec3(float(in.o.x), float(in.o.y), float(in.o.z));
-  }
 
-  Estimate est;
-  est.estimator = e.name();
+  std::vector<Estimate> est(in.size());
+  double seconds = 0;  // of every launch, shared out equally: each direction has as many points
+  unsigned launches = 0;
+  const auto share = [&] {
+    for (Estimate& x : est) x.seconds = seconds / double(est.size()), x.launches = launches, x.estimator = e.name();
+  };
   if (e.points == FACET_POINTS_GAUSS_LEGENDRE) {
     // A multiple of 4, so that both rules split into two panels (gauss_legendre.h), and at most
     // 65532 so that n² fits a launch.
     const unsigned n = std::clamp<unsigned>(unsigned(std::lround(std::sqrt(double(samples)))) & ~3u, 4, 65532);
-    double q[2][3];
+    std::vector<Sums> q[2];
     for (int pass = 0; pass < (o.comparison_rule ? 2 : 1); ++pass) {
       const unsigned qn = pass == 0 ? n : n / 2;
-      const Sums s = launch(in, rm, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, 1, o, est)[0];
-      for (int c = 0; c < 3; ++c) q[pass][c] = s.s[c];
-      est.samples += size_t(qn) * qn;
+      q[pass] = launch(in, rm, e, gauss_legendre01_packed(int(qn)), qn, 0, size_t(qn) * qn, dirs, 1, o, seconds,
+                       launches);
+      for (Estimate& x : est) x.samples += size_t(qn) * qn;
     }
-    for (int c = 0; c < 3; ++c)
-      est.value[c] = q[0][c],
-      est.set_error(c, o.comparison_rule ? std::abs(q[0][c] - q[1][c]) : 0.0, o.precision);
-    est.rule_n = n;
+    share();
+    for (size_t k = 0; k < est.size(); ++k) {
+      for (int c = 0; c < 3; ++c)
+        est[k].value[c] = q[0][k].s[c],
+        est[k].set_error(c, o.comparison_rule ? std::abs(q[0][k].s[c] - q[1][k].s[c]) : 0.0, o.precision);
+      est[k].rule_n = n;
+    }
     return est;
   }
   if (e.points == FACET_POINTS_RANDOM) {
-    const Sums s = launch(in, rm, e, {}, 1, o.seed, samples, 1, o, est)[0];
+    const std::vector<Sums> s = launch(in, rm, e, {}, 1, o.seed, samples, dirs, 1, o, seconds, launches);
+    share();
     const double N = double(samples);
-    for (int c = 0; c < 3; ++c) {
-      const double mean = s.s[c] / N;
-      const double var = std::max(0.0, (s.s[3 + c] - N * mean * mean) / (N - 1));
-      est.value[c] = mean;
-      est.set_error(c, std::sqrt(var / N), o.precision);
+    for (size_t k = 0; k < est.size(); ++k) {
+      for (int c = 0; c < 3; ++c) {
+        const double mean = s[k].s[c] / N;
+        const double var = std::max(0.0, (s[k].s[3 + c] - N * mean * mean) / (N - 1));
+        est[k].value[c] = mean;
+        est[k].set_error(c, std::sqrt(var / N), o.precision);
+      }
+      est[k].samples = samples;
     }
-    est.samples = samples;
     return est;
   }
   // RQMC: R independent digital shifts of the same Sobol' points.
@@ -306,19 +367,22 @@ Estimate Integrator::run(const Integral& in_raw, const ResolvedMaterial& rm, con
   while (M * R < samples) M *= 2;
   if (double(M) * R > double(kMaxSamples))
     throw FieldError("samples", fmt::format("{} is out of range: {} replicates of {} points overflow a launch", samples, R, M));
-  double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
-  for (const Sums& s : launch(in, rm, e, {}, 1, o.seed, M, unsigned(R), o, est)) {
+  const std::vector<Sums> s = launch(in, rm, e, {}, 1, o.seed, M, dirs, unsigned(R), o, seconds, launches);
+  share();
+  for (size_t k = 0; k < est.size(); ++k) {
+    double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+    for (int r = 0; r < R; ++r)
+      for (int c = 0; c < 3; ++c) {
+        const double v = s[k * R + r].s[c] / double(M);
+        sum[c] += v, sum2[c] += v * v;
+      }
     for (int c = 0; c < 3; ++c) {
-      const double v = s.s[c] / double(M);
-      sum[c] += v, sum2[c] += v * v;
+      const double mean = sum[c] / R;
+      est[k].value[c] = mean;
+      est[k].set_error(c, std::sqrt(std::max(0.0, (sum2[c] - R * mean * mean) / (R - 1)) / R), o.precision);
     }
+    est[k].samples = size_t(R) * M;
   }
-  for (int c = 0; c < 3; ++c) {
-    const double mean = sum[c] / R;
-    est.value[c] = mean;
-    est.set_error(c, std::sqrt(std::max(0.0, (sum2[c] - R * mean * mean) / (R - 1)) / R), o.precision);
-  }
-  est.samples = size_t(R) * M;
   return est;
 }
 

@@ -64,6 +64,17 @@ struct Integral {
   glm::dvec3 o{0, 0, 1};
 };
 
+// Integrals of one quantity and material at several outgoing directions (a θ list, a table's
+// row, E_avg's nodes), run together: one launch per rule or run serves all of them.
+struct Integrals {
+  facet_quantity quantity = FACET_QUANTITY_NDF;
+  Material material;
+  std::vector<glm::dvec3> o;
+  Integral at(size_t k) const { return {quantity, material, o[k]}; }
+  Integral common() const { return {quantity, material, {0, 0, 1}}; }  // what the program depends on
+  size_t size() const { return o.size(); }
+};
+
 struct IntegrateOptions {
   Precision precision = Precision::Float;
   bool specialized = true;
@@ -91,6 +102,9 @@ class Integrator {
   // quantity the model lacks (ndf and furnace of the FACET_NDF_IS_LOBE models, which have
   // no D; furnace of Kelemen masking), std::invalid_argument for an estimator it cannot use.
   Estimate run(const Integral& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
+  // The same for each direction of a batch, as run() would estimate it alone (the same points and
+  // seeds), in a launch per chunk of directions; each estimate's device time is its share.
+  std::vector<Estimate> run(const Integrals& in, const Estimator& e, size_t samples, const IntegrateOptions& o = {});
 
   // Quadrature refined until |Q_n − Q_{n/2}| <= tol (and, for an integrand with kinks, the
   // difference of the step before <= 16 tol): n = 32, 64, ... (from the first power of two
@@ -101,6 +115,10 @@ class Integrator {
   // says the tolerance is out of reach: Estimate::tol_below_rounding).
   Estimate run_to_tolerance(const Integral& in, double tol, unsigned max_n = 4096, const IntegrateOptions& o = {},
                             unsigned start_n = 32);
+  // The same for each direction of a batch, with its own tolerance: each step launches the next
+  // rule for the directions not yet converged, together.
+  std::vector<Estimate> run_to_tolerance(const Integrals& in, const std::vector<double>& tol, unsigned max_n = 4096,
+                                         const IntegrateOptions& o = {}, unsigned start_n = 32);
 
   // n directions of a sampler, in the integral's domain (m, or l for albedo), each with its
   // density per solid angle (w = pdf), from the generic float program. For the χ² tests.
@@ -111,17 +129,23 @@ class Integrator {
 
  private:
   // run, with the material resolved by the caller (once for a job).
-  Estimate run(const Integral& in, const ResolvedMaterial& rm, const Estimator& e, size_t samples,
-               const IntegrateOptions& o);
+  std::vector<Estimate> run(const Integrals& in, const ResolvedMaterial& rm, const Estimator& e, size_t samples,
+                            const IntegrateOptions& o);
   struct Sums {
     double s[6] = {0, 0, 0, 0, 0, 0};
   };
-  // One launch of `segments` segments, each over points [0, count) with its own seed (RQMC's
-  // replicates), plus the reduction; the sums of each segment. Adds its device seconds and the
-  // launch to est.
-  std::vector<Sums> launch(const Integral& in, const ResolvedMaterial& rm, const Estimator& e,
-                           const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count, unsigned segments,
-                           const IntegrateOptions& o, Estimate& est);
+  // Segments of points [0, count), `replicates` per direction of dirs (each replicate with its own
+  // seed), launched with their reductions in chunks of directions (kBatchPoints); the sums of each
+  // segment, direction-major. Adds the device seconds to `seconds` and the launches to `launches`.
+  std::vector<Sums> launch(const Integrals& in, const ResolvedMaterial& rm, const Estimator& e,
+                           const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count,
+                           const std::vector<glm::dvec3>& dirs, unsigned replicates, const IntegrateOptions& o,
+                           double& seconds, unsigned& launches);
+  // One launch of those segments (all of dirs).
+  std::vector<Sums> launch_chunk(const Integrals& in, const ResolvedMaterial& rm, const Estimator& e,
+                                 const std::vector<double>& gl, unsigned qn, unsigned seed, size_t count,
+                                 const std::vector<glm::dvec3>& dirs, unsigned replicates, const IntegrateOptions& o,
+                                 double& seconds);
   // The buffers a launch reuses (a table makes thousands of launches of a few rules): the
   // Gauss-Legendre rule of qn nodes per precision (qn 0: none), and the partial sums, grown to
   // the largest launch up to 1 MiB (a larger one gets its own). Launches are synchronous, so one

@@ -31,26 +31,36 @@ glm::dvec3 outgoing(double theta_deg) {
 }
 
 void estimate(Integrator& in, const Integral& what, const Effort& effort, ToleranceHint& hint, Point& p) {
+  std::vector<Point> points{p};
+  estimate(in, Integrals{what.quantity, what.material, {what.o}}, effort, {effort.tol}, hint, points);
+  p = std::move(points[0]);
+}
+
+void estimate(Integrator& in, const Integrals& what, const Effort& effort, const std::vector<double>& tols,
+              ToleranceHint& hint, std::vector<Point>& points) {
   if (effort.tol > 0) {
-    ToleranceEstimate t = integrate_to_tolerance(in, what, effort.tol, effort.options, hint);
-    p.e = t.estimate;
-    p.tolerance = std::move(t.outcome);
+    std::vector<ToleranceEstimate> t = integrate_to_tolerance(in, what, tols, effort.options, hint);
+    for (size_t k = 0; k < what.size(); ++k) {
+      points[k].e = t[k].estimate;
+      points[k].tolerance = std::move(t[k].outcome);
+    }
   } else {
-    p.e = in.run(what, effort.estimator, effort.samples, effort.options);
+    std::vector<Estimate> e = in.run(what, effort.estimator, effort.samples, effort.options);
+    for (size_t k = 0; k < what.size(); ++k) points[k].e = std::move(e[k]);
   }
 }
 
 std::vector<Point> sweep(Integrator& in, facet_quantity q, const Material& m, const std::vector<double>& thetas,
                          const Effort& effort) {
-  std::vector<Point> out;
-  ToleranceHint hint;
-  for (double t : thetas) {
-    Point p;
-    p.theta_deg = t;
-    p.mu = std::cos(t * M_PI / 180);
-    estimate(in, {q, m, outgoing(t)}, effort, hint, p);
-    out.push_back(p);
+  std::vector<Point> out(thetas.size());
+  Integrals what{q, m, {}};
+  for (size_t k = 0; k < thetas.size(); ++k) {
+    out[k].theta_deg = thetas[k];
+    out[k].mu = std::cos(thetas[k] * M_PI / 180);
+    what.o.push_back(outgoing(thetas[k]));
   }
+  ToleranceHint hint;
+  estimate(in, what, effort, std::vector<double>(thetas.size(), effort.tol), hint, out);
   return out;
 }
 
@@ -68,14 +78,21 @@ OuterPass outer_pass(Integrator& in, const Material& m, const Effort& effort, in
   // integrand stays smooth (s = μ², the other obvious choice, leaves a √s kink at 0).
   OuterPass pass;
   const QuadratureRule r = gauss_legendre01(n);
+  Integrals nodes{FACET_QUANTITY_ALBEDO, m, {}};
+  std::vector<double> weights, tols;
   for (size_t k = 0; k < r.nodes.size(); ++k) {
     const double t = r.nodes[k], mu = t * t, weight = 4 * r.weights[k] * t * t * t;
+    nodes.o.push_back({std::sqrt(1 - mu * mu), 0, mu});
+    weights.push_back(weight);
     // Node k enters E_avg with this weight: its E(μ_k) needs only tol / (2 √n · weight) for the
     // propagated error to stay within tol / 2, which spares the costly grazing nodes.
-    Effort node = effort;
-    if (effort.tol > 0) node.tol = std::min(1e-2, effort.tol / (2 * std::sqrt(double(n)) * weight));
-    Point p;
-    estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - mu * mu), 0, mu}}, node, hint, p);
+    tols.push_back(effort.tol > 0 ? std::min(1e-2, effort.tol / (2 * std::sqrt(double(n)) * weight)) : 0.0);
+  }
+  std::vector<Point> points(nodes.size());
+  estimate(in, nodes, effort, tols, hint, points);
+  for (size_t k = 0; k < points.size(); ++k) {
+    const Point& p = points[k];
+    const double weight = weights[k];
     if (p.tolerance) pass.reached = pass.reached && p.tolerance->reached;
     pass.seconds_all += p.tolerance ? p.tolerance->seconds : p.e.seconds;
     for (int c = 0; c < 3; ++c) {
@@ -148,14 +165,19 @@ AlbedoTable albedo_table(Integrator& in, const Material& base, int n_mu, int n_a
   for (int j = 0; j < n_alpha; ++j) {
     const double r = table_node(j, n_alpha, nodes);
     const Material m = at_width(base, r * r);
+    std::vector<Point> row(n_mu);  // one batch
+    Integrals what{FACET_QUANTITY_ALBEDO, m, {}};
     for (int i = 0; i < n_mu; ++i) {
-      Point p;
+      Point& p = row[i];
       p.mu = table_node(i, n_mu, nodes);
       p.theta_deg = std::acos(p.mu) * 180 / M_PI;
       p.roughness = r, p.alpha = r * r;
-      estimate(in, {FACET_QUANTITY_ALBEDO, m, {std::sqrt(1 - p.mu * p.mu), 0, p.mu}}, effort, hint, p);
+      what.o.push_back({std::sqrt(1 - p.mu * p.mu), 0, p.mu});
+    }
+    estimate(in, what, effort, std::vector<double>(n_mu, effort.tol), hint, row);
+    for (Point& p : row) {
       t.seconds += p.tolerance ? p.tolerance->seconds : p.e.seconds;
-      t.cells.push_back(p);
+      t.cells.push_back(std::move(p));
     }
     if (!with_averages) continue;
     Point avg = average_albedo(in, m, effort);

@@ -29,6 +29,10 @@ struct Effort {
 // One integral at the effort: to effort.tol when > 0 (hint carries what the previous integral of
 // a sweep learnt), else a fixed run. Fills p.e and p.tolerance.
 void estimate(Integrator& in, const Integral& what, const Effort& effort, ToleranceHint& hint, Point& p);
+// The same for a batch, each integral to its own tolerance tols[k] (when effort.tol > 0), into
+// points[k] (as many as what has directions).
+void estimate(Integrator& in, const Integrals& what, const Effort& effort, const std::vector<double>& tols,
+              ToleranceHint& hint, std::vector<Point>& points);
 
 // The kernel quantities by name, from FACET_QUANTITY_LIST of shared/model.h: "ndf", "furnace",
 // "albedo". parse_quantity throws std::invalid_argument "'x' is unknown; expected one of: ...".

@@ -1,8 +1,8 @@
 #pragma once
 // An integral to a tolerance, with an error estimate that two independent estimators stand behind.
 //
-// 1. Adaptive quadrature (deterministic): Q_n against Q_{n/2}, n doubling from 32 (or from the
-//    rule the previous integral of a sweep needed) until |Q_n − Q_{n/2}| <= tol (after a step of
+// 1. Adaptive quadrature (deterministic): Q_n against Q_{n/2}, n doubling from 32 (or from half
+//    the smallest rule the previous batch of a sweep needed) until |Q_n − Q_{n/2}| <= tol (after a step of
 //    at most 16 tol where the integrand has kinks: Integrator::run_to_tolerance); the estimate is
 //    that of the rule it returns.
 // 2. Every other estimator gets a minimum sample count from the lobe (coverage.h) and a cost from
@@ -43,7 +43,7 @@ struct Trial {
 
 // Carried from one integral to the next of a θ list, a table or E_avg's nodes.
 struct ToleranceHint {
-  unsigned quadrature_n = 0;  // the rule the previous integral returned
+  unsigned quadrature_n = 0;  // the smallest rule the previous integral (or batch) returned
   std::set<std::string> losers;  // estimators that could not win: not tried again in the sweep
   double launch_seconds = NAN;  // a: device time of one launch (integration + reduction kernels)
 };
@@ -65,6 +65,12 @@ struct ToleranceEstimate {
 // Throws FieldError "tolerance" for tol <= 0 or non-finite.
 ToleranceEstimate integrate_to_tolerance(Integrator& in, const Integral& what, double tol, const IntegrateOptions& o,
                                          ToleranceHint& hint);
+// The same for each direction of a batch, each to its own tolerance, as one sweep: the quadrature
+// refined together (one launch a rule for the integrals still open) and the checks launched
+// together; the other estimators' trials, and the refinement after a disagreement, per integral.
+std::vector<ToleranceEstimate> integrate_to_tolerance(Integrator& in, const Integrals& what,
+                                                      const std::vector<double>& tol, const IntegrateOptions& o,
+                                                      ToleranceHint& hint);
 
 nlohmann::json tolerance_json(const ToleranceOutcome& t);
 std::string tolerance_text(const ToleranceOutcome& t);
