@@ -57,6 +57,7 @@ add_library(facet_core STATIC
   host/cl/runtime.cpp
   host/cl/program_cache.cpp
   host/cl/launch.cpp
+  host/cl/vector_width.cpp
   host/model/material.cpp
   host/model/resolved.cpp
   host/model/fields.cpp
@@ -120,7 +121,7 @@ add_library(facet_core STATIC
   ${FACET_EMBEDDED})
 target_include_directories(facet_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
 target_link_libraries(facet_core PUBLIC OpenCL::OpenCL PkgConfig::OIIO glm::glm fmt::fmt
-  nlohmann_json::nlohmann_json Boost::headers ${MPFR_LIBRARY} ${GMP_LIBRARY})
+  nlohmann_json::nlohmann_json Boost::headers ${MPFR_LIBRARY} ${GMP_LIBRARY} ${CMAKE_DL_LIBS})
 target_compile_definitions(facet_core PUBLIC FACET_VERSION="${PROJECT_VERSION}")
 # -O2 in a release build, not CMake's -O3: its 17 files took 262 CPU-s to compile at -O3 and 210 at
 # -O2 (a fifth of the CI build), and the host's references ran no slower (test_stability 37-40 s,

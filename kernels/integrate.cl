@@ -91,7 +91,7 @@ FACET_FN void group_reduce(__local real* scratch, rgb c, __global real* partials
  * independent replicates). The segment is the work-group's, so the direction is loaded once per
  * group. qnodes holds the Gauss-Legendre rule on [0,1]: qn abscissae, then qn weights; point i
  * is (node i / qn, node i % qn). */
-__kernel void facet_integrate(__constant real* restrict params, int ndf, int masking, int fresnel, int diffuse,
+FACET_KERNEL void facet_integrate(__constant real* restrict params, int ndf, int masking, int fresnel, int diffuse,
                               int quantity, int points, int sampler, __constant real* restrict dirs, uint replicates,
                               __global const real* restrict qnodes, uint qn, uint seed, uint count, uint stride,
                               __local real* restrict scratch, __global real* restrict partials) {
@@ -179,7 +179,7 @@ __kernel void facet_integrate(__constant real* restrict params, int ndf, int mas
 
 /* Directions for the χ² tests of the samplers (tests/test_samplers.cpp): out holds 4 planes of
  * count values, x, y, z and the density (1/inv_pdf) of the direction in the quantity's domain. */
-__kernel void facet_sample(__constant real* params, int ndf, int quantity, int sampler, real ox, real oy, real oz,
+FACET_KERNEL void facet_sample(__constant real* params, int ndf, int quantity, int sampler, real ox, real oy, real oz,
                            uint seed, uint count, __global real* out) {
   const uint i = get_global_id(0);
   if (i >= count) return;

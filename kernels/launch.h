@@ -15,31 +15,32 @@
  * NAME_tail); ARGS the kernel's parameter list; BOUND the parameter that counts the work-items. */
 #ifndef FACET_LAUNCH_H
 #define FACET_LAUNCH_H
+#include "real.h"
 
 /* Each generator spells its kernels out: ARGS expands to a list with commas, which a nested
  * macro call would split into arguments. */
 
 /* NAME and NAME_tail: work-items that read and write element gid. */
 #define FACET_BULK_TAIL(NAME, ARGS, BOUND, CALL)          \
-  __kernel void NAME(ARGS) { CALL(get_global_id(0), 0); } \
-  __kernel void NAME##_tail(ARGS, uint facet_first) {    \
+  FACET_KERNEL void NAME(ARGS) { CALL(get_global_id(0), 0); } \
+  FACET_KERNEL void NAME##_tail(ARGS, uint facet_first) {    \
     const size_t gid_ = facet_first + get_global_id(0);   \
     if (gid_ < BOUND) CALL(gid_, 0);                      \
   }
 
 /* NAME, NAME_indexed and NAME_tail (ARGS has `int indexed`). */
 #define FACET_BULK_INDEXED_TAIL(NAME, ARGS, BOUND, CALL)            \
-  __kernel void NAME(ARGS) { CALL(get_global_id(0), 0); }           \
-  __kernel void NAME##_indexed(ARGS) { CALL(get_global_id(0), 1); } \
-  __kernel void NAME##_tail(ARGS, uint facet_first) {              \
+  FACET_KERNEL void NAME(ARGS) { CALL(get_global_id(0), 0); }           \
+  FACET_KERNEL void NAME##_indexed(ARGS) { CALL(get_global_id(0), 1); } \
+  FACET_KERNEL void NAME##_tail(ARGS, uint facet_first) {              \
     const size_t gid_ = facet_first + get_global_id(0);             \
     if (gid_ < BOUND) CALL(gid_, indexed);                          \
   }
 
 /* NAME_indexed and NAME_tail only: for passes over a shrinking set of elements. */
 #define FACET_INDEXED_TAIL(NAME, ARGS, BOUND, CALL)                 \
-  __kernel void NAME##_indexed(ARGS) { CALL(get_global_id(0), 1); } \
-  __kernel void NAME##_tail(ARGS, uint facet_first) {              \
+  FACET_KERNEL void NAME##_indexed(ARGS) { CALL(get_global_id(0), 1); } \
+  FACET_KERNEL void NAME##_tail(ARGS, uint facet_first) {              \
     const size_t gid_ = facet_first + get_global_id(0);             \
     if (gid_ < BOUND) CALL(gid_, indexed);                          \
   }

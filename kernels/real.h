@@ -12,6 +12,16 @@ typedef float real;
 #define R(x) x##f
 #endif
 
+/* Every kernel's qualifier. Where the host widened PoCL's work-item loops to 16 floats
+ * (FACET_VECTOR_WIDTH, host/cl/vector_width.h), 512-bit registers are made legal for them: LLVM
+ * otherwise splits each 16-wide operation into two 256-bit halves on the CPUs whose tuning prefers
+ * 256-bit vectors (ggx/smith/conductor eval 339 Meval/s split, 422 whole; 272 at 8 wide). */
+#if defined(FACET_VECTOR_WIDTH) && FACET_VECTOR_WIDTH == 16
+#define FACET_KERNEL __kernel __attribute__((min_vector_width(512)))
+#else
+#define FACET_KERNEL __kernel
+#endif
+
 #define FACET_FN static inline
 /* For functions that take or return structs on the hot path: inlined before PoCL's SLP pass runs,
  * so that no struct is stored field by field across a call (docs/pocl.md). */

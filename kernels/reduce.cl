@@ -5,7 +5,7 @@
 /* Sums the group partials (`planes` values each, at most 6) of one segment per work-group:
  * segment s covers groups [s·per_segment, (s + 1)·per_segment). out receives `planes` values per
  * segment. */
-__kernel void facet_reduce(__global const real* partials, uint per_segment, uint planes, __local real* scratch,
+FACET_KERNEL void facet_reduce(__global const real* partials, uint per_segment, uint planes, __local real* scratch,
                            __global real* out) {
   const uint lid = get_local_id(0), n = get_local_size(0), seg = get_group_id(0);
   real acc[6] = {R(0.0), R(0.0), R(0.0), R(0.0), R(0.0), R(0.0)};

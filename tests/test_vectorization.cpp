@@ -29,6 +29,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "cl/vector_width.h"
 #include "eval/draw.h"
 #include "eval/evaluator.h"
 #include "integrate/integrator.h"
@@ -131,7 +132,9 @@ std::vector<std::pair<size_t, size_t>> loop_spans(const std::vector<std::string>
 // lane. A 2-wide vector outside every loop is work of the whole work-group, made once (the
 // record's terms of two channels, hoisted in front of the vectorized loop). Vectorized: 8-wide
 // float (or 4-wide double) arithmetic and none of those.
-Outcome read_ir(const fs::path& bc) {
+// lanes: the width the device's work-item loops are set to (host/cl/vector_width.h), or 0 for
+// PoCL's own choice; where set, a loop narrower than it is a failure (the setting was lost).
+Outcome read_ir(const fs::path& bc, unsigned lanes) {
   const std::string cmd = "llvm-dis-15 '" + bc.string() + "' -o - 2>/dev/null";
   FILE* f = popen(cmd.c_str(), "r");
   Outcome o;
@@ -145,15 +148,16 @@ Outcome read_ir(const fs::path& bc) {
     return std::any_of(spans.begin(), spans.end(), [&](const auto& s) { return i >= s.first && i <= s.second; });
   };
   std::set<std::string> calls;
-  bool wide = false, narrow = false, branch_table = false, divide = false;
+  bool wide = false, sixteen = false, narrow = false, branch_table = false, divide = false;
   static const std::regex call(R"(call [^@]*@([A-Za-z_][A-Za-z_0-9.]*)\()");
   // A vector integer / or % by a non-constant: x86 has no such instruction, so each lane becomes
   // a scalar divide (kernels/math/divide.h). A constant divisor is a literal vector.
   static const std::regex vector_divide(R"(= [su](div|rem) <\d+ x i\d+> [^,]+, %)");
   for (size_t i = 0; i < lines.size(); ++i) {
     const std::string& l = lines[i];
-    for (const char* w : {"<4 x float>", "<8 x float>", "<16 x float>", "<4 x double>", "<8 x double>"})
+    for (const char* w : {"<4 x float>", "<8 x float>", "<16 x float>", "<4 x double>", "<8 x double>", "<16 x double>"})
       if (l.find(w) != std::string::npos) wide = true;
+    if (l.find("<16 x float>") != std::string::npos || l.find("<16 x double>") != std::string::npos) sixteen = true;
     if (l.rfind("define", 0) == 0 || l.rfind("declare", 0) == 0 || l.rfind("@", 0) == 0) continue;  // not code
     if ((l.find("<2 x float>") != std::string::npos || l.find("<2 x double>") != std::string::npos) && in_loop(i))
       narrow = true;
@@ -172,7 +176,9 @@ Outcome read_ir(const fs::path& bc) {
   if (narrow) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "2-wide vectors (SLP)";
   if (branch_table) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "switch (not if-converted)";
   if (divide) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "vector integer division (a scalar divide a lane)";
-  o.vectorized = wide && calls.empty() && !narrow && !branch_table && !divide;
+  const bool short_of_lanes = wide && lanes == 16 && !sixteen;
+  if (short_of_lanes) o.reasons += std::string(o.reasons.empty() ? "" : ", ") + "narrower than the device's 16 lanes";
+  o.vectorized = wide && calls.empty() && !narrow && !branch_table && !divide && !short_of_lanes;
   if (!wide && o.reasons.empty()) o.reasons = "no wide arithmetic";
   return o;
 }
@@ -190,7 +196,8 @@ std::string file_stamp(const fs::path& p) {
 
 Outcome read_ir_cached(const fs::path& bc) {
   static const std::string rules = file_stamp(fs::read_symlink("/proc/self/exe"));
-  const std::string key = fmt::format("{} {} {}", bc.string(), file_stamp(bc), rules);
+  const unsigned lanes = runtime().info.vector_width;
+  const std::string key = fmt::format("{} {} {} {}", bc.string(), file_stamp(bc), rules, lanes);
   const fs::path dir = fs::path(FACET_GUARD_CACHE) / "verdicts";
   const fs::path file = dir / fmt::format("{:016x}", std::hash<std::string>{}(key));
   std::ifstream in(file);
@@ -202,7 +209,7 @@ Outcome read_ir_cached(const fs::path& bc) {
     o.reasons = reasons;
     return o;
   }
-  o = read_ir(bc);
+  o = read_ir(bc, lanes);
   std::error_code ec;
   fs::create_directories(dir, ec);
   const fs::path tmp = file.string() + fmt::format(".{}.tmp", getpid());
@@ -395,6 +402,27 @@ void check_eval(EvalSet set, int part = 0) {
     }
   }
   guard.expect_clean();
+}
+
+// PoCL on an AVX-512 CPU runs the work-item loops at 16 lanes (host/cl/vector_width.h), which the
+// IR checks then require; a FACET_POCL_VECTOR_WIDTH that is neither 16 nor 0 is an error naming it.
+TEST(Vectorization, DeviceWidth) {
+  (void)pocl_x86();  // the guard's PoCL cache, set before the first OpenCL call
+  const DeviceInfo& d = runtime().info;
+  const char* set = std::getenv("FACET_POCL_VECTOR_WIDTH");
+  const bool pocl = d.platform_name.find("Portable Computing Language") != std::string::npos;
+  if (pocl && d.is_cpu && __builtin_cpu_supports("avx512f") && !set)
+    EXPECT_EQ(d.vector_width, 16u) << "LLVM's loop-vectorizer width was not set in PoCL's LLVM";
+  const std::string before = set ? set : "";
+  setenv("FACET_POCL_VECTOR_WIDTH", "12", 1);
+  try {
+    pocl_vector_width(d);
+    ADD_FAILURE() << "FACET_POCL_VECTOR_WIDTH=12 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("FACET_POCL_VECTOR_WIDTH"), std::string::npos) << e.what();
+  }
+  if (set) setenv("FACET_POCL_VECTOR_WIDTH", before.c_str(), 1);
+  else unsetenv("FACET_POCL_VECTOR_WIDTH");
 }
 
 TEST(Vectorization, EvalKernelsEveryNdfAndMaskingA) { check_eval(EvalSet::NdfMasking, 0); }

@@ -27,8 +27,10 @@ struct ProgramKey {
   bool operator<(const ProgramKey& o) const { return tie() < o.tie(); }
 };
 
-// The full build options of a key: -cl-std=CL1.2, -cl-kernel-arg-info, the precision and the defines.
-std::string build_options(const ProgramKey& key);
+// The full build options of a key: -cl-std=CL1.2, -cl-kernel-arg-info, the precision and the
+// defines; and -DFACET_VECTOR_WIDTH where the device's work-item loops are widened
+// (cl/vector_width.h).
+std::string build_options(const ProgramKey& key, unsigned vector_width = 0);
 
 // One cache per Runtime, so per device: the device is the fourth part of every key.
 class ProgramCache {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "cl/vector_width.h"
 #include "core/field_error.h"
 
 namespace facet {
@@ -117,7 +118,9 @@ DeviceInfo select_device(const std::string& spec) {
 Runtime::Runtime(const std::string& device_spec)
     : info(select_device(device_spec)),
       context(info.device),
-      queue(context, info.device, CL_QUEUE_PROFILING_ENABLE) {}
+      queue(context, info.device, CL_QUEUE_PROFILING_ENABLE) {
+  info.vector_width = pocl_vector_width(info);
+}
 
 double event_seconds(const cl::Event& e) {
   const auto start = e.getProfilingInfo<CL_PROFILING_COMMAND_START>();

@@ -16,6 +16,7 @@ struct DeviceInfo {
   cl_uint compute_units = 0;
   size_t max_work_group = 0;
   size_t max_work_item_x = 0;  // CL_DEVICE_MAX_WORK_ITEM_SIZES[0]: the largest 1-D work-group
+  unsigned vector_width = 0;   // PoCL's work-item loops at this width (cl/vector_width.h); 0: its own
 };
 
 // Every device of every platform. Throws a clear error when no OpenCL platform is installed.

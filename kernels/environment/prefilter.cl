@@ -22,7 +22,7 @@ FACET_INLINE rgb mip_bilinear(__global const float* mips, __global const int* of
   return env_bilinear(e, u, v);
 }
 
-__kernel void facet_prefilter_sample(__global const float* mips, __global const int* mip_off, int src_w, int src_h,
+FACET_KERNEL void facet_prefilter_sample(__global const float* mips, __global const int* mip_off, int src_w, int src_h,
                                      int n_mips, int w, int h, int ndf_arg, real alpha, int cosine_arg, uint first,
                                      uint samples, uint stride, __global float* acc) {
 #ifdef FACET_PF_NDF /* the NDF and the mode fixed at build time (the host always sets them) */

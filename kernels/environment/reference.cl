@@ -92,7 +92,7 @@ FACET_INDEXED_TAIL(facet_env_sample, FACET_ENV_ARGS, count, FACET_ENV_PASS_AT)
 /* Ends randomization number reps[i] + 1 of `samples` passes: acc/samples (6 planes: specular RGB,
  * broad RGB) joins mean (6 planes), m2 gains the spread of the luminance of the total (Welford),
  * acc is cleared. */
-__kernel void facet_env_fold(uint n, __global const uint* index, uint count, int indexed, uint samples,
+FACET_KERNEL void facet_env_fold(uint n, __global const uint* index, uint count, int indexed, uint samples,
                              __global float* acc, __global float* mean, __global float* m2, __global float* reps) {
   const uint gid = get_global_id(0);
   if (gid >= count) return;
