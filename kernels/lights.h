@@ -3,7 +3,7 @@
  * point P, facet_light_toward_TYPE, the direction towards the light (not normalized);
  * facet_light_scale_TYPE, a power of two q that keeps that direction's square in float's range;
  * and facet_light_falloff_TYPE, the factor of its RGB (times q) that reaches a surface facing it,
- * given d2, the square of the scaled direction. shade.cl calls them through the list, so a light
+ * given the scaled direction w and d2, its square. shade.cl calls them through the list, so a light
  * of another type with a closed form is its record in the list and its unit here; one whose light
  * must be integrated over its extent is an estimator of its own, as the environment's is. */
 #ifndef FACET_LIGHTS_H
@@ -16,7 +16,7 @@ FACET_FN v3 facet_light_toward_DIRECTIONAL(__constant const real* L, v3 P) {
   return v3_make(L[FACET_LIGHT_F_VX], L[FACET_LIGHT_F_VY], L[FACET_LIGHT_F_VZ]);
 }
 FACET_FN real facet_light_scale_DIRECTIONAL(v3 w) { return R(1.0); }
-FACET_FN real facet_light_falloff_DIRECTIONAL(real q, real d2) { return R(1.0); }
+FACET_FN real facet_light_falloff_DIRECTIONAL(__constant const real* L, v3 w, real q, real d2) { return R(1.0); }
 
 /* Point: V its position, RGB its intensity, falling off as 1/d²: with the direction scaled by q
  * (far_scale: a light or a pixel far away), I/d² = (I q) (q / d2). */
@@ -24,7 +24,20 @@ FACET_FN v3 facet_light_toward_POINT(__constant const real* L, v3 P) {
   return v3_make(L[FACET_LIGHT_F_VX] - P.x, L[FACET_LIGHT_F_VY] - P.y, L[FACET_LIGHT_F_VZ] - P.z);
 }
 FACET_FN real facet_light_scale_POINT(v3 w) { return far_scale(w); }
-FACET_FN real facet_light_falloff_POINT(real q, real d2) { return q / d2; }
+FACET_FN real facet_light_falloff_POINT(__constant const real* L, v3 w, real q, real d2) { return q / d2; }
+
+/* Spot: a point light (V, intensity RGB) scaled by the cone's S(x), x the cosine between its axis A
+ * and the direction from it to P, −A·w/|w| (shared/model.h, from Cycles' spot_light_attenuation):
+ * 0 outside the cone, x·smoothstep across the blend, x inside it. INVBLEND 0 is a hard edge. */
+FACET_FN v3 facet_light_toward_SPOT(__constant const real* L, v3 P) { return facet_light_toward_POINT(L, P); }
+FACET_FN real facet_light_scale_SPOT(v3 w) { return far_scale(w); }
+FACET_FN real facet_light_falloff_SPOT(__constant const real* L, v3 w, real q, real d2) {
+  const real x = -(fma(L[FACET_LIGHT_F_AX], w.x, fma(L[FACET_LIGHT_F_AY], w.y, L[FACET_LIGHT_F_AZ] * w.z))) * rsqrt(d2);
+  const real inv = L[FACET_LIGHT_F_INVBLEND];
+  const real t = clamp((x - L[FACET_LIGHT_F_COS0]) * inv, R(0.0), R(1.0));
+  const real smooth = inv > R(0.0) ? t * t * (R(3.0) - R(2.0) * t) : R(1.0);
+  return x > L[FACET_LIGHT_F_COS0] ? x * smooth * (q / d2) : R(0.0);
+}
 
 /* The type of record L: a constant where the program knows that the scene uses one
  * (FACET_LIGHT_TYPES, bits 1 << FACET_LIGHT_*), else the record's. */
@@ -52,7 +65,7 @@ FACET_FN v3 v3_pick(int c, v3 a, v3 b) { return v3_make(c ? a.x : b.x, c ? a.y :
   q = (first | (type == FACET_LIGHT_##e)) ? facet_light_scale_##e(w) : q; \
   first = 0;
 #define FACET_LIGHT_FALLOFF_(e, s, place, power) \
-  f = (first | (type == FACET_LIGHT_##e)) ? facet_light_falloff_##e(q, d2) : f; \
+  f = (first | (type == FACET_LIGHT_##e)) ? facet_light_falloff_##e(L, w, q, d2) : f; \
   first = 0;
 FACET_FN v3 facet_light_toward(int type, __constant const real* L, v3 P) {
   v3 w = P; /* never read: the first type's pick is unconditional */
@@ -66,7 +79,7 @@ FACET_FN real facet_light_scale(int type, v3 w) {
   FACET_LIGHT_TYPE_LIST(FACET_LIGHT_SCALE_)
   return q;
 }
-FACET_FN real facet_light_falloff(int type, real q, real d2) {
+FACET_FN real facet_light_falloff(int type, __constant const real* L, v3 w, real q, real d2) {
   real f = R(1.0);
   int first = 1;
   FACET_LIGHT_TYPE_LIST(FACET_LIGHT_FALLOFF_)

@@ -48,7 +48,7 @@ FACET_INLINE void shade_pixel(size_t gid, FACET_SHADE_ARGS) {
     const real d2 = fmax(tie_to(v3_dot(lq, lq), s.v.z), (real)FACET_TINY);
     const v3 l = to_local(v3_scale(lq, rsqrt(d2)), s.T, s.B, s.N);
     const facet_terms t = facet_brdf(s.mat, l, s.v);
-    const real falloff = facet_light_falloff(type, q, d2);
+    const real falloff = facet_light_falloff(type, L, lq, q, d2);
     const real e = l.z > (real)FACET_COS_MIN && s.v.z > (real)FACET_COS_MIN ? falloff * l.z : R(0.0);
     const rgb E = rgb_make(L[FACET_LIGHT_F_R] * q * e, L[FACET_LIGHT_F_G] * q * e, L[FACET_LIGHT_F_B] * q * e);
     Ls = rgb_add(Ls, rgb_make(t.spec.r * E.r, t.spec.g * E.g, t.spec.b * E.b));

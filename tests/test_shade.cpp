@@ -238,6 +238,54 @@ TEST(ShadePixels, PerPixelParametersMatchTheReference) {
   }
 }
 
+// A spot (Blender's: power in W, spot_size, spot_blend) over a plane, pixels from its axis to
+// past its cone: inside, across the blend and outside, against the double reference's
+// S(x) = x·smoothstep, and a hard edge (blend 0) beside it.
+TEST(ShadePixels, SpotConeAndBlendMatchTheReference) {
+  const int n = 200;
+  GBuffer g;
+  g.width = n, g.height = 1;
+  auto planes = [&](int k) { return std::vector<std::vector<float>>(k, std::vector<float>(n)); };
+  auto N = planes(3), P = planes(3), M = planes(1), T = planes(3);
+  for (int i = 0; i < n; ++i) {
+    // The cone's edge meets the plane at r = 2 tan(0.45) = 0.966 from the axis.
+    const double r = 1.4 * i / (n - 1), ph = 0.7 * i;
+    N[2][i] = 1, T[0][i] = 1, M[0][i] = 1;
+    P[0][i] = float(r * std::cos(ph)), P[1][i] = float(r * std::sin(ph));
+  }
+  g.planes = {{Role::Normal, N}, {Role::Position, P}, {Role::Material, M}, {Role::Tangent, T}};
+  for (const char* blend : {"0.3", "0"}) {
+    const Scene scene = parse_scene(std::string(R"({"camera": {"position": [0.3, -2, 3]},
+        "lights": [{"type": "spot", "position": [0, 0, 2], "points_to": [0, 0, 0], "power": [500, 400, 300],
+                    "spot_size": 0.9, "spot_blend": )") + blend + R"(}],
+        "materials": {"1": {"ndf": "ggx", "masking": "smith-correlated", "fresnel": "schlick", "roughness": 0.4,
+                            "diffuse": 0.5}}})",
+                                    "spot.json");
+    Shader shader(runtime(), programs());
+    const ShadeResult s = shader.shade(scene, g, {});
+    const double x0 = std::cos(0.45), delta = (1 - x0) * std::stod(blend);
+    int inside = 0, fading = 0, outside = 0;
+    // The kernel's cosine x carries a few float roundings (a dot product, an rsqrt, x0 as a float):
+    // across the blend S = x·(3t² − 2t³), t = (x − x0)/δ, turns them into a relative error
+    // |d ln S/dx| εx = (1/x + 6(1 − t)/(t(3 − 2t)δ)) εx, large near the edge where S → 0.
+    const double eps_x = 4 * 0x1p-24;
+    for (int i = 0; i < n; ++i) {
+      const double x = 2 / std::hypot(double(P[0][i]), double(P[1][i]), 2.0);
+      if (std::abs(x - x0) <= eps_x) continue;  // on the edge within the kernel's resolution
+      (x <= x0 ? outside : x - x0 < delta ? fading : inside)++;
+      const double t = delta > 0 ? std::clamp((x - x0) / delta, 0.0, 1.0) : 1;
+      const double conditioning = t < 1 && x > x0 ? 1 / x + 6 * (1 - t) / (t * (3 - 2 * t) * delta) : 1 / x;
+      const glm::dvec3 want = reference_radiance(scene, scene.materials.at(1), g, size_t(i));
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(s.rgba[c * n + i], want[c], 2e-5 * std::max(want[c], 1e-3) + want[c] * conditioning * eps_x)
+            << "blend " << blend << " pixel " << i << " (cosine to the axis " << x << ") channel " << c;
+    }
+    EXPECT_GT(inside, 20) << blend;
+    EXPECT_GT(outside, 20) << blend;
+    if (delta > 0) EXPECT_GT(fading, 20);
+  }
+}
+
 // The ends of the other per-pixel ranges against the double reference: metallic 0 and 1 and
 // values beyond (clamped to [0, 1]), base colours 0, 1 and HDR 10, normals at grazing view
 // (n·v from 1e-3 to just below 0), positions and point lights out to 1e30 (1/d² below float's
@@ -324,6 +372,21 @@ TEST(ShadeScene, ErrorsNameTheField) {
   const std::string cam = R"("camera": {"position": [0, 0, 5]}, )";
   const std::string light = R"("lights": [{"type": "directional", "direction": [0, 0, 1], "irradiance": 1}], )";
   bad("{" + light + R"("materials": {"1": {"ndf": "ggx"}}})", "s.json: camera: missing");
+  const auto spot = [&](const std::string& fields, const std::string& power = R"("power": 100, )") {
+    return "{" + cam + R"("lights": [{"type": "spot", "position": [0, 0, 2], )" + power + fields +
+           R"(}], "materials": {"1": {"ndf": "ggx"}}})";
+  };
+  bad(spot(R"("spot_size": 1)"), "lights[0]: a spot needs exactly one of points_to (a point on its axis) and direction");
+  bad(spot(R"("points_to": [0, 0, 0], "direction": [0, 0, -1])"), "lights[0]: a spot needs exactly one of points_to");
+  bad(spot(R"("points_to": [0, 0, 2])"), "lights[0].points_to: expected a non-zero direction");
+  bad(spot(R"("direction": [0, 0, -1], "spot_size": 0.01)"),
+      "lights[0].spot_size: 0.01 is out of range: expected the cone's full angle in radians, in [0.0174533, 3.14159]");
+  bad(spot(R"("direction": [0, 0, -1], "spot_size": 4)"), "lights[0].spot_size: 4 is out of range");
+  bad(spot(R"("direction": [0, 0, -1], "spot_blend": 1.5)"),
+      "lights[0].spot_blend: 1.5 is out of range: expected a value in [0, 1]");
+  bad(spot(R"("direction": [0, 0, -1], "power": -1)", ""), "lights[0].power[0]: -1 is out of range");
+  bad(spot(R"("direction": [0, 0, -1], "radius": 0.1)"),
+      "lights[0].radius: unknown field; expected type, position, power, points_to, direction, spot_size, spot_blend");
   bad("{" + cam + light + R"("materials": {"3": {"ndf": "ggxx"}}})", "materials.3.ndf");
   bad("{" + cam + light + R"("materials": {"3": {"masking": "smith"}}})", "materials.3.ndf: missing");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "alpha": -1}}})",
@@ -360,7 +423,8 @@ TEST(ShadeScene, ErrorsNameTheField) {
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "preset": "blender"})", "preset: unknown field");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "channels": 5})", "channels: expected an object");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx", "colour": 1}}})", "materials.1.colour: unknown field");
-  bad("{" + cam + R"("lights": [{"type": "spot"}], "materials": {"1": {"ndf": "ggx"}}})", "lights[0].type");
+  bad("{" + cam + R"("lights": [{"type": "torch"}], "materials": {"1": {"ndf": "ggx"}}})",
+      "lights[0].type: 'torch' is unknown; expected directional or point or spot");
   bad("{" + cam + light + R"("materials": {"1": {"ndf": "ggx"}}, "channels": {"preset": "maya"}})", "channels");
   bad("{ not json", "not valid JSON");
 }

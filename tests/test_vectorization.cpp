@@ -538,7 +538,8 @@ std::string material_json(int ndf) {
 Scene scene_of(const std::string& materials) {
   return parse_scene(R"({"camera": {"position": [0.3, -2, 3]},
       "lights": [{"type": "directional", "direction": [0.3, 0.2, 1], "irradiance": [2, 1.5, 1]},
-                 {"type": "point", "position": [-1, 1, 2], "intensity": 5}],
+                 {"type": "point", "position": [-1, 1, 2], "intensity": 5},
+                 {"type": "spot", "position": [1, 0, 2], "points_to": [0, 0, 0], "power": 50}],
       "materials": {)" + materials + "}}",
                      "vectorization.json");
 }

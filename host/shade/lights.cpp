@@ -1,6 +1,7 @@
 #include "shade/lights.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include <fmt/format.h>
@@ -24,7 +25,16 @@ std::vector<float> light_records(const std::vector<Light>& lights) {
     const Light& l = lights[i];
     float* rec = &out[i * FACET_LIGHT_FIELD_COUNT];
     rec[FACET_LIGHT_F_TYPE] = float(l.type);
-    for (int c = 0; c < 3; ++c) rec[FACET_LIGHT_F_VX + c] = float(l.vec[c]), rec[FACET_LIGHT_F_R + c] = float(l.rgb[c]);
+    // A spot's power Φ is an intensity Φ/(4π) on its axis (Blender's point and spot lights).
+    const double to_intensity = l.type == FACET_LIGHT_SPOT ? 1 / (4 * M_PI) : 1;
+    for (int c = 0; c < 3; ++c) {
+      rec[FACET_LIGHT_F_VX + c] = float(l.vec[c]);
+      rec[FACET_LIGHT_F_R + c] = float(l.rgb[c] * to_intensity);
+      rec[FACET_LIGHT_F_AX + c] = float(l.axis[c]);
+    }
+    const double cos0 = std::cos(l.spot_size / 2), blend = (1 - cos0) * l.spot_blend;
+    rec[FACET_LIGHT_F_COS0] = float(cos0);
+    rec[FACET_LIGHT_F_INVBLEND] = blend > 1e-30 ? float(1 / blend) : 0.0f;  // 0: a hard edge
   }
   return out;
 }

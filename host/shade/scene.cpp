@@ -124,13 +124,38 @@ Light parse_light(const Ctx& c, const json& j, const std::string& path) {
   const bool positioned = light_needs_position(*type);
   const char* place = positioned ? "position" : "direction";
   const char* power = light_power_name(*type);
-  c.only(j, path, {"type", place, power});
+  if (*type == FACET_LIGHT_SPOT)
+    c.only(j, path, {"type", place, power, "points_to", "direction", "spot_size", "spot_blend"});
+  else
+    c.only(j, path, {"type", place, power});
   Light l;
   l.type = *type;
   const json& v = c.need(j, place, path);
   l.vec = positioned ? c.point(v, path + "." + place) : c.direction(v, path + "." + place);
   l.rgb = c.triple(c.need(j, power, path), path + "." + power, true);
   for (int k = 0; k < 3; ++k) c.in_range(l.rgb[k], 0, Ctx::kFar, fmt::format("{}.{}[{}]", path, power, k));
+  if (*type == FACET_LIGHT_SPOT) {
+    if (j.contains("points_to") == j.contains("direction"))
+      c.fail(path, "a spot needs exactly one of points_to (a point on its axis) and direction (its axis)");
+    if (j.contains("direction")) {
+      l.axis = c.direction(j["direction"], path + ".direction");
+    } else {
+      const auto to = c.point(j["points_to"], path + ".points_to");
+      l.axis = c.direction(json::array({to[0] - l.vec[0], to[1] - l.vec[1], to[2] - l.vec[2]}), path + ".points_to");
+    }
+    if (j.contains("spot_size")) {
+      l.spot_size = c.number(j["spot_size"], path + ".spot_size");
+      // Blender's range: a narrower cone is below what the float kernels' cosines resolve.
+      if (!(l.spot_size >= M_PI / 180 && l.spot_size <= M_PI))
+        c.fail(path + ".spot_size", fmt::format("{} is out of range: expected the cone's full angle in radians, "
+                                                "in [0.0174533, 3.14159] (1° to 180°)",
+                                                l.spot_size));
+    }
+    if (j.contains("spot_blend")) {
+      l.spot_blend = c.number(j["spot_blend"], path + ".spot_blend");
+      c.in_range(l.spot_blend, 0, 1, path + ".spot_blend");
+    }
+  }
   return l;
 }
 

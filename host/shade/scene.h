@@ -3,7 +3,9 @@
 //   {
 //     "camera":    {"position": [0.5, -10, 3]}   or   {"matrix": [[4 rows of 4]], "fov_deg": 43.6},
 //     "lights":    [{"type": "directional", "direction": [x, y, z], "irradiance": 4.0},
-//                   {"type": "point", "position": [x, y, z], "intensity": [r, g, b]}],
+//                   {"type": "point", "position": [x, y, z], "intensity": [r, g, b]},
+//                   {"type": "spot", "position": [x, y, z], "points_to": [x, y, z], "power": 500,
+//                    "spot_size": 0.9, "spot_blend": 0.3}],
 //     "materials": {"1": {"ndf": "ggx", "masking": "smith", "fresnel": "none", "roughness": 0.05,
 //                         "diffuse": [0.6, 0.1, 0.1]}, ...},
 //     "channels":  {"preset": "blender", "overrides": {"roughness": "ViewLayer.roughness.X"}},
@@ -11,6 +13,10 @@
 //     "environment": {"map": "sky.exr", "intensity": 1.0, "rotation_deg": 0}
 //   }
 // Directions point from the surface towards the light; irradiance is on a surface facing it.
+// A spot is Blender's: power in W (its intensity Φ/(4π) W/sr on the axis), aimed by "points_to"
+// (a point on its axis) or "direction" (the axis itself), spot_size the cone's full angle in
+// radians in Blender's range [1°, 180°], spot_blend in [0, 1] the fraction of the cone's cosine
+// range that fades.
 // camera.matrix is world-from-camera (row-major; the camera looks along its −Z, up +Y, as in
 // Blender); with fov_deg (horizontal) it lets a depth channel (distance along −Z) stand in for
 // positions.
@@ -24,6 +30,7 @@
 // are limits:: of model/material.h; a Blinn-Phong material given alpha or roughness and no exponent
 // gets e = 2/α² − 2, as on the command line. Unknown fields are errors everywhere.
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -37,7 +44,11 @@ namespace facet {
 struct Light {
   facet_light_type type = FACET_LIGHT_DIRECTIONAL;
   std::array<double, 3> vec{0, 0, 1};  // direction towards the light, or position
-  std::array<double, 3> rgb{1, 1, 1};  // irradiance (directional) or intensity (point)
+  std::array<double, 3> rgb{1, 1, 1};  // irradiance (directional), intensity (point) or power in W (spot)
+  // Spot: the unit axis it points along, the cone's full angle in radians and the blend, as
+  // Blender's spot_size and spot_blend (defaults Blender's: 45°, 0.15).
+  std::array<double, 3> axis{0, 0, -1};
+  double spot_size = M_PI / 4, spot_blend = 0.15;
 };
 
 struct EnvironmentSpec {

@@ -174,17 +174,22 @@ enum facet_role { FACET_ROLE_LIST(FACET_ENUM_ROLE_) FACET_ROLE_COUNT };
 enum facet_model_field { FACET_MODEL_FIELD_LIST(FACET_ENUM_MODEL_FIELD_) FACET_MODEL_FIELD_COUNT };
 
 /* A light record: FACET_LIGHT_FIELD_COUNT reals per light: its type, a direction towards the light
- * (directional) or a position (point) as V, and RGB irradiance (directional, on a surface facing it)
- * or intensity (point, 1/d² falloff). The types, X(ENUM_SUFFIX, "scene name", PLACE, "power"):
- * PLACE DIRECTION (V the same at every surface point, the scene's "direction") or POSITION (a
- * place in the scene, its "position": shading needs the pixels' positions), and the scene's name
- * for the RGB; kernels/lights.h holds one unit per type. */
+ * (directional) or a position (point, spot) as V, and RGB: irradiance (directional, on a surface
+ * facing it) or intensity (point and spot, 1/d² falloff; the spot's from its power, Φ/(4π) as in
+ * Blender). A spot also has A, the unit axis it points along, COS0 = cos(spot_size/2) and
+ * INVBLEND = 1/((1 − COS0)·spot_blend) (0 for no blend): its intensity towards P is scaled by
+ * S(x) = x·smoothstep((x − COS0)·INVBLEND) for x = A·(P − V)/|P − V| > COS0 and 0 outside the
+ * cone (Cycles' spot_light_attenuation, with its extra factor x). The types, X(ENUM_SUFFIX,
+ * "scene name", PLACE, "power"): PLACE DIRECTION (V the same at every surface point, the scene's
+ * "direction") or POSITION (a place in the scene, its "position": shading needs the pixels'
+ * positions), and the scene's name for the RGB; kernels/lights.h holds one unit per type. */
 #define FACET_LIGHT_TYPE_LIST(X)                       \
   X(DIRECTIONAL, "directional", DIRECTION, "irradiance") \
-  X(POINT, "point", POSITION, "intensity")
+  X(POINT, "point", POSITION, "intensity")               \
+  X(SPOT, "spot", POSITION, "power")
 #define FACET_ENUM_LIGHT_TYPE_(e, s, place, power) FACET_LIGHT_##e,
 enum facet_light_type { FACET_LIGHT_TYPE_LIST(FACET_ENUM_LIGHT_TYPE_) FACET_LIGHT_TYPE_COUNT };
-#define FACET_LIGHT_FIELD_LIST(X) X(TYPE) X(VX) X(VY) X(VZ) X(R) X(G) X(B)
+#define FACET_LIGHT_FIELD_LIST(X) X(TYPE) X(VX) X(VY) X(VZ) X(R) X(G) X(B) X(AX) X(AY) X(AZ) X(COS0) X(INVBLEND)
 #define FACET_ENUM_LIGHT_FIELD_(e) FACET_LIGHT_F_##e,
 enum facet_light_field { FACET_LIGHT_FIELD_LIST(FACET_ENUM_LIGHT_FIELD_) FACET_LIGHT_FIELD_COUNT };
 
