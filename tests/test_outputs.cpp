@@ -13,6 +13,8 @@
 #include <fstream>
 #include <future>
 #include <sstream>
+#include <set>
+#include <regex>
 #include <thread>
 
 #include <fmt/format.h>
@@ -28,6 +30,7 @@
 #include "io/exr_header.h"
 #include "io/exr_image.h"
 #include "io/png_chunks.h"
+#include "report/svg_plot.h"
 #include "shade/scene.h"
 #include "support/temp_dir.h"
 
@@ -415,6 +418,33 @@ TEST(EnvironmentMaps, EightBitMapsAreLinearized) {
   write_exr(d / "grey.exr", img);
   spec.map = d / "grey.exr";
   for (float v : load_environment(spec).rgb) ASSERT_EQ(v, 0.5f);
+}
+
+// The reports' plots: every series in a colour of its own and a marker at each of its points, so
+// that a series of one point shows and eleven estimators are told apart (the palette holds ten).
+TEST(Outputs, PlotSeriesHaveTheirOwnColourAndMarkers) {
+  for (size_t n : {3, 11, 14}) {
+    std::vector<Series> series;
+    for (size_t k = 0; k < n; ++k)
+      series.push_back({fmt::format("s{}", k), k == 0 ? std::vector<double>{1e-3} : std::vector<double>{1e-3, 1e-2},
+                        k == 0 ? std::vector<double>{0.5} : std::vector<double>{0.1 * double(k + 1), 0.05}});
+    const std::string svg = svg_plot({"t", "x", "y", true, true}, series);
+    // The legend's line per series carries its colour: n distinct ones.
+    std::set<std::string> colours;
+    const std::regex legend(R"re(<line x1="[0-9.]+" y1="[0-9.]+" x2="[0-9.]+" y2="[0-9.]+" stroke="([^"]+)" stroke-width="2"/>)re");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), legend); it != std::sregex_iterator(); ++it)
+      colours.insert((*it)[1].str());
+    EXPECT_EQ(colours.size(), n) << svg;
+    // A marker at each point and one in the legend: 1 + 2 (n − 1) + n; twelve kinds (six shapes,
+    // filled and hollow), so the first twelve series differ by marker alone.
+    const std::regex mark(R"re(class="marker-([0-9]+)")re");
+    size_t marks = 0;
+    std::set<std::string> kinds;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), mark); it != std::sregex_iterator(); ++it)
+      ++marks, kinds.insert((*it)[1].str());
+    EXPECT_EQ(marks, 1 + 2 * (n - 1) + n) << svg;
+    EXPECT_EQ(kinds.size(), std::min<size_t>(n, 12)) << svg;
+  }
 }
 
 }  // namespace

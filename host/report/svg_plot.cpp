@@ -10,6 +10,43 @@ namespace facet {
 namespace {
 const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
                                "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+constexpr int kPalette = sizeof kColors / sizeof *kColors;
+
+// Series k's colour: the palette's while it lasts; for more series than it holds, n hues evenly
+// spaced around the colour wheel, alternately darker, so that no two series share a colour.
+std::string series_color(size_t k, size_t n) {
+  if (n <= size_t(kPalette)) return kColors[k];
+  return fmt::format("hsl({:.0f},70%,{}%)", 360.0 * double(k) / double(n), k % 2 ? 35 : 50);
+}
+
+// Series k's marker at (x, y): six shapes, filled for the first six series and hollow for the next
+// six, so that twelve series differ by marker alone (a reader who cannot tell the colours apart)
+// and a series of one point still shows.
+constexpr int kShapes = 6;
+std::string marker(size_t k, double x, double y, const std::string& color) {
+  const bool hollow = (k / kShapes) % 2 == 1;
+  const std::string paint =
+      fmt::format("class=\"marker-{}\" ", k % (2 * kShapes)) +
+      (hollow ? fmt::format("fill=\"white\" stroke=\"{}\" stroke-width=\"1.2\"", color)
+              : fmt::format("fill=\"{}\" stroke=\"none\"", color));
+  const double r = 3.5;
+  switch (k % kShapes) {
+    case 0: return fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>", x, y, r, paint);
+    case 1: return fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{}\" height=\"{}\" {}/>", x - r, y - r, 2 * r, 2 * r, paint);
+    case 2: return fmt::format("<polygon points=\"{:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f}\" {}/>", x, y - r - 1, x - r - 0.5,
+                               y + r, x + r + 0.5, y + r, paint);
+    case 3: return fmt::format("<polygon points=\"{:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f}\" {}/>", x, y - r - 1,
+                               x + r + 1, y, x, y + r + 1, x - r - 1, y, paint);
+    case 4: return fmt::format("<polygon points=\"{:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f}\" {}/>", x, y + r + 1, x - r - 0.5,
+                               y - r, x + r + 0.5, y - r, paint);
+    default: {  // a hexagon
+      std::string pts;
+      for (int i = 0; i < 6; ++i)
+        pts += fmt::format("{:.1f},{:.1f} ", x + (r + 0.5) * std::cos(M_PI / 3 * i), y + (r + 0.5) * std::sin(M_PI / 3 * i));
+      return fmt::format("<polygon points=\"{}\" {}/>", pts, paint);
+    }
+  }
+}
 
 std::string escape(const std::string& s) {
   std::string o;
@@ -83,17 +120,22 @@ std::string svg_plot(const PlotAxes& axes, const std::vector<Series>& series, in
                    (top + bottom) / 2, escape(axes.ylabel));
   for (size_t k = 0; k < series.size(); ++k) {
     const auto& se = series[k];
-    const char* color = kColors[k % (sizeof kColors / sizeof *kColors)];
-    std::string pts;
+    const std::string color = series_color(k, series.size());
+    std::string pts, marks;
     for (size_t i = 0; i < se.x.size() && i < se.y.size(); ++i) {
       const double x = se.x[i], y = se.y[i];
       if (!std::isfinite(x) || !std::isfinite(y) || (ax.log && x <= 0) || (ay.log && y <= 0)) continue;
-      pts += fmt::format("{:.1f},{:.1f} ", ax.map(x, left, right), ay.map(y, bottom, top));
+      const double px = ax.map(x, left, right), py = ay.map(y, bottom, top);
+      pts += fmt::format("{:.1f},{:.1f} ", px, py);
+      marks += marker(k, px, py, color);
     }
     s += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\" points=\"{}\"/>\n", color, pts);
-    s += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"/>"
-                     "<text x=\"{4}\" y=\"{5}\">{6}</text>\n",
-                     right + 10, top + 10 + 15 * k, right + 30, color, right + 34, top + 14 + 15 * k, escape(se.name));
+    s += marks + "\n";
+    const double ly = top + 10 + 15 * double(k);
+    s += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"/>{4}"
+                     "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
+                     right + 10, ly, right + 30, color, marker(k, right + 20, ly, color), right + 34, ly + 4,
+                     escape(se.name));
   }
   return s + "</svg>\n";
 }

@@ -15,6 +15,8 @@ struct PlotAxes {
   bool logx = false, logy = false;
 };
 
+// Each series a polyline with a marker at every point (a series of one point shows as its marker),
+// in a colour and a marker of its own (svg_plot.cpp: series_color, marker).
 std::string svg_plot(const PlotAxes& axes, const std::vector<Series>& series, int width = 640, int height = 400);
 
 }  // namespace facet
