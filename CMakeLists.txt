@@ -76,6 +76,7 @@ add_library(facet_core STATIC
   host/integrate/select.cpp
   host/integrate/request.cpp
   host/truth/integrate_ref.cpp
+  host/truth/cycles_lights.cpp
   host/report/svg_plot.cpp
   host/report/integration_report.cpp
   host/report/html.cpp

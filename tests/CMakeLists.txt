@@ -86,6 +86,7 @@ facet_test(test_stability COST 36)
 facet_test(test_cli COST 36)
 facet_test(test_parsers COST 1)
 facet_test(test_outputs COST 2)
+facet_test(test_cycles_lights COST 10)
 add_dependencies(test_parsers facet)
 add_dependencies(test_cli facet)
 
