@@ -15,6 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "io/exr_image.h"
+#include "shade/gbuffer.h"
+#include "shade/scene.h"
+#include "shade/shader.h"
+#include "support/device.h"
 #include "truth/cycles_lights.h"
 #include "truth/reference.h"
 
@@ -178,6 +182,90 @@ TEST(CyclesLights, ClosedForms) {
     point.radius = r;
     const double I = 100 / (4 * M_PI);
     EXPECT_NEAR(ref::cycles_light(point, {0, 0, 0}, lambert_up, 1e-9).x, I / (r * r + 4) / M_PI, 1e-9) << "radius " << r;
+  }
+}
+
+// facet's spot kernel (Blender's terms in the scene file) against the truth on the render's own
+// G-buffer: the spot of the render alone, each lit pixel's specular and diffuse AOVs against
+// cycles_light's glossy and Lambert integrals (the truth that reproduces Cycles above).
+TEST(CyclesLights, FacetSpotMatchesTheTruthOnTheRender) {
+  const json cycles = json::parse(std::ifstream(kData + "shared_lights.json"));
+  const json& spot = cycles["lights"][1];
+  ASSERT_EQ(spot["type"], "spot");
+  json materials = json::object();
+  for (const json& o : cycles["objects"]) {
+    const bool beckmann = o.value("distribution", std::string("GGX")) == "BECKMANN";
+    json m{{"ndf", beckmann ? "beckmann" : "ggx"}, {"masking", beckmann ? "smith-walter" : "smith"},
+           {"fresnel", "none"}, {"roughness", o["roughness"]}};
+    if (o.contains("diffuse_color")) m["diffuse"] = o["diffuse_color"];
+    materials[std::to_string(o["material_index"].get<int>())] = m;
+  }
+  const json text{{"camera", {{"position", cycles["camera_position"]}}},
+                  {"lights", json::array({{{"type", "spot"}, {"position", spot["location"]}, {"points_to", spot["points_to"]},
+                                           {"power", spot["energy"]}, {"spot_size", spot["spot_size"]},
+                                           {"spot_blend", spot["spot_blend"]}}})},
+                  {"materials", materials},
+                  {"channels", {{"preset", "blender"}}}};
+  const Scene scene = parse_scene(text.dump(), "spot.json");
+  const GBuffer g = read_gbuffer(kData + "shared_lights.exr", scene.channels);
+  Shader shader(runtime(), programs());
+  ShadeOptions o;
+  o.aovs = true;
+  const ShadeResult s = shader.shade(scene, g, o);
+
+  const CyclesLight L = light_of(cycles["lights_world"][1]);
+  std::map<int, Material> glossy;
+  for (const json& ob : cycles["objects"]) glossy[ob["material_index"].get<int>()] = glossy_of(ob);
+  const glm::dvec3 camera = vec(cycles["camera_position"]);
+  const size_t n = g.pixels();
+  const auto& ids = g.planes.at(Role::Material)[0];
+  auto plane = [&](Role r, size_t i) {
+    const auto& p = g.planes.at(r);
+    return glm::dvec3(p[0][i], p[1][i], p[2][i]);
+  };
+  std::vector<double> spec_err, diff_err;
+  for (size_t i = 0; i < n; i += 7) {
+    if (s.status[i] != FACET_STATUS_OK) continue;
+    const glm::dvec3 N = plane(Role::Normal, i), P = plane(Role::Position, i);
+    if (std::abs(glm::length(N) - 1) > 1e-3) continue;
+    const glm::dvec3 nn = glm::normalize(N), V = glm::normalize(camera - P);
+    const glm::dvec3 a = std::abs(nn.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 t = glm::normalize(glm::cross(nn, a)), b = glm::cross(nn, t);
+    auto local = [&](const glm::dvec3& d) { return glm::dvec3(glm::dot(d, t), glm::dot(d, b), glm::dot(d, nn)); };
+    const glm::dvec3 v = local(V);
+    if (v.z <= 0.05) continue;
+    // The roughness facet shades with: the G-buffer's, a filtered AOV (0.499829 where the plane's
+    // is 0.5), which moves a lobe by ~1e-3 at grazing views.
+    const int id = int(std::lround(ids[i]));
+    Material m = glossy.at(id);
+    const double r = g.planes.at(Role::Roughness)[0][i];
+    m.alpha_x = m.alpha_y = r * r;
+    const double tg = ref::cycles_light(L, P, [&](const glm::dvec3& l) {
+      const glm::dvec3 ll = local(l);
+      return ll.z > 0 ? ref::eval(m, ll, v).f[0] * ll.z : 0.0;
+    }).x;
+    const double td = ref::cycles_light(L, P, [&](const glm::dvec3& l) { return std::max(glm::dot(l, nn), 0.0) / M_PI; }).x;
+    // The blender preset reads GlossCol as the specular lobe's tint and DiffCol as the albedo.
+    const glm::dvec3 tint = plane(Role::SpecularColor, i), albedo = plane(Role::DiffuseColor, i);
+    for (int c = 0; c < 3; ++c) {
+      const double fs = s.aov[(FACET_AOV_SPECULAR_R + c) * n + i], fd = s.aov[(FACET_AOV_DIFFUSE_R + c) * n + i];
+      const double want_s = tg * tint[c], want_d = td * albedo[c];
+      if (want_s > 1e-3) spec_err.push_back(std::abs(fs - want_s) / want_s);
+      if (want_d > 1e-3) diff_err.push_back(std::abs(fd - want_d) / want_d);
+    }
+  }
+  ASSERT_GT(spec_err.size(), 1000u);
+  ASSERT_GT(diff_err.size(), 1000u);
+  std::printf("facet's spot against the truth on the render: specular median %.1e p99 %.1e max %.1e (%zu), diffuse "
+              "median %.1e p99 %.1e max %.1e (%zu)\n",
+              percentile(spec_err, 0.5), percentile(spec_err, 0.99), percentile(spec_err, 1.0), spec_err.size(),
+              percentile(diff_err, 0.5), percentile(diff_err, 0.99), percentile(diff_err, 1.0), diff_err.size());
+  // Float shading against double: the median at float's level (2.4e-7 measured); the largest
+  // (7e-5) across the blend, whose conditioning grows towards the cone's edge (test_shade checks
+  // it value by value, SpotConeAndBlendMatchTheReference).
+  for (const auto* e : {&spec_err, &diff_err}) {
+    EXPECT_LT(percentile(*e, 0.5), 1e-6);
+    EXPECT_LT(percentile(*e, 1.0), 3e-4);
   }
 }
 
