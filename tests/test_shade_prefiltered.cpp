@@ -308,6 +308,12 @@ TEST(EnvReport, ErrorAgainstTimeForBothEstimators) {
   for (const auto& row : rows)
     if (want.is_null() && row["relative_error"]["median"].get<double>() <= pf) want = row["passes"];
   EXPECT_EQ(j["reference_passes_to_beat_prefiltered"], want);
+  // Shown only where at least 10× the ground truth's median error estimate.
+  const double above = j["shown_above"].get<double>();
+  EXPECT_NEAR(above, 10 * j["truth"]["error_estimate"]["median"].get<double>(), 1e-12);
+  for (const auto& row : rows)
+    EXPECT_EQ(row["shown"].get<bool>(), row["relative_error"]["median"].get<double>() >= above) << row.dump();
+  EXPECT_EQ(j["prefiltered"]["shown"].get<bool>(), pf >= above);
   ASSERT_EQ(j["where"].size(), 6u);
   size_t by_view = 0;
   for (int k = 0; k < 3; ++k) by_view += j["where"][k]["prefiltered"]["pixels"].get<size_t>();

@@ -68,7 +68,8 @@ void register_shade(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--max-spp", a->max_spp, "Environment: the cap on passes per pixel with --tol (default 4096)");
   cmd->add_option("--env-report", a->env_report,
                   "Write DIR/report.html and report.json for one G-buffer: the environment estimators' error against "
-                  "device time, against the reference run to --tol (default 1e-2, at most --max-spp passes)");
+                  "device time, against the reference run to --tol (default 3e-3, at most --max-spp passes); errors below 10x "
+                  "the reference's own are not plotted");
   cmd->callback([a, &global] {
     install_interrupt_handlers();  // SIGINT/SIGTERM: stop at a frame boundary, report, exit 128 + signal
     Scene scene = read_scene(a->scene);

@@ -136,12 +136,17 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   const std::vector<double> pf_err = relative_errors(luminances(pf), ty, lit);
   const Quantiles pq = quantiles(finite(pf_err));
 
+  // A measured error is the estimator's and the truth's together: only one at least 10× the
+  // truth's own (its median per-pixel error estimate) says something about the estimator. Rows
+  // below that are kept in the JSON, marked, and left out of the plot.
+  const double shown_above = 10 * tq.median;
   struct Row {
     int spp;
     double seconds;
     Quantiles q;
     std::vector<double> err;
   };
+  const auto shown = [&](const Quantiles& q) { return q.median >= shown_above; };
   std::vector<Row> rows;
   for (int spp : o.spp) {
     ShadeOptions ro = truth_o;
@@ -182,16 +187,19 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   write_heat_map(d / ref_png, g.width, g.height, mid.err);
 
   nlohmann::json rep{{"frame", {{"width", g.width}, {"height", g.height}, {"lit_pixels", tq.count}}},
+                     {"shown_above", shown_above},
                      {"truth", {{"estimator", "reference"}, {"tol", o.tol}, {"max_spp", o.max_spp},
                                 {"passes_mean", passes_mean}, {"error_estimate", to_json(tq)},
                                 {"unconverged_pixels", truth.environment->unconverged}, {"seconds", truth.environment->seconds}}},
                      {"prefiltered", {{"seconds", pf.environment->seconds}, {"precompute_seconds", pf.environment->precompute_seconds},
-                                      {"precomputed_from_cache", pf.environment->from_cache}, {"relative_error", to_json(pq)}}},
+                                      {"precomputed_from_cache", pf.environment->from_cache}, {"relative_error", to_json(pq)},
+                                      {"shown", shown(pq)}}},
                      {"reference", nlohmann::json::array()},
                      {"reference_passes_to_beat_prefiltered", beats ? nlohmann::json(beats->spp) : nlohmann::json(nullptr)},
                      {"where", nlohmann::json::array()}};
   for (const Row& r : rows)
-    rep["reference"].push_back({{"passes", r.spp}, {"seconds", r.seconds}, {"relative_error", to_json(r.q)}});
+    rep["reference"].push_back(
+        {{"passes", r.spp}, {"seconds", r.seconds}, {"relative_error", to_json(r.q)}, {"shown", shown(r.q)}});
   for (const Bin& b : bins)
     rep["where"].push_back({{"pixels", b.name},
                             {"prefiltered", to_json(quantiles(finite(pf_err, &b.keep)))},
@@ -200,28 +208,39 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
   // The page.
   Series ref_med{"reference, median", {}, {}}, ref_p90{"reference, p90", {}, {}};
   for (const Row& r : rows) {
+    if (!shown(r.q)) continue;
     ref_med.x.push_back(r.seconds), ref_med.y.push_back(r.q.median);
     ref_p90.x.push_back(r.seconds), ref_p90.y.push_back(r.q.p90);
   }
-  const Series pf_med{"prefiltered, median", {pf.environment->seconds}, {pq.median}}, pf_p90{"prefiltered, p90", {pf.environment->seconds}, {pq.p90}};
+  std::vector<Series> plotted{ref_med, ref_p90};
+  if (shown(pq)) {
+    plotted.push_back({"prefiltered, median", {pf.environment->seconds}, {pq.median}});
+    plotted.push_back({"prefiltered, p90", {pf.environment->seconds}, {pq.p90}});
+  }
   auto cell = [](double x) { return std::isfinite(x) ? fmt::format("{:.2e}", x) : std::string("–"); };
   std::string html = html_head("facet environment report") +
                      fmt::format("<h1>facet environment report</h1><p>{}×{} pixels, {} lit. Map: {}. Device times are "
                                  "kernel execution times; errors are relative, of each lit pixel's luminance, against "
                                  "the reference estimator run to a per-pixel error estimate of {:g} (at most {} passes: "
-                                 "{:.0f} on average, median error estimate {}, p90 {}).</p>\n",
+                                 "{:.0f} on average, median error estimate {}, p90 {}). An error is shown where its "
+                                 "median is at least 10× the ground truth's, {}: below that it measures the ground "
+                                 "truth's noise as much as the estimator (lower --tol to see more).</p>\n",
                                  g.width, g.height, tq.count, html_escape(scene.environment.map.string()), o.tol,
-                                 o.max_spp, passes_mean, cell(tq.median), cell(tq.p90));
+                                 o.max_spp, passes_mean, cell(tq.median), cell(tq.p90), cell(shown_above));
   html += "<h2>Error against run time</h2>\n" +
-          svg_plot({"relative error against device time", "device seconds", "relative error", true, true},
-                   {ref_med, ref_p90, pf_med, pf_p90});
+          svg_plot({"relative error against device time", "device seconds", "relative error", true, true}, plotted);
   html += "<table><tr><th>estimator</th><th>device s</th><th>median</th><th>p90</th><th>max</th></tr>\n";
-  html += fmt::format("<tr><td>prefiltered (precomputation {:.3f} s{})</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                      pf.environment->precompute_seconds, pf.environment->from_cache ? ", from the disk cache" : "", pf.environment->seconds,
-                      cell(pq.median), cell(pq.p90), cell(pq.max));
+  html += fmt::format("<tr><td>prefiltered (precomputation {:.3f} s{})</td><td>{:.4f}</td>{}</tr>\n",
+                      pf.environment->precompute_seconds, pf.environment->from_cache ? ", from the disk cache" : "",
+                      pf.environment->seconds,
+                      shown(pq) ? fmt::format("<td>{}</td><td>{}</td><td>{}</td>", cell(pq.median), cell(pq.p90), cell(pq.max))
+                                : std::string("<td colspan=\"3\">below 10× the ground truth's error: not shown</td>"));
   for (const Row& r : rows)
-    html += fmt::format("<tr><td>reference, {} passes</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", r.spp,
-                        r.seconds, cell(r.q.median), cell(r.q.p90), cell(r.q.max));
+    html += shown(r.q) ? fmt::format("<tr><td>reference, {} passes</td><td>{:.4f}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                                     r.spp, r.seconds, cell(r.q.median), cell(r.q.p90), cell(r.q.max))
+                       : fmt::format("<tr><td>reference, {} passes</td><td>{:.4f}</td><td colspan=\"3\">below 10× the "
+                                     "ground truth's error: not shown</td></tr>\n",
+                                     r.spp, r.seconds);
   html += "</table>\n" +
           (beats ? fmt::format("<p>The reference beats the prefiltered median error from {} passes ({:.1f}× its device "
                                "time).</p>\n",

@@ -3,7 +3,8 @@
 // frame. The reference estimator run to a tolerance is the ground truth; against it, the
 // prefiltered image and the reference at growing pass counts give the median, p90 and max
 // relative error of the lit pixels' luminance and their device time, broken down by n·v and
-// roughness, with error heat maps. Written as DIR/report.json and a self-contained
+// roughness, with error heat maps. An error is plotted only where its median is at least 10× the
+// ground truth's median error estimate (the JSON keeps every row, with "shown"). Written as DIR/report.json and a self-contained
 // DIR/report.html (the integration report's style), the heat maps also as PNGs.
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@
 namespace facet {
 
 struct EnvReportOptions {
-  double tol = 1e-2;                                     // the ground truth's per-pixel tolerance
+  // The ground truth's per-pixel tolerance: 3e-3 shows the rows down to ~3e-2 (the demo's
+  // 320×180 frame: ~3,600 passes a pixel, 35 s of device time here).
+  double tol = 3e-3;
   int max_spp = 4096;                                    // and its cap
   std::vector<int> spp = {4, 8, 16, 32, 64, 128, 256};  // the reference's rows
 };
