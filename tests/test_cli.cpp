@@ -267,6 +267,10 @@ TEST(Cli, IntegrateReportParses) {
   for (size_t q = 4; q <= 256; q *= 2) rule.insert(q * q + (q / 2) * (q / 2));  // the rule and its half, for |Q_n − Q_n/2|
   for (const auto& [name, n] : counts) EXPECT_EQ(n, name == "quadrature" ? rule : points) << name;
   for (const char* t : {"1e-02", "1e-04", "1e-06"}) EXPECT_TRUE(evt["winner"].contains(t));
+  // Plotted only at 10x the reference's error estimate or more.
+  EXPECT_NEAR(evt["shown_above"].get<double>(), 10 * evt["reference_error_estimate"].get<double>(), 1e-300);
+  for (const auto& run : evt["runs"])
+    EXPECT_EQ(run["shown"].get<bool>(), run["error"].get<double>() >= evt["shown_above"].get<double>()) << run.dump();
   for (const auto& n : j["energy"]["normalization"]) EXPECT_TRUE(n["pass"].get<bool>()) << n.dump();
   for (const auto& f : j["energy"]["furnace"]) EXPECT_TRUE(f["pass"].get<bool>()) << f.dump();
   EXPECT_EQ(j["stiff"].size(), 5u);

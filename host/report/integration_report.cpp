@@ -38,8 +38,11 @@ struct Section {
 };
 
 // Error against run time for one integral: every estimator over its sample counts.
-Section error_vs_time(Integrator& in, const Integral& what, const std::string& label, double reference,
+// An |error| is plotted only where it is at least 10× the reference's error estimate (below that
+// it measures the reference as much as the estimator); every run stays in the JSON, with "shown".
+Section error_vs_time(Integrator& in, const Integral& what, const std::string& label, const ref::Integral& truth,
                       const IntegrateOptions& o, size_t max_samples) {
+  const double reference = truth.value, shown_above = 10 * truth.error_estimate;
   Section s;
   std::vector<Series> err_series, est_series;
   nlohmann::json runs = nlohmann::json::array(), time_to = nlohmann::json::object();
@@ -51,8 +54,8 @@ Section error_vs_time(Integrator& in, const Integral& what, const std::string& l
       const Estimate r = in.run(what, e, n, o);
       const double err = std::abs(r.value[0] - reference);
       runs.push_back({{"estimator", e.name()}, {"samples", r.samples}, {"seconds", r.seconds}, {"value", r.value[0]},
-                      {"error_estimate", r.error_estimate[0]}, {"error", err}});
-      se.x.push_back(r.seconds), se.y.push_back(std::max(err, 1e-17));
+                      {"error_estimate", r.error_estimate[0]}, {"error", err}, {"shown", err >= shown_above}});
+      if (err >= shown_above) se.x.push_back(r.seconds), se.y.push_back(std::max(err, 1e-17));
       ee.x.push_back(r.seconds), ee.y.push_back(std::max(r.error_estimate[0], 1e-17));
       for (double t : kTargets)
         if (err <= t && !first_time.count(t)) first_time[t] = r.seconds;
@@ -73,9 +76,12 @@ Section error_vs_time(Integrator& in, const Integral& what, const std::string& l
   nlohmann::json winners = nlohmann::json::object();
   for (double t : kTargets)
     winners[fmt::format("{:.0e}", t)] = winner.count(t) ? nlohmann::json(winner[t].first) : nlohmann::json(nullptr);
-  s.json = {{"integral", label}, {"reference", reference}, {"runs", runs}, {"time_to_reach", time_to}, {"winner", winners}};
-  s.html += fmt::format("<h3>{}</h3><p>reference (double, nested adaptive Gauss-Kronrod): {:.12f}</p>\n",
-                        html_escape(label), reference);
+  s.json = {{"integral", label},          {"reference", reference}, {"reference_error_estimate", truth.error_estimate},
+            {"shown_above", shown_above}, {"runs", runs},           {"time_to_reach", time_to},
+            {"winner", winners}};
+  s.html += fmt::format("<h3>{}</h3><p>reference (double, nested adaptive Gauss-Kronrod): {:.12f}, error estimate "
+                        "{:.1e}; an |error| below 10× that, {:.1e}, is not plotted.</p>\n",
+                        html_escape(label), reference, truth.error_estimate, shown_above);
   s.html += svg_plot({"|error| against device time: " + label, "device seconds", "|error vs reference|", true, true},
                      err_series);
   s.html += svg_plot({"estimated error against device time: " + label, "device seconds", "error estimate", true, true},
@@ -233,10 +239,10 @@ std::string write_integration_report(const std::string& dir, const Material& m, 
   std::vector<Section> evt;
   const glm::dvec3 o60 = outgoing(60);
   evt.push_back(error_vs_time(in, {FACET_QUANTITY_ALBEDO, base, o60}, "albedo E(60°) of " + model_label(base),
-                              ref::integrate_albedo(base, o60).value, o, max_samples));
+                              ref::integrate_albedo(base, o60), o, max_samples));
   if (!FACET_NDF_IS_LOBE(base.ndf))
     evt.push_back(error_vs_time(in, {FACET_QUANTITY_NDF, base, {0, 0, 1}}, "∫D(n·m)dω of " + model_label(base),
-                                ref::integrate_ndf(base).value, o, max_samples));
+                                ref::integrate_ndf(base), o, max_samples));
   IntegrateOptions generic = o;
   generic.specialized = false;  // many models, one program
   const Section en = energy(in, generic), st = stiff(in, generic, 1 << 16);
