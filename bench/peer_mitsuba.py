@@ -74,13 +74,16 @@ def facet_values(root, flags, pairs, tmp):
     return np.array([[float(x) for x in r[-3:]] for r in rows])
 
 
-def facet_rates(root, path, tmp, repeats):
-    """Best of `repeats` bench_eval repetitions per configuration: the statistic Mitsuba's side takes."""
+def facet_rates(root, path, tmp, repeats, threads=None):
+    """Best of `repeats` bench_eval repetitions per configuration: the statistic Mitsuba's side takes.
+    threads: PoCL's worker threads (POCL_MAX_PTHREAD_COUNT), or its default."""
     out = os.path.join(tmp, "bench.json")
     labels = "|".join(c[0] for c in CONFIGS)
+    env = dict(os.environ, **({"POCL_MAX_PTHREAD_COUNT": str(threads)} if threads else {}))
     subprocess.run([os.path.join(root, "build", "bench_eval"), "--pairs-from", path,
                     f"--benchmark_filter=^opencl/({labels})/", f"--benchmark_repetitions={repeats}",
-                    "--benchmark_out=" + out, "--benchmark_out_format=json"], check=True, stdout=subprocess.DEVNULL)
+                    "--benchmark_out=" + out, "--benchmark_out_format=json"], check=True, stdout=subprocess.DEVNULL,
+                   env=env)
     with open(out) as f:
         runs = json.load(f)["benchmarks"]
     rates = {}
@@ -96,18 +99,23 @@ def main():
     ap.add_argument("--root", required=True)
     ap.add_argument("--pairs", type=int, default=1 << 22)
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--threads", type=int, default=0,
+                    help="both sides on this many threads (Dr.Jit's pool, PoCL's workers): 1 compares one core's code")
     a = ap.parse_args()
 
     import drjit as dr
     import mitsuba as mi
     mi.set_variant("llvm_ad_rgb")
+    if a.threads:
+        dr.set_thread_count(a.threads)
     pairs = hemisphere_pairs(a.pairs)
     print(f"pairs: {a.pairs}; Mitsuba {mi.__version__} llvm_ad_rgb on {os.environ.get('DRJIT_LIBLLVM_PATH')}, "
-          f"best of {a.repeats}; facet: build/bench_eval device time, best of {a.repeats} repetitions")
+          f"best of {a.repeats}; facet: build/bench_eval device time, best of {a.repeats} repetitions"
+          + (f"; {a.threads} thread(s) each" if a.threads else ""))
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "pairs.f32")
         pairs.tofile(path)
-        rates = facet_rates(a.root, path, tmp, a.repeats)
+        rates = facet_rates(a.root, path, tmp, a.repeats, a.threads or None)
         worst_agreement = 0.0
         for label, flags, dist in CONFIGS:
             mrate, mf = mitsuba_rate(mi, dr, pairs, dist, a.repeats)
