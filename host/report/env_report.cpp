@@ -224,7 +224,7 @@ std::string write_env_report(const std::string& dir, Shader& shader, const Scene
                                  "the reference estimator run to a per-pixel error estimate of {:g} (at most {} passes: "
                                  "{:.0f} on average, median error estimate {}, p90 {}). An error is shown where its "
                                  "median is at least 10× the ground truth's, {}: below that it measures the ground "
-                                 "truth's noise as much as the estimator (lower --tol to see more).</p>\n",
+                                 "truth's noise as much as the estimator (a lower truth tolerance shows more).</p>\n",
                                  g.width, g.height, tq.count, html_escape(scene.environment.map.string()), o.tol,
                                  o.max_spp, passes_mean, cell(tq.median), cell(tq.p90), cell(shown_above));
   html += "<h2>Error against run time</h2>\n" +
